@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(hallway VERSION 0.1.0 LANGUAGES CXX)
+
+# hallway: a synthetic test bed for indoor scene understanding (worlds,
+# renderer, sim) and the engine it tests (PSM + AOS). See README.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(HALLWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HALLWAY_BUILD_TESTS "Build the tests" ON)
+option(HALLWAY_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HallwayTargets)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video)
+find_package(Boost 1.74 REQUIRED)
+find_package(assimp 5 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+if(HALLWAY_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  include(GoogleTest)
+endif()
+if(HALLWAY_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Dependency direction: engine <- worlds <- renderer <- sim <- tools.
+# The engine links none of the test-bed targets (checked below).
+add_subdirectory(engine)
+add_subdirectory(worlds)
+add_subdirectory(renderer)
+add_subdirectory(sim)
+add_subdirectory(tools)
+if(HALLWAY_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+hallway_check_engine_isolation()

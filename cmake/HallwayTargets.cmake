@@ -1,0 +1,82 @@
+# Shared build mechanics for every hallway module.
+#
+# hallway_module(NAME DIR LIBS ...) builds hallway::NAME from every .cpp under
+# DIR except *_test.cpp, *_slowtest.cpp and *_bench.cpp; then
+#   *_test.cpp      -> hallway_NAME_tests      (CTest label "unit;NAME")
+#   *_slowtest.cpp  -> hallway_NAME_slowtests  (CTest label "slow;NAME", not in the default run)
+#   *_bench.cpp     -> hallway_NAME_bench      (Google Benchmark)
+# Tests run with a fixed RapidCheck seed (RC_PARAMS=seed=20261213) so the
+# default run is deterministic; override RC_PARAMS by hand to explore.
+# Adding a file needs no CMake edit (globs are re-checked at build time).
+
+add_library(hallway_flags INTERFACE)
+add_library(hallway::flags ALIAS hallway_flags)
+target_compile_options(hallway_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+  -Wno-missing-field-initializers)
+if(HALLWAY_SANITIZE)
+  target_compile_options(hallway_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(hallway_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+function(_hallway_glob out dir pattern)
+  file(GLOB_RECURSE _files CONFIGURE_DEPENDS ${dir}/${pattern})
+  list(SORT _files)
+  set(${out} ${_files} PARENT_SCOPE)
+endfunction()
+
+function(hallway_add_tests name kind label)
+  # kind: test | slowtest; remaining args: sources then LIBS ...
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_SOURCES)
+    return()
+  endif()
+  set(exe hallway_${name}_${kind}s)
+  add_executable(${exe} ${T_SOURCES})
+  target_link_libraries(${exe} PRIVATE ${T_LIBS} hallway::flags GTest::gtest GTest::gtest_main
+    rapidcheck rapidcheck_gtest)
+  target_compile_definitions(${exe} PRIVATE HALLWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS "${label};${name}" ENVIRONMENT "HALLWAY_SOURCE_DIR=${PROJECT_SOURCE_DIR};RC_PARAMS=seed=20261213")
+endfunction()
+
+function(hallway_module name dir)
+  cmake_parse_arguments(M "" "" "LIBS;PRIVATE_LIBS;TEST_LIBS" ${ARGN})
+  _hallway_glob(all ${dir} "*.cpp")
+  _hallway_glob(tests ${dir} "*_test.cpp")
+  _hallway_glob(slowtests ${dir} "*_slowtest.cpp")
+  _hallway_glob(benches ${dir} "*_bench.cpp")
+  set(srcs ${all})
+  foreach(f IN LISTS tests slowtests benches)
+    list(REMOVE_ITEM srcs ${f})
+  endforeach()
+  if(NOT srcs)  # a module still being written: an empty library keeps the graph intact
+    set(srcs ${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp)
+    file(WRITE ${srcs} "")
+  endif()
+  add_library(hallway_${name} STATIC ${srcs})
+  add_library(hallway::${name} ALIAS hallway_${name})
+  target_include_directories(hallway_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(hallway_${name} PUBLIC ${M_LIBS} PRIVATE hallway::flags ${M_PRIVATE_LIBS})
+  if(HALLWAY_BUILD_TESTS)
+    hallway_add_tests(${name} test unit SOURCES ${tests} LIBS hallway::${name} ${M_TEST_LIBS})
+    hallway_add_tests(${name} slowtest slow SOURCES ${slowtests} LIBS hallway::${name} ${M_TEST_LIBS})
+  endif()
+  if(HALLWAY_BUILD_BENCHMARKS AND benches)
+    add_executable(hallway_${name}_bench ${benches})
+    target_link_libraries(hallway_${name}_bench PRIVATE hallway::${name} ${M_TEST_LIBS} hallway::flags
+      benchmark::benchmark benchmark::benchmark_main)
+  endif()
+endfunction()
+
+# The engine consumes images, intrinsics and poses, exactly what a robot has:
+# fail the configure step if it ever links a test-bed module.
+function(hallway_check_engine_isolation)
+  get_target_property(libs hallway_engine LINK_LIBRARIES)
+  foreach(forbidden hallway::worlds hallway::renderer hallway::sim hallway_worlds hallway_renderer hallway_sim)
+    if("${forbidden}" IN_LIST libs)
+      message(FATAL_ERROR "hallway::engine must not link ${forbidden}")
+    endif()
+  endforeach()
+endfunction()

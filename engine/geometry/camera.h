@@ -1,0 +1,55 @@
+#pragma once
+// The pinhole camera and its mounting on the robot.
+//
+// Camera frame: OpenCV (x right, y down, z forward). Image coordinates put
+// the centre of pixel (col, row) at (u, v) = (col + 0.5, row + 0.5), so the
+// ray through that pixel is K^-1 (col + 0.5, row + 0.5, 1).
+// T_world_camera maps camera coordinates to world coordinates (z up).
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "engine/geometry/pose2.h"
+
+namespace hallway {
+
+using Isometry3 = Eigen::Isometry3d;
+
+struct PinholeIntrinsics {
+  int width = 965;
+  int height = 400;
+  double fx = 0.0;
+  double fy = 0.0;
+  double cx = 0.0;
+  double cy = 0.0;
+
+  // Square pixels, principal point at the image centre.
+  static PinholeIntrinsics FromHorizontalFov(int width, int height, double hfov_rad);
+  // The seed's dataset camera: 965 x 400, 82 degrees horizontal.
+  static PinholeIntrinsics Default() { return FromHorizontalFov(965, 400, 82.0 * 3.14159265358979323846 / 180.0); }
+
+  bool IsValid(std::string* why) const;
+  // Image coordinates of a camera-frame point (z > 0).
+  Vec2 Project(const Vec3& p_camera) const { return {fx * p_camera.x() / p_camera.z() + cx, fy * p_camera.y() / p_camera.z() + cy}; }
+  // The camera-frame ray through image point (u, v), with z = 1.
+  Vec3 Ray(double u, double v) const { return {(u - cx) / fx, (v - cy) / fy, 1.0}; }
+};
+
+// How the camera sits on the robot.
+struct CameraMount {
+  double height = 1.0;      // metres above the ground
+  double tilt = 0.0;        // radians, positive pitches the optical axis down
+  double forward = 0.0;     // metres ahead of the robot origin
+  double left = 0.0;        // metres to the left of the robot origin
+  bool IsValid(std::string* why) const;
+};
+
+// T_world_camera for a robot at T_world_robot (x, y, theta) carrying `mount`.
+Isometry3 CameraPoseOnRobot(const Pose2& T_world_robot, const CameraMount& mount);
+
+// The inverse of CameraPoseOnRobot's planar part: the robot pose whose
+// camera (with this mount) is at T_world_camera.
+Pose2 RobotPoseFromCamera(const Isometry3& T_world_camera, const CameraMount& mount);
+
+}  // namespace hallway

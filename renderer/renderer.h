@@ -1,0 +1,60 @@
+#pragma once
+// One interface, two headless CPU backends: Embree ray casting (the
+// reference) and OSMesa rasterization (llvmpipe). A renderer is built once
+// per world; each Render call draws one camera view.
+//
+// Outputs, all width x height:
+//   rgb    CV_8UC3, BGR order (OpenCV's), sRGB-encoded
+//   depth  CV_32FC1, z-depth in metres along the optical axis; kNoDepth (0)
+//          where no surface is hit
+//   labels CV_16UC1, 0 nothing, 1 ground, 2 ceiling, 100 + i wall i
+// Same inputs give the same bytes on every run and every thread count.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <opencv2/core.hpp>
+
+#include "engine/geometry/camera.h"
+
+namespace hallway {
+
+struct World;
+
+inline constexpr float kNoDepth = 0.0f;
+
+struct RenderedImage {
+  cv::Mat rgb;
+  cv::Mat depth;
+  cv::Mat labels;
+};
+
+enum class Backend { kEmbree, kOsmesa };
+
+struct RenderOptions {
+  // Worker threads; 0 uses every hardware thread.
+  int threads = 0;
+  // Samples per pixel side for rgb only (1 = none, 2 = 4 samples, ...);
+  // depth and labels always come from the pixel centre.
+  int supersampling = 1;
+  bool IsValid(std::string* why) const;
+};
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  // Draws the view of a camera with intrinsics K at T_world_camera.
+  // Throws InputError for a bad camera (zero size, NaN pose, ...).
+  virtual RenderedImage Render(const PinholeIntrinsics& K, const Isometry3& T_world_camera) = 0;
+  virtual std::string_view name() const = 0;
+};
+
+// Throws InputError for an empty world or invalid options.
+std::unique_ptr<Renderer> MakeRenderer(Backend backend, const World& world, const RenderOptions& options = {});
+
+const char* ToString(Backend backend);
+std::optional<Backend> BackendFromString(std::string_view name);
+
+}  // namespace hallway

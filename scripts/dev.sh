@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# The one entry point of the README's quick start.
+#
+#   bash scripts/dev.sh main   install what is missing, build, run the main job
+#                              (`hallway demo`) on the embedded default worlds
+#   bash scripts/dev.sh test   install what is missing, build, run the default
+#                              test suite, then the unit tests under ASan/UBSan
+#   bash scripts/dev.sh slow   the same set-up, then the slow end-to-end tests
+#   bash scripts/dev.sh build  install and build only
+#
+# Safe to re-run: packages already present are not reinstalled, builds are
+# incremental. BUILD_DIR (default build) and JOBS (default nproc) may be set.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+build_dir="${BUILD_DIR:-build}"
+asan_dir="${ASAN_BUILD_DIR:-build-asan}"
+jobs="${JOBS:-$(nproc)}"
+
+# Debian 12 packages the build and tests need (see README, "Dependencies").
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libopencv-dev libembree-dev libosmesa6-dev mesa-common-dev
+  libassimp-dev assimp-utils libboost-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+)
+
+log() { printf '[dev.sh] %s\n' "$*" >&2; }
+
+install_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    log "all ${#packages[@]} Debian packages present"
+    return
+  fi
+  log "installing: ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { log "not root and no sudo: install ${missing[*]} first"; exit 2; }
+    sudo="sudo"
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+configure_and_build() {  # dir, extra cmake args..., then targets after --
+  local dir="$1"; shift
+  local args=() targets=()
+  while [ $# -gt 0 ] && [ "$1" != "--" ]; do args+=("$1"); shift; done
+  [ $# -gt 0 ] && shift
+  targets=("$@")
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    log "configuring $dir"
+    cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "${args[@]}" >/dev/null
+  fi
+  log "building $dir (${targets[*]:-all}) with $jobs jobs"
+  if [ ${#targets[@]} -gt 0 ]; then
+    cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
+  else
+    cmake --build "$dir" -j "$jobs"
+  fi
+}
+
+run_default_tests() {
+  log "default test run (label unit)"
+  ctest --test-dir "$build_dir" -L unit --output-on-failure -j "$jobs" --timeout 600
+}
+
+run_sanitized_tests() {
+  # The unit tests of the modules that run our own code hardest, under
+  # AddressSanitizer + UndefinedBehaviorSanitizer. The OSMesa backend is
+  # excluded: llvmpipe's JIT is not instrumented and reports its own leaks.
+  local targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests)
+  configure_and_build "$asan_dir" -DHALLWAY_SANITIZE=ON -DHALLWAY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -- "${targets[@]}"
+  log "unit tests under ASan/UBSan"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  LSAN_OPTIONS="suppressions=$here/scripts/lsan.supp:print_suppressions=0" \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  HALLWAY_SANITIZED=1 \
+    ctest --test-dir "$asan_dir" -L '^(engine|worlds|sim)$' --output-on-failure -j "$jobs" --timeout 900
+}
+
+cmd="${1:-}"
+case "$cmd" in
+  main)
+    install_packages
+    configure_and_build "$build_dir" -- hallway
+    "$build_dir/tools/hallway" demo
+    ;;
+  test)
+    install_packages
+    configure_and_build "$build_dir"
+    run_default_tests
+    run_sanitized_tests
+    ;;
+  slow)
+    install_packages
+    configure_and_build "$build_dir"
+    ctest --test-dir "$build_dir" -L slow --output-on-failure -j "$jobs" --timeout 1800
+    ;;
+  build)
+    install_packages
+    configure_and_build "$build_dir"
+    ;;
+  *)
+    echo "usage: bash scripts/dev.sh main|test|slow|build" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,17 @@
+# Cross-module tests. Unit tests live beside the code they test; here:
+#   testing/   hallway::testing, reusable invariant checkers (ExpectValidPsm, ...)
+#   property/  RapidCheck properties over generated worlds (default run)
+#   e2e/       render -> sim -> engine end-to-end checks (*_slowtest.cpp: label "slow")
+file(GLOB_RECURSE testing_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cpp)
+add_library(hallway_testing STATIC ${testing_sources})
+add_library(hallway::testing ALIAS hallway_testing)
+target_include_directories(hallway_testing PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hallway_testing PUBLIC hallway::engine GTest::gtest rapidcheck PRIVATE hallway::flags)
+
+file(GLOB_RECURSE property_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp)
+hallway_add_tests(property test unit SOURCES ${property_sources}
+  LIBS hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::testing)
+
+file(GLOB_RECURSE e2e_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_slowtest.cpp)
+hallway_add_tests(e2e slowtest slow SOURCES ${e2e_sources}
+  LIBS hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::testing)

@@ -1,0 +1,29 @@
+#pragma once
+// World generation: layout specs sampled from a seed, and the world (free
+// space, exact Psm, mesh, materials) computed from a spec.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "worlds/world.h"
+
+namespace hallway {
+
+// The layout kinds `hallway gen --layout` accepts.
+inline constexpr std::string_view kLayoutKinds[] = {"corridor", "L", "T", "plus", "Y", "deadend", "network"};
+
+// A spec of the given layout kind with every parameter sampled from `seed`
+// within the documented ranges (docs/worlds.md). Throws InputError for an
+// unknown kind.
+WorldSpec SampleSpec(std::string_view layout, std::uint64_t seed);
+
+// The world a spec describes. Throws InputError naming the field for an
+// invalid spec (overlapping branches, non-positive widths, crossing
+// corridors without a junction, ...).
+World GenerateWorld(const WorldSpec& spec);
+
+// The default worlds embedded in the binary: one or more of each kind.
+std::vector<WorldSpec> DefaultWorldSpecs();
+
+}  // namespace hallway
