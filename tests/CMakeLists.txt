@@ -8,7 +8,9 @@ add_library(hallway::testing ALIAS hallway_testing)
 target_include_directories(hallway_testing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hallway_testing PUBLIC hallway::engine GTest::gtest rapidcheck PRIVATE hallway::flags)
 
-file(GLOB_RECURSE property_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp)
+# Every .cpp under property/ (tests and their helpers, such as the expected
+# AOS signatures derived from layout graphs).
+file(GLOB_RECURSE property_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/property/*.cpp)
 hallway_add_tests(property test unit SOURCES ${property_sources}
   LIBS hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::testing)
 

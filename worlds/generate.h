@@ -18,9 +18,13 @@ inline constexpr std::string_view kLayoutKinds[] = {"corridor", "L", "T", "plus"
 // unknown kind.
 WorldSpec SampleSpec(std::string_view layout, std::uint64_t seed);
 
-// The world a spec describes. Throws InputError naming the field for an
-// invalid spec (overlapping branches, non-positive widths, crossing
-// corridors without a junction, ...).
+// The free space and complete-knowledge truth a spec describes, without the
+// mesh and materials (cheap: for planners, AOS tests, visibility). Throws
+// InputError naming the field for an invalid spec (overlapping branches,
+// non-positive widths, crossing corridors without a junction, ...).
+World GenerateLayout(const WorldSpec& spec);
+
+// GenerateLayout plus the mesh and the baked materials: the full world.
 World GenerateWorld(const WorldSpec& spec);
 
 // The default worlds embedded in the binary: one or more of each kind.
