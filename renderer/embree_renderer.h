@@ -1,0 +1,40 @@
+#pragma once
+// The Embree 3 ray-casting backend (the reference). The scene (one triangle
+// geometry holding the whole world mesh) is built once in the constructor;
+// Render casts one primary ray per pixel centre (plus supersampling rays for
+// rgb), tiles of 16 x 16 pixels handed to a fixed number of threads. Every
+// pixel is a pure function of the inputs, so the bytes do not depend on the
+// thread count.
+
+#include <memory>
+
+#include "renderer/renderer.h"
+
+namespace hallway {
+
+// How primary rays are handed to Embree: one at a time (rtcIntersect1) or
+// as packets of 4, 8 or 16 along an image row (rtcIntersect4/8/16).
+enum class EmbreeQuery { kSingle = 1, kPacket4 = 4, kPacket8 = 8, kPacket16 = 16 };
+
+class EmbreeRenderer final : public Renderer {
+ public:
+  // Throws InputError for an empty or inconsistent world or bad options.
+  EmbreeRenderer(const World& world, const RenderOptions& options, EmbreeQuery query = EmbreeQuery::kPacket8);
+  ~EmbreeRenderer() override;
+  EmbreeRenderer(const EmbreeRenderer&) = delete;
+  EmbreeRenderer& operator=(const EmbreeRenderer&) = delete;
+
+  RenderedImage Render(const PinholeIntrinsics& K, const Isometry3& T_world_camera) override;
+  std::string_view name() const override { return "embree"; }
+
+  // The bare primary-ray loop with no shading and no outputs but the hit
+  // distance (CV_32FC1, z-depth): the ceiling the renderer is measured
+  // against in `hallway bench render`. Same tiling and threads as Render.
+  cv::Mat CastPrimaryRays(const PinholeIntrinsics& K, const Isometry3& T_world_camera);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hallway

@@ -1,0 +1,431 @@
+#include "renderer/osmesa_renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <functional>
+#include <future>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/core/error.h"
+#include "renderer/osmesa_shaders.h"
+#include "renderer/render_checks.h"
+#include "renderer/shading.h"
+#include "worlds/world.h"
+
+namespace hallway {
+
+using render_detail::SrgbTables;
+using render_detail::TextureAtlas;
+
+namespace {
+
+// Near clipping plane (metres); the camera keeps kMinWallClearance from
+// every surface, so nothing visible is clipped.
+constexpr float kNear = 0.01f;
+constexpr float kClassicFar = 1000.0f;
+
+struct GlVertex {
+  float p[3];
+  float n[3];
+  float uv[2];
+  std::uint32_t label;
+  std::uint32_t material;
+};
+
+using ClipControlFn = void (*)(GLenum, GLenum);
+
+void CheckGl(const char* what) {
+  const GLenum e = glGetError();
+  if (e != GL_NO_ERROR) throw std::runtime_error(std::string("osmesa: GL error ") + std::to_string(e) + " in " + what);
+}
+
+GLuint Compile(GLenum type, const std::string& src) {
+  const GLuint sh = glCreateShader(type);
+  const char* p = src.c_str();
+  glShaderSource(sh, 1, &p, nullptr);
+  glCompileShader(sh);
+  GLint ok = 0;
+  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(sh, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("osmesa: shader compile failed: ") + log);
+  }
+  return sh;
+}
+
+GLuint Link(const std::string& vs, const std::string& fs) {
+  const GLuint prog = glCreateProgram();
+  const GLuint v = Compile(GL_VERTEX_SHADER, vs);
+  const GLuint f = Compile(GL_FRAGMENT_SHADER, fs);
+  glAttachShader(prog, v);
+  glAttachShader(prog, f);
+  glLinkProgram(prog);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(prog, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("osmesa: program link failed: ") + log);
+  }
+  return prog;
+}
+
+// A framebuffer object with its renderbuffers.
+struct Target {
+  int width = 0;
+  int height = 0;
+  GLuint fbo = 0;
+  std::vector<GLuint> rbos;
+  void Release() {
+    if (fbo) glDeleteFramebuffers(1, &fbo);
+    if (!rbos.empty()) glDeleteRenderbuffers(static_cast<GLsizei>(rbos.size()), rbos.data());
+    fbo = 0;
+    rbos.clear();
+    width = height = 0;
+  }
+  // formats: colour attachments in order; plus a DEPTH_COMPONENT32F buffer.
+  void Make(int w, int h, const std::vector<GLenum>& formats) {
+    Release();
+    width = w;
+    height = h;
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    rbos.resize(formats.size() + 1);
+    glGenRenderbuffers(static_cast<GLsizei>(rbos.size()), rbos.data());
+    std::vector<GLenum> draw;
+    for (std::size_t i = 0; i < formats.size(); ++i) {
+      glBindRenderbuffer(GL_RENDERBUFFER, rbos[i]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i], w, h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), GL_RENDERBUFFER, rbos[i]);
+      draw.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, rbos.back());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rbos.back());
+    glDrawBuffers(static_cast<GLsizei>(draw.size()), draw.data());
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("osmesa: framebuffer incomplete (" + std::to_string(status) + ")");
+    CheckGl("framebuffer setup");
+  }
+};
+
+// A program and the uniform locations the renderer sets per frame.
+struct Program {
+  GLuint id = 0;
+  GLint camera_from_world = -1, proj = -1, depth = -1, camera_world = -1;
+};
+
+}  // namespace
+
+struct OsmesaRenderer::Impl {
+  RenderOptions options;
+  World world;  // free space and spec, for the camera checks
+  SrgbTables srgb;
+
+  // GL state, touched only on the worker thread.
+  OSMesaContext ctx = nullptr;
+  std::vector<std::uint8_t> dummy_buffer;
+  bool reversed_z = false;
+  std::string gl_version;
+  GLuint vao = 0, vbo = 0, atlas_buffer = 0, atlas_texture = 0;
+  GLsizei vertex_count = 0;
+  Program main_program, linear_program;
+  Target main_target, linear_target;
+
+  // The worker thread and its job queue.
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::deque<std::function<void()>> jobs;
+  bool stop = false;
+
+  void WorkerLoop() {
+    for (;;) {
+      std::function<void()> job;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        cv.wait(lock, [&] { return stop || !jobs.empty(); });
+        if (jobs.empty()) break;  // stop requested and nothing left
+        job = std::move(jobs.front());
+        jobs.pop_front();
+      }
+      job();
+    }
+    ReleaseGl();
+  }
+
+  // Runs fn on the GL thread and waits; exceptions travel back to the caller.
+  template <typename Fn>
+  auto OnGlThread(Fn fn) -> decltype(fn()) {
+    std::packaged_task<decltype(fn())()> task(std::move(fn));
+    auto future = task.get_future();
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      jobs.emplace_back([&task] { task(); });
+    }
+    cv.notify_one();
+    return future.get();
+  }
+
+  void ReleaseGl() {
+    if (!ctx) return;
+    main_target.Release();
+    linear_target.Release();
+    if (main_program.id) glDeleteProgram(main_program.id);
+    if (linear_program.id) glDeleteProgram(linear_program.id);
+    if (atlas_texture) glDeleteTextures(1, &atlas_texture);
+    if (atlas_buffer) glDeleteBuffers(1, &atlas_buffer);
+    if (vbo) glDeleteBuffers(1, &vbo);
+    if (vao) glDeleteVertexArrays(1, &vao);
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx);
+    ctx = nullptr;
+  }
+
+  Program MakeProgram(int materials, bool linear, const TextureAtlas& atlas) {
+    Program p;
+    p.id = Link(render_detail::VertexShaderSource(), render_detail::FragmentShaderSource(materials, linear));
+    glUseProgram(p.id);
+    p.camera_from_world = glGetUniformLocation(p.id, "u_camera_from_world");
+    p.proj = glGetUniformLocation(p.id, "u_proj");
+    p.depth = glGetUniformLocation(p.id, "u_depth");
+    p.camera_world = glGetUniformLocation(p.id, "u_camera_world");
+    glUniform1i(glGetUniformLocation(p.id, "u_atlas"), 0);
+    glUniform1fv(glGetUniformLocation(p.id, "u_decode"), 256, srgb.decode.data());
+    glUniform1fv(glGetUniformLocation(p.id, "u_thresholds"), 255, srgb.thresholds.data());
+    std::vector<GLint> layout, wrap;
+    std::vector<GLfloat> scale;
+    for (const auto& e : atlas.entries) {
+      layout.insert(layout.end(), {static_cast<GLint>(e.offset), e.width, e.height, 0});
+      wrap.insert(wrap.end(), {e.wrap_u, e.wrap_v});
+      scale.insert(scale.end(), {e.texels_per_u, e.texels_per_v});
+    }
+    glUniform4iv(glGetUniformLocation(p.id, "u_mat_layout"), materials, layout.data());
+    glUniform2iv(glGetUniformLocation(p.id, "u_mat_wrap"), materials, wrap.data());
+    glUniform2fv(glGetUniformLocation(p.id, "u_mat_scale"), materials, scale.data());
+    CheckGl("program setup");
+    return p;
+  }
+
+  void InitGl(const World& w) {
+    if (options.threads > 0) {
+      // Read by llvmpipe when the process's first OSMesa context is created.
+      const std::string n = std::to_string(options.threads == 1 ? 0 : options.threads);
+      setenv("LP_NUM_THREADS", n.c_str(), 1);
+    }
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
+                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!ctx) throw std::runtime_error("osmesa: could not create a 3.3 core profile context");
+    dummy_buffer.assign(4 * 4 * 4, 0);
+    if (!OSMesaMakeCurrent(ctx, dummy_buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) throw std::runtime_error("osmesa: OSMesaMakeCurrent failed");
+    gl_version = std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION))) + " / " +
+                 reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    auto clip_control = reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
+    if (clip_control) {
+      clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+      reversed_z = glGetError() == GL_NO_ERROR;
+    }
+
+    const TextureAtlas atlas = TextureAtlas::Build(w.materials);
+    // Unindexed vertices: labels and materials are per triangle.
+    const Mesh& m = w.mesh;
+    std::vector<GlVertex> verts;
+    verts.reserve(m.triangles.size() * 3);
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      for (std::uint32_t i : m.triangles[t]) {
+        GlVertex v;
+        for (int c = 0; c < 3; ++c) {
+          v.p[c] = m.positions[i][c];
+          v.n[c] = m.normals[i][c];
+        }
+        v.uv[0] = m.uvs[i].x();
+        v.uv[1] = m.uvs[i].y();
+        v.label = m.labels[t];
+        v.material = m.materials[t];
+        verts.push_back(v);
+      }
+    }
+    vertex_count = static_cast<GLsizei>(verts.size());
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(GlVertex)), verts.data(), GL_STATIC_DRAW);
+    const auto off = [](std::size_t o) { return reinterpret_cast<const void*>(o); };
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(GlVertex), off(offsetof(GlVertex, p)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(GlVertex), off(offsetof(GlVertex, n)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(GlVertex), off(offsetof(GlVertex, uv)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, label)));
+    glEnableVertexAttribArray(4);
+    glVertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, material)));
+    CheckGl("vertex setup");
+
+    glGenBuffers(1, &atlas_buffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, atlas_buffer);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(atlas.rgba.size()), atlas.rgba.data(), GL_STATIC_DRAW);
+    glGenTextures(1, &atlas_texture);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, atlas_texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA8UI, atlas_buffer);
+    CheckGl("texture buffer setup");
+
+    const int materials = static_cast<int>(w.materials.size());
+    main_program = MakeProgram(materials, false, atlas);
+    linear_program = MakeProgram(materials, true, atlas);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_DITHER);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(reversed_z ? GL_GREATER : GL_LESS);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  }
+
+  void Draw(const Program& p, const PinholeIntrinsics& K, const Isometry3& T_world_camera, int scale) {
+    glUseProgram(p.id);
+    const Eigen::Matrix4f T_camera_world = T_world_camera.inverse().matrix().cast<float>();
+    glUniformMatrix4fv(p.camera_from_world, 1, GL_FALSE, T_camera_world.data());  // column-major, as GL wants
+    const double w = K.width, h = K.height;
+    glUniform4f(p.proj, static_cast<float>(2.0 * K.fx / w), static_cast<float>(2.0 * K.cx / w - 1.0), static_cast<float>(2.0 * K.fy / h),
+                static_cast<float>(2.0 * K.cy / h - 1.0));
+    if (reversed_z) {
+      glUniform2f(p.depth, 0.0f, kNear);  // depth = near / z: 1 at the near plane, 0 at infinity
+    } else {
+      glUniform2f(p.depth, (kClassicFar + kNear) / (kClassicFar - kNear), -2.0f * kClassicFar * kNear / (kClassicFar - kNear));
+    }
+    const Vec3 c = T_world_camera.translation();
+    glUniform3f(p.camera_world, static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
+    glViewport(0, 0, K.width * scale, K.height * scale);
+    const float depth_clear = reversed_z ? 0.0f : 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &depth_clear);
+    glBindVertexArray(vao);
+    glDrawArrays(GL_TRIANGLES, 0, vertex_count);
+    CheckGl("draw");
+  }
+
+  RenderedImage RenderOnGlThread(const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
+    RenderedImage out;
+    if (main_target.width != K.width || main_target.height != K.height) main_target.Make(K.width, K.height, {GL_RGBA8UI, GL_R16UI, GL_R32F});
+    glBindFramebuffer(GL_FRAMEBUFFER, main_target.fbo);
+    const GLuint zero_u[4] = {0, 0, 0, 0};
+    const GLfloat zero_f[4] = {kNoDepth, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, zero_u);
+    glClearBufferuiv(GL_COLOR, 1, zero_u);
+    glClearBufferfv(GL_COLOR, 2, zero_f);
+    Draw(main_program, K, T_world_camera, 1);
+
+    cv::Mat rgba(K.height, K.width, CV_8UC4);
+    out.labels = cv::Mat(K.height, K.width, CV_16UC1);
+    out.depth = cv::Mat(K.height, K.width, CV_32FC1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, K.width, K.height, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, rgba.data);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, K.width, K.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.labels.data);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    glReadPixels(0, 0, K.width, K.height, GL_RED, GL_FLOAT, out.depth.data);
+    CheckGl("read back");
+    cv::cvtColor(rgba, out.rgb, cv::COLOR_RGBA2BGR);
+
+    const int ss = options.supersampling;
+    if (ss > 1) {
+      // The supersampling pass: linear rgb at ss x the resolution (pixel
+      // (ss col + k, ss row + a) is the sample at (col + (k + 0.5) / ss,
+      // row + (a + 0.5) / ss)), averaged here exactly as the Embree backend does.
+      PinholeIntrinsics Ks = K;
+      Ks.width = K.width * ss;
+      Ks.height = K.height * ss;
+      Ks.fx = K.fx * ss;
+      Ks.fy = K.fy * ss;
+      Ks.cx = K.cx * ss;
+      Ks.cy = K.cy * ss;
+      if (linear_target.width != Ks.width || linear_target.height != Ks.height) linear_target.Make(Ks.width, Ks.height, {GL_RGBA32F});
+      glBindFramebuffer(GL_FRAMEBUFFER, linear_target.fbo);
+      const GLfloat black[4] = {0, 0, 0, 0};
+      glClearBufferfv(GL_COLOR, 0, black);
+      Draw(linear_program, Ks, T_world_camera, 1);
+      cv::Mat lin(Ks.height, Ks.width, CV_32FC4);
+      glReadBuffer(GL_COLOR_ATTACHMENT0);
+      glReadPixels(0, 0, Ks.width, Ks.height, GL_RGBA, GL_FLOAT, lin.data);
+      CheckGl("read back (supersampling)");
+      const float inv = 1.0f / static_cast<float>(ss * ss);
+      for (int row = 0; row < K.height; ++row) {
+        std::uint8_t* px = out.rgb.ptr<std::uint8_t>(row);
+        for (int col = 0; col < K.width; ++col, px += 3) {
+          Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+          for (int a = 0; a < ss; ++a) {
+            const float* src = lin.ptr<float>(row * ss + a) + 4 * col * ss;
+            for (int k = 0; k < ss; ++k) sum += Eigen::Vector3f(src[4 * k], src[4 * k + 1], src[4 * k + 2]);
+          }
+          const Eigen::Vector3f l = sum * inv;
+          px[0] = srgb.Encode(l.z());
+          px[1] = srgb.Encode(l.y());
+          px[2] = srgb.Encode(l.x());
+        }
+      }
+    }
+    return out;
+  }
+};
+
+OsmesaRenderer::OsmesaRenderer(const World& world, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
+  std::string why;
+  if (!options.IsValid(&why)) ThrowInputError("render options", why);
+  render_detail::CheckWorldForRendering(world);
+  impl_->options = options;
+  impl_->world.spec = world.spec;
+  impl_->world.free_space = world.free_space;
+  impl_->worker = std::thread([impl = impl_.get()] { impl->WorkerLoop(); });
+  try {
+    impl_->OnGlThread([&] { impl_->InitGl(world); });
+  } catch (...) {
+    {
+      std::lock_guard<std::mutex> lock(impl_->mutex);
+      impl_->stop = true;
+    }
+    impl_->cv.notify_one();
+    impl_->worker.join();
+    throw;
+  }
+}
+
+OsmesaRenderer::~OsmesaRenderer() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stop = true;
+  }
+  impl_->cv.notify_one();
+  impl_->worker.join();
+}
+
+RenderedImage OsmesaRenderer::Render(const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
+  render_detail::CheckCamera(impl_->world, K, T_world_camera);
+  const int ss = impl_->options.supersampling;
+  if (static_cast<long>(K.width) * ss > 16384 || static_cast<long>(K.height) * ss > 16384)
+    ThrowInputError("render options", "width x supersampling and height x supersampling must be at most 16384 for osmesa");
+  return impl_->OnGlThread([&] { return impl_->RenderOnGlThread(K, T_world_camera); });
+}
+
+std::string OsmesaRenderer::GlVersion() const {
+  return impl_->OnGlThread([&] { return impl_->gl_version; });
+}
+
+}  // namespace hallway

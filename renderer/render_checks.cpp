@@ -1,0 +1,92 @@
+#include "renderer/render_checks.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "engine/core/error.h"
+
+namespace hallway::render_detail {
+
+namespace {
+
+std::string Str(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// Even-odd point-in-polygon over one ring.
+bool InsideRing(const std::vector<Vec2>& ring, const Vec2& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec2& a = ring[i];
+    const Vec2& b = ring[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) inside = !inside;
+  }
+  return inside;
+}
+
+double RingDistance(const std::vector<Vec2>& ring, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) best = std::min(best, DistanceToSegment(p, {ring[j], ring[i]}));
+  return best;
+}
+
+}  // namespace
+
+void CheckWorldForRendering(const World& world) {
+  const Mesh& m = world.mesh;
+  if (m.triangles.empty()) ThrowInputError("world", "the mesh has no triangles (an empty world cannot be rendered)");
+  if (world.materials.empty()) ThrowInputError("world", "the world has no materials");
+  if (m.normals.size() != m.positions.size() || m.uvs.size() != m.positions.size())
+    ThrowInputError("world.mesh", "positions, normals and uvs must have one entry per vertex (got " + std::to_string(m.positions.size()) + ", " +
+                                      std::to_string(m.normals.size()) + ", " + std::to_string(m.uvs.size()) + ")");
+  if (m.labels.size() != m.triangles.size() || m.materials.size() != m.triangles.size())
+    ThrowInputError("world.mesh", "labels and materials must have one entry per triangle");
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    if (!m.positions[i].allFinite() || !m.normals[i].allFinite() || !m.uvs[i].allFinite())
+      ThrowInputError("world.mesh.vertex[" + std::to_string(i) + "]", "position, normal or uv is not finite");
+  }
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    for (std::uint32_t v : m.triangles[t])
+      if (v >= m.positions.size()) ThrowInputError("world.mesh.triangles[" + std::to_string(t) + "]", "vertex index " + std::to_string(v) + " out of range");
+    if (m.materials[t] >= world.materials.size())
+      ThrowInputError("world.mesh.materials[" + std::to_string(t) + "]", "material " + std::to_string(m.materials[t]) + " does not exist");
+  }
+}
+
+void CheckCamera(const World& world, const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
+  std::string why;
+  if (!K.IsValid(&why)) ThrowInputError("camera intrinsics", why);
+  const Eigen::Matrix4d& T = T_world_camera.matrix();
+  if (!T.allFinite()) ThrowInputError("camera pose", "T_world_camera has a NaN or infinite entry");
+  const Eigen::Matrix3d R = T_world_camera.linear();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0)
+    ThrowInputError("camera pose", "the rotation of T_world_camera is not a proper rotation");
+  const Vec3 c = T_world_camera.translation();
+  const Vec2 p(c.x(), c.y());
+  bool inside = false;
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const Polygon2& region : world.free_space.regions) {
+    if (region.outer.size() < 3) continue;
+    double d = RingDistance(region.outer, p);
+    bool in = InsideRing(region.outer, p);
+    for (const auto& hole : region.holes) {
+      if (hole.size() < 3) continue;
+      d = std::min(d, RingDistance(hole, p));
+      if (InsideRing(hole, p)) in = false;
+    }
+    clearance = std::min(clearance, d);
+    inside = inside || in;
+  }
+  const std::string at = "camera at (" + Str(c.x()) + ", " + Str(c.y()) + ", " + Str(c.z()) + ")";
+  if (world.free_space.regions.empty()) ThrowInputError("world", "the world has no free space");
+  if (!inside) ThrowInputError(at, "is outside the world's free space (inside a wall or beyond the walls)");
+  if (clearance < kMinWallClearance) ThrowInputError(at, "is within " + Str(kMinWallClearance) + " m of a wall (" + Str(clearance) + " m)");
+  if (c.z() < kMinWallClearance || c.z() > world.spec.ceiling_height - kMinWallClearance)
+    ThrowInputError(at, "height must be between the ground and the ceiling (" + Str(world.spec.ceiling_height) + " m)");
+}
+
+}  // namespace hallway::render_detail
