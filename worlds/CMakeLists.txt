@@ -3,4 +3,4 @@
 hallway_module(worlds ${CMAKE_CURRENT_SOURCE_DIR}
   LIBS hallway::engine
   TEST_LIBS hallway::testing
-  PRIVATE_LIBS Boost::headers assimp::assimp)
+  PRIVATE_LIBS Boost::headers assimp::assimp opencv_imgcodecs)

@@ -33,7 +33,9 @@ double PolygonArea(const Polygon2& p) {
 void ExpectExactCover(const Polygon2& polygon, std::size_t expected_triangles = 0) {
   const std::vector<Vec2> v = PolygonVertices(polygon);
   const auto triangles = TriangulatePolygon(polygon);
-  if (expected_triangles > 0) EXPECT_EQ(triangles.size(), expected_triangles);
+  if (expected_triangles > 0) {
+    EXPECT_EQ(triangles.size(), expected_triangles);
+  }
   double sum = 0.0;
   for (const auto& t : triangles) {
     for (int i : t) ASSERT_TRUE(i >= 0 && i < static_cast<int>(v.size()));

@@ -1,0 +1,306 @@
+#include "worlds/assimp_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/core/error.h"
+#include "worlds/floorplan.h"
+#include "worlds/materials.h"
+#include "worlds/mesh_builder.h"
+#include "worlds/truth.h"
+
+namespace hallway {
+namespace {
+
+// PNG bytes of a texture, rows flipped so that texture row 0 (t = 0) is the
+// bottom of the image, as assimp's and OpenGL's v = 0 is.
+std::vector<std::uint8_t> EncodePng(const Texture& texture) {
+  cv::Mat bgr(texture.height, texture.width, CV_8UC3);
+  for (int r = 0; r < texture.height; ++r) {
+    const std::uint8_t* src = &texture.rgb[static_cast<std::size_t>(r) * texture.width * 3];
+    std::uint8_t* dst = bgr.ptr<std::uint8_t>(texture.height - 1 - r);
+    for (int c = 0; c < texture.width; ++c) {
+      dst[3 * c + 0] = src[3 * c + 2];
+      dst[3 * c + 1] = src[3 * c + 1];
+      dst[3 * c + 2] = src[3 * c + 0];
+    }
+  }
+  std::vector<std::uint8_t> png;
+  HALLWAY_CHECK(cv::imencode(".png", bgr, png)) << "PNG encoding failed";
+  return png;
+}
+
+std::string WallName(std::uint16_t label) {
+  if (label == kLabelGround) return "ground";
+  if (label == kLabelCeiling) return "ceiling";
+  return "wall_" + std::to_string(WallIdOfLabel(label));
+}
+
+// An aiScene built from a World. aiScene's destructor frees what it owns.
+std::unique_ptr<aiScene> MakeScene(const World& world, MeshFormat format, const std::string& texture_prefix) {
+  const Mesh& mesh = world.mesh;
+  auto scene = std::make_unique<aiScene>();
+  scene->mRootNode = new aiNode("hallway_world");
+  if (format == MeshFormat::kGlb) {
+    // z-up (hallway) to y-up (glTF): (x, y, z) -> (x, z, -y).
+    scene->mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1);
+  }
+
+  // Materials.
+  const unsigned num_materials = static_cast<unsigned>(std::max<std::size_t>(world.materials.size(), 1));
+  scene->mNumMaterials = num_materials;
+  scene->mMaterials = new aiMaterial*[num_materials];
+  std::vector<std::array<float, 3>> mean_colour(num_materials, {200.0f, 200.0f, 200.0f});
+  if (format == MeshFormat::kGlb && !world.materials.empty()) {
+    scene->mNumTextures = static_cast<unsigned>(world.materials.size());
+    scene->mTextures = new aiTexture*[scene->mNumTextures]();
+  }
+  for (unsigned k = 0; k < num_materials; ++k) {
+    auto* m = new aiMaterial();
+    scene->mMaterials[k] = m;
+    const Material* src = k < world.materials.size() ? &world.materials[k] : nullptr;
+    const aiString name(src ? src->name : std::string("default"));
+    m->AddProperty(&name, AI_MATKEY_NAME);
+    if (src != nullptr && !src->albedo.rgb.empty()) mean_colour[k] = MeanColour(src->albedo);
+    const aiColor3D diffuse(mean_colour[k][0] / 255.0f, mean_colour[k][1] / 255.0f, mean_colour[k][2] / 255.0f);
+    m->AddProperty(&diffuse, 1, AI_MATKEY_COLOR_DIFFUSE);
+    if (src == nullptr || src->albedo.rgb.empty() || format == MeshFormat::kPly) continue;
+    aiString path;
+    const std::vector<std::uint8_t> png = EncodePng(src->albedo);
+    if (format == MeshFormat::kGlb) {
+      auto* tex = new aiTexture();
+      tex->mWidth = static_cast<unsigned>(png.size());  // compressed: byte count
+      tex->mHeight = 0;
+      std::strncpy(tex->achFormatHint, "png", sizeof tex->achFormatHint - 1);
+      tex->pcData = new aiTexel[(png.size() + sizeof(aiTexel) - 1) / sizeof(aiTexel)];
+      std::memcpy(tex->pcData, png.data(), png.size());
+      tex->mFilename = aiString(src->name + ".png");
+      scene->mTextures[k] = tex;
+      path = aiString("*" + std::to_string(k));
+    } else {
+      const std::string file = texture_prefix + "_" + src->name + ".png";
+      path = aiString(std::filesystem::path(file).filename().string());
+      if (!cv::imwrite(file, cv::imdecode(png, cv::IMREAD_COLOR))) ThrowInputError(file, "cannot write texture");
+    }
+    m->AddProperty(&path, AI_MATKEY_TEXTURE_DIFFUSE(0));
+    const int wrap = aiTextureMapMode_Wrap;
+    m->AddProperty(&wrap, 1, AI_MATKEY_MAPPINGMODE_U_DIFFUSE(0));
+    m->AddProperty(&wrap, 1, AI_MATKEY_MAPPINGMODE_V_DIFFUSE(0));
+  }
+  if (format == MeshFormat::kGlb) {
+    for (unsigned k = 0; k < scene->mNumTextures; ++k) {
+      if (scene->mTextures[k] == nullptr) {  // a material without texels: a 1 x 1 placeholder never referenced
+        scene->mTextures[k] = new aiTexture();
+      }
+    }
+  }
+
+  // One aiMesh per (label, material), in order of first appearance.
+  std::map<std::pair<std::uint16_t, std::uint16_t>, std::vector<std::size_t>> groups;
+  std::vector<std::pair<std::uint16_t, std::uint16_t>> order;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto key = std::make_pair(mesh.labels[t], mesh.materials[t]);
+    auto [it, inserted] = groups.try_emplace(key);
+    if (inserted) order.push_back(key);
+    it->second.push_back(t);
+  }
+  scene->mNumMeshes = static_cast<unsigned>(order.size());
+  scene->mMeshes = new aiMesh*[std::max<std::size_t>(order.size(), 1)];
+  scene->mRootNode->mNumMeshes = scene->mNumMeshes;
+  scene->mRootNode->mMeshes = new unsigned[std::max<std::size_t>(order.size(), 1)];
+  for (std::size_t g = 0; g < order.size(); ++g) {
+    const auto [label, material] = order[g];
+    const std::vector<std::size_t>& tris = groups[order[g]];
+    const Material* mat = material < world.materials.size() ? &world.materials[material] : nullptr;
+    const float su = mat ? mat->tile_size_m[0] : 1.0f, sv = mat ? mat->tile_size_m[1] : 1.0f;
+    auto* am = new aiMesh();
+    scene->mMeshes[g] = am;
+    scene->mRootNode->mMeshes[g] = static_cast<unsigned>(g);
+    am->mName = aiString(WallName(label) + "/" + (mat ? mat->name : std::string("default")));
+    am->mMaterialIndex = material < num_materials ? material : 0;
+    am->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    std::map<std::uint32_t, unsigned> remap;
+    std::vector<std::uint32_t> used;
+    for (std::size_t t : tris) {
+      for (std::uint32_t i : mesh.triangles[t]) {
+        if (remap.try_emplace(i, static_cast<unsigned>(used.size())).second) used.push_back(i);
+      }
+    }
+    am->mNumVertices = static_cast<unsigned>(used.size());
+    am->mVertices = new aiVector3D[used.size()];
+    am->mNormals = new aiVector3D[used.size()];
+    if (format == MeshFormat::kPly) {
+      am->mColors[0] = new aiColor4D[used.size()];
+    } else {
+      am->mTextureCoords[0] = new aiVector3D[used.size()];
+      am->mNumUVComponents[0] = 2;
+    }
+    for (std::size_t v = 0; v < used.size(); ++v) {
+      const std::uint32_t i = used[v];
+      am->mVertices[v] = aiVector3D(mesh.positions[i].x(), mesh.positions[i].y(), mesh.positions[i].z());
+      am->mNormals[v] = aiVector3D(mesh.normals[i].x(), mesh.normals[i].y(), mesh.normals[i].z());
+      if (format == MeshFormat::kPly) {
+        const auto& c = mean_colour[am->mMaterialIndex];
+        am->mColors[0][v] = aiColor4D(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f);
+      } else {
+        am->mTextureCoords[0][v] = aiVector3D(mesh.uvs[i].x() / su, mesh.uvs[i].y() / sv, 0.0f);
+      }
+    }
+    am->mNumFaces = static_cast<unsigned>(tris.size());
+    am->mFaces = new aiFace[tris.size()];
+    for (std::size_t f = 0; f < tris.size(); ++f) {
+      aiFace& face = am->mFaces[f];
+      face.mNumIndices = 3;
+      face.mIndices = new unsigned[3];
+      for (int c = 0; c < 3; ++c) face.mIndices[c] = remap.at(mesh.triangles[tris[f]][c]);
+    }
+  }
+  return scene;
+}
+
+const char* ExporterId(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::kGlb: return "glb2";
+    case MeshFormat::kObj: return "obj";
+    case MeshFormat::kPly: return "ply";
+  }
+  return "glb2";
+}
+
+}  // namespace
+
+std::optional<MeshFormat> MeshFormatFromString(std::string_view name) {
+  if (name == "glb") return MeshFormat::kGlb;
+  if (name == "obj") return MeshFormat::kObj;
+  if (name == "ply") return MeshFormat::kPly;
+  return std::nullopt;
+}
+
+const char* FileExtension(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::kGlb: return "glb";
+    case MeshFormat::kObj: return "obj";
+    case MeshFormat::kPly: return "ply";
+  }
+  return "glb";
+}
+
+void ExportWorldMesh(const World& world, const std::filesystem::path& file, MeshFormat format) {
+  if (world.mesh.triangles.empty()) ThrowInputError(file.string(), "the world has no mesh to export");
+  const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  if (!std::filesystem::is_directory(dir)) ThrowInputError(file.string(), "directory does not exist");
+  const std::string prefix = (dir / file.stem()).string();
+  std::unique_ptr<aiScene> scene = MakeScene(world, format, prefix);
+  Assimp::Exporter exporter;
+  if (exporter.Export(scene.get(), ExporterId(format), file.string()) != AI_SUCCESS) {
+    ThrowInputError(file.string(), std::string("assimp export failed: ") + exporter.GetErrorString());
+  }
+}
+
+bool MeshImportOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(vertical_tolerance > 0 && vertical_tolerance < 0.5)) return fail("vertical_tolerance must be in (0, 0.5) rad");
+  if (!(floor_tolerance >= 0 && std::isfinite(floor_tolerance))) return fail("floor_tolerance must be >= 0");
+  if (!(weld_tolerance > 0 && weld_tolerance < 0.01)) return fail("weld_tolerance must be in (0, 0.01) m");
+  if (!(richness >= 0 && richness <= 1)) return fail("richness must be in [0, 1]");
+  return true;
+}
+
+World ImportWorldMesh(const std::filesystem::path& file, const MeshImportOptions& options) {
+  const std::string where = file.string();
+  std::string why;
+  if (!options.IsValid(&why)) ThrowInputError(where, "import options: " + why);
+  if (!std::filesystem::is_regular_file(file)) ThrowInputError(where, "no such file");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  if (scene == nullptr) ThrowInputError(where, std::string("assimp cannot read it: ") + importer.GetErrorString());
+
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const bool y_up = options.up_axis == UpAxis::kY || (options.up_axis == UpAxis::kAuto && (ext == ".glb" || ext == ".gltf"));
+  auto to_world = [&](const aiVector3D& v) -> Vec3 {
+    return y_up ? Vec3(v.x, -static_cast<double>(v.z), v.y) : Vec3(v.x, v.y, v.z);
+  };
+
+  // Classify the triangles by their winding normal.
+  const double cos_up = std::cos(options.vertical_tolerance);
+  const double sin_wall = std::sin(options.vertical_tolerance);
+  std::vector<std::array<Vec3, 3>> floors;
+  double wall_top = -std::numeric_limits<double>::infinity();
+  std::size_t wall_faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* am = scene->mMeshes[m];
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      std::array<Vec3, 3> tri;
+      for (int c = 0; c < 3; ++c) tri[c] = to_world(am->mVertices[face.mIndices[c]]);
+      const Vec3 n = (tri[1] - tri[0]).cross(tri[2] - tri[0]);
+      const double len = n.norm();
+      if (!(len > 1e-12)) continue;  // degenerate (or NaN)
+      const double nz = n.z() / len;
+      if (nz >= cos_up) {
+        floors.push_back(tri);
+      } else if (std::abs(nz) <= sin_wall) {
+        ++wall_faces;
+        for (const Vec3& p : tri) wall_top = std::max(wall_top, p.z());
+      }
+    }
+  }
+  if (floors.empty()) ThrowInputError(where, "no upward-facing floor faces (is the up axis right?)");
+  if (wall_faces == 0) ThrowInputError(where, "no vertical wall faces");
+  double floor_z = std::numeric_limits<double>::infinity();
+  for (const auto& tri : floors) {
+    for (const Vec3& p : tri) floor_z = std::min(floor_z, p.z());
+  }
+  // Union of the floor triangles at the lowest level, welded to a grid.
+  const double grid = options.weld_tolerance * 0.1;
+  auto weld = [&](double x) { return std::round(x / grid) * grid; };
+  std::vector<std::vector<Vec2>> pieces;
+  for (const auto& tri : floors) {
+    bool at_floor = true;
+    for (const Vec3& p : tri) at_floor = at_floor && p.z() - floor_z <= options.floor_tolerance;
+    if (!at_floor) continue;
+    std::vector<Vec2> ring;
+    for (const Vec3& p : tri) ring.push_back({weld(p.x()), weld(p.y())});
+    if (Cross(ring[1] - ring[0], ring[2] - ring[0]) > 0) pieces.push_back(std::move(ring));
+  }
+  FloorPlanOptions plan_options;
+  plan_options.duplicate_tolerance = options.weld_tolerance;
+  plan_options.collinear_tolerance = options.weld_tolerance;
+  World world;
+  world.free_space = UnionOfPolygons(pieces, plan_options);
+  if (world.free_space.regions.empty()) ThrowInputError(where, "the floor faces enclose no area");
+  const double ceiling = wall_top - floor_z;
+  if (!(ceiling > 0.1)) ThrowInputError(where, "the walls are lower than 0.1 m above the floor");
+
+  TruthOptions truth_options;
+  truth_options.collinear_angle = options.weld_tolerance;
+  truth_options.collinear_offset = options.weld_tolerance;
+  world.truth = DerivePsm(world.free_space, truth_options);
+  world.spec.layout = "mesh";
+  world.spec.seed = options.seed;
+  world.spec.ceiling_height = ceiling;
+  world.spec.materials.richness = options.richness;
+  BuildMeshAndMaterials(world);
+  return world;
+}
+
+}  // namespace hallway
