@@ -17,23 +17,6 @@ std::string Str(double x) {
   return s.str();
 }
 
-// Even-odd point-in-polygon over one ring.
-bool InsideRing(const std::vector<Vec2>& ring, const Vec2& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vec2& a = ring[i];
-    const Vec2& b = ring[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) inside = !inside;
-  }
-  return inside;
-}
-
-double RingDistance(const std::vector<Vec2>& ring, const Vec2& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) best = std::min(best, DistanceToSegment(p, {ring[j], ring[i]}));
-  return best;
-}
-
 }  // namespace
 
 void CheckWorldForRendering(const World& world) {
@@ -67,23 +50,11 @@ void CheckCamera(const World& world, const PinholeIntrinsics& K, const Isometry3
     ThrowInputError("camera pose", "the rotation of T_world_camera is not a proper rotation");
   const Vec3 c = T_world_camera.translation();
   const Vec2 p(c.x(), c.y());
-  bool inside = false;
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const Polygon2& region : world.free_space.regions) {
-    if (region.outer.size() < 3) continue;
-    double d = RingDistance(region.outer, p);
-    bool in = InsideRing(region.outer, p);
-    for (const auto& hole : region.holes) {
-      if (hole.size() < 3) continue;
-      d = std::min(d, RingDistance(hole, p));
-      if (InsideRing(hole, p)) in = false;
-    }
-    clearance = std::min(clearance, d);
-    inside = inside || in;
-  }
+  const bool inside = world.free_space.Contains(p);
+  const double clearance = world.free_space.DistanceToBoundary(p);
   const std::string at = "camera at (" + Str(c.x()) + ", " + Str(c.y()) + ", " + Str(c.z()) + ")";
   if (world.free_space.regions.empty()) ThrowInputError("world", "the world has no free space");
-  if (!inside) ThrowInputError(at, "is outside the world's free space (inside a wall or beyond the walls)");
+  if (!inside) ThrowInputError(at, "is outside the world's free space (inside or behind a wall)");
   if (clearance < kMinWallClearance) ThrowInputError(at, "is within " + Str(kMinWallClearance) + " m of a wall (" + Str(clearance) + " m)");
   if (c.z() < kMinWallClearance || c.z() > world.spec.ceiling_height - kMinWallClearance)
     ThrowInputError(at, "height must be between the ground and the ceiling (" + Str(world.spec.ceiling_height) + " m)");
