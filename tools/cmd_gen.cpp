@@ -1,15 +1,95 @@
-// Placeholder until the owning module lands (replaced, not extended).
-#include "tools/cli_util.h"
-#include "tools/commands.h"
+// `hallway gen`: a world from a layout kind and a seed, or from a spec file.
+// Writes DIR/world.json (the full spec; generating from it again gives
+// identical files), DIR/psm.json (the complete-knowledge truth) and
+// DIR/world.<format> (the mesh with its materials), then prints a summary.
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
 
 #include "engine/core/error.h"
+#include "engine/model/model_json.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+#include "worlds/assimp_io.h"
+#include "worlds/generate.h"
+#include "worlds/spec_json.h"
 
 namespace hallway::tools {
+namespace {
+
+struct GenArgs {
+  std::string layout;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::string spec_file;
+  std::string out;
+  std::string format = "glb";
+};
+
+std::string Summary(const World& world) {
+  std::map<std::string, int> kinds;
+  int junctions = 0;
+  for (const GraphNode& n : world.spec.graph.nodes) {
+    kinds[ToString(n.kind)]++;
+    if (n.kind != NodeKind::kDeadEnd) ++junctions;
+  }
+  std::string by_kind;
+  for (const auto& [kind, count] : kinds) by_kind += (by_kind.empty() ? "" : " ") + kind + "=" + std::to_string(count);
+  int by_type[3] = {0, 0, 0};
+  for (const Wall& w : world.truth.walls)
+    for (const WallSegment& s : w.segments) {
+      by_type[static_cast<int>(s.first.type)]++;
+      by_type[static_cast<int>(s.second.type)]++;
+    }
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s seed %llu: junctions=%d (%s) walls=%zu segments=%zu endpoints: dihedral=%d occluding=%d indefinite=%d",
+                world.spec.layout.c_str(), static_cast<unsigned long long>(world.spec.seed), junctions, by_kind.c_str(),
+                world.truth.walls.size(), world.truth.SegmentCount(), by_type[0], by_type[1], by_type[2]);
+  return line;
+}
+
+int RunGen(const GenArgs& args) {
+  const bool from_layout = !args.layout.empty();
+  const bool from_spec = !args.spec_file.empty();
+  if (from_layout == from_spec) ThrowInputError("gen", "give either --layout with --seed, or --spec FILE");
+  if (from_layout && !args.seed_given) ThrowInputError("--seed", "required with --layout");
+  if (from_layout) {
+    bool known = false;
+    for (std::string_view k : kLayoutKinds) known = known || k == args.layout;
+    if (!known) ThrowInputError("--layout", "must be one of corridor, L, T, plus, Y, deadend, network (got \"" + args.layout + "\")");
+  }
+  if (args.out.empty()) ThrowInputError("--out", "required (the output directory)");
+  if (from_spec && args.seed_given) ThrowInputError("--seed", "cannot be combined with --spec (the spec holds its seed)");
+  const auto format = MeshFormatFromString(args.format);
+  if (!format) ThrowInputError("--format", "must be one of glb, obj, ply (got \"" + args.format + "\")");
+  const WorldSpec spec = from_spec ? ReadWorldSpecFile(args.spec_file) : SampleSpec(args.layout, args.seed);
+  const World world = GenerateWorld(spec);
+  const std::filesystem::path out = args.out;
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) ThrowInputError("--out", "cannot create directory " + out.string() + ": " + ec.message());
+  WriteJsonFile(out / "world.json", ToJson(world.spec));
+  WritePsmFile(out / "psm.json", world.truth);
+  ExportWorldMesh(world, out / (std::string("world.") + FileExtension(*format)), *format);
+  std::printf("%s\n", Summary(world).c_str());
+  return kExitOk;
+}
+
+}  // namespace
 
 void AddGenCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("gen", "(not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { RunCommand("gen", [] () -> int { ThrowInputError("", "not built yet"); }); });
+  CLI::App* cmd = app.add_subcommand("gen", "Generate a world: DIR/world.json (spec), DIR/psm.json (truth), DIR/world.glb (mesh)");
+  auto args = std::make_shared<GenArgs>();
+  cmd->add_option("--layout", args->layout, "Layout kind to sample: corridor, L, T, plus, Y, deadend, network");
+  cmd->add_option_function<std::uint64_t>(
+      "--seed", [args](const std::uint64_t& s) { args->seed = s, args->seed_given = true; },
+      "Seed of the sampled layout (with --layout)");
+  cmd->add_option("--spec", args->spec_file, "A hallway.world/1 spec file to generate from (instead of --layout/--seed)");
+  cmd->add_option("--out", args->out, "Output directory (created if missing); required");
+  cmd->add_option("--format", args->format, "Mesh format: glb (default), obj or ply");
+  cmd->callback([args] { RunCommand("gen", [args] { return RunGen(*args); }); });
 }
 
 }  // namespace hallway::tools
