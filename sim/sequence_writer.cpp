@@ -1,12 +1,324 @@
-// Placeholder until the sim module lands (replaced, not extended).
 #include "sim/sequence_writer.h"
 
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+
 #include "engine/core/error.h"
+#include "engine/model/model_json.h"
+#include "sim/route.h"
+#include "sim/sequence_format.h"
+#include "worlds/spec_json.h"
 
 namespace hallway {
+namespace {
 
-void WriteSequence(const World&, const SequenceRequest&, const std::filesystem::path&) {
-  ThrowInputError("render --route", "sequences are not built yet");
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+struct FrameJob {
+  int index = 0;
+  RenderedImage image;
+  std::string truth_json;
+};
+
+// One writer thread fed through a bounded queue; the first error is kept
+// and rethrown on the producer's next Push or at Finish.
+class FrameWriter {
+ public:
+  FrameWriter(std::filesystem::path dir, const SequenceRequest& request)
+      : dir_(std::move(dir)), request_(request), thread_([this] { Run(); }) {}
+  ~FrameWriter() {
+    if (thread_.joinable()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_ = true;
+      }
+      ready_.notify_all();
+      thread_.join();
+    }
+  }
+  // Blocks while the queue is full; returns the seconds spent waiting.
+  double Push(FrameJob job) {
+    const auto t0 = Clock::now();
+    std::unique_lock<std::mutex> lock(mutex_);
+    space_.wait(lock, [&] { return queue_.size() < static_cast<std::size_t>(request_.queue_frames) || error_; });
+    if (error_) std::rethrow_exception(error_);
+    queue_.push_back(std::move(job));
+    lock.unlock();
+    ready_.notify_one();
+    return Seconds(t0, Clock::now());
+  }
+  // Waits for every frame to be written; returns the writer's busy seconds.
+  double Finish() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    ready_.notify_all();
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+    return busy_;
+  }
+
+ private:
+  void Run() {
+    for (;;) {
+      FrameJob job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        ready_.wait(lock, [&] { return !queue_.empty() || done_; });
+        if (queue_.empty()) return;
+        job = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      space_.notify_one();
+      const auto t0 = Clock::now();
+      try {
+        Write(job);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+        queue_.clear();
+        space_.notify_all();
+        return;
+      }
+      busy_ += Seconds(t0, Clock::now());
+    }
+  }
+
+  void Write(const FrameJob& job) const {
+    const std::string stem = FrameStem(job.index);
+    const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, request_.png_compression};
+    auto write = [&](const std::filesystem::path& file, const cv::Mat& m, const std::vector<int>& params) {
+      if (!cv::imwrite(file.string(), m, params)) ThrowInputError(file.string(), "cannot write image");
+    };
+    write(dir_ / "rgb" / (stem + ".png"), job.image.rgb, png);
+    write(dir_ / "depth" / (stem + ".png"), DepthToTum16(job.image.depth), png);
+    if (request_.write_float_depth) write(dir_ / "depth" / (stem + ".tiff"), job.image.depth, {});
+    write(dir_ / "labels" / (stem + ".png"), job.image.labels, png);
+    const std::filesystem::path truth = dir_ / "truth" / (stem + ".json");
+    std::ofstream out(truth, std::ios::binary);
+    out << job.truth_json;
+    if (!out) ThrowInputError(truth.string(), "cannot write");
+  }
+
+  std::filesystem::path dir_;
+  const SequenceRequest& request_;
+  std::mutex mutex_;
+  std::condition_variable ready_, space_;
+  std::deque<FrameJob> queue_;
+  bool done_ = false;
+  std::exception_ptr error_;
+  double busy_ = 0.0;
+  std::thread thread_;
+};
+
+// Averages sub-frame renders into the centre frame's rgb.
+void ApplyMotionBlur(Renderer& renderer, const SequenceRequest& r, const Trajectory& traj, double t, RenderedImage* image) {
+  const int n = r.noise.blur_samples;
+  if (n <= 1) return;
+  cv::Mat sum;
+  image->rgb.convertTo(sum, CV_32FC3);
+  const double exposure = r.noise.shutter / traj.fps();
+  for (int k = 0; k < n - 1; ++k) {
+    // Sub-frame times spread evenly over the exposure, skipping the centre.
+    const double dt = exposure * ((k + 0.5) / (n - 1) - 0.5);
+    const RenderedImage sub = renderer.Render(r.rig.intrinsics, r.rig.CameraPose(traj.PoseAt(t + dt)));
+    cv::Mat f;
+    sub.rgb.convertTo(f, CV_32FC3);
+    sum += f;
+  }
+  sum.convertTo(image->rgb, CV_8UC3, 1.0 / n);
+}
+
+Json RequestJson(const SequenceRequest& r, const Route& route) {
+  const TrajectoryOptions& t = r.trajectory;
+  const FrameTruthOptions& o = r.truth;
+  return {{"route", {{"request", r.route}, {"nodes", route.nodes}}},
+          {"seed", r.seed},
+          {"backend", ToString(r.backend)},
+          {"render", {{"threads", r.render.threads}, {"supersampling", r.render.supersampling}}},
+          {"trajectory", {{"fps", t.fps}, {"speed", t.speed}, {"turn_rate", t.turn_rate}, {"acceleration", t.acceleration},
+                          {"turn_radius", t.turn_radius}, {"end_clearance", t.end_clearance}, {"margin", t.margin}, {"max_frames", t.max_frames}}},
+          {"noise", {{"image_sigma", r.noise.image_sigma}, {"blur_samples", r.noise.blur_samples}, {"shutter", r.noise.shutter},
+                     {"odometry_sigma_xy", r.noise.odometry_sigma_xy}, {"odometry_sigma_theta", r.noise.odometry_sigma_theta}}},
+          {"truth", {{"visibility", {{"max_range", o.visibility.max_range}, {"bisection_steps", o.visibility.bisection_steps}}},
+                     {"knowledge", {{"endpoint_snap", o.knowledge.endpoint_snap}, {"merge_gap", o.knowledge.merge_gap}, {"min_length", o.knowledge.min_length}}},
+                     {"region", {{"margin", o.region.margin}, {"arc_points", o.region.arc_points}, {"circle_points", o.region.circle_points}}},
+                     {"aos", {{"field_radius", o.aos.field_radius}, {"robot_width", o.aos.robot_width},
+                              {"similar_gateway_angle", o.aos.similar_gateway_angle}, {"similar_gateway_offset", o.aos.similar_gateway_offset},
+                              {"exit_scan_step", o.aos.exit_scan_step}, {"min_exit_arc", o.aos.min_exit_arc},
+                              {"path_similarity_threshold", o.aos.path_similarity_threshold}, {"epsilon", o.aos.epsilon}}}}},
+          {"png_compression", r.png_compression},
+          {"write_float_depth", r.write_float_depth}};
+}
+
+class TextFile {
+ public:
+  TextFile(const std::filesystem::path& file, const std::string& header) : file_(file), out_(file) {
+    if (!out_) ThrowInputError(file.string(), "cannot write");
+    out_ << header;
+  }
+  void Line(const std::string& s) { out_ << s << '\n'; }
+  void Close() {
+    out_.close();
+    if (!out_) ThrowInputError(file_.string(), "cannot write");
+  }
+
+ private:
+  std::filesystem::path file_;
+  std::ofstream out_;
+};
+
+}  // namespace
+
+bool SequenceRequest::IsValid(std::string* why) const {
+  std::string w;
+  auto fail = [&](const std::string& prefix) {
+    if (why) *why = prefix + w;
+    return false;
+  };
+  if (!render.IsValid(&w)) return fail("render: ");
+  if (!trajectory.IsValid(&w)) return fail("trajectory: ");
+  if (!rig.IsValid(&w)) return fail("rig: ");
+  if (!noise.IsValid(&w)) return fail("noise: ");
+  if (!truth.IsValid(&w)) return fail("truth: ");
+  w = "must be in [0, 9]";
+  if (png_compression < 0 || png_compression > 9) return fail("png_compression ");
+  w = "must be in [1, 64]";
+  if (queue_frames < 1 || queue_frames > 64) return fail("queue_frames ");
+  return true;
+}
+
+std::string SequenceSummary::OneLine() const {
+  std::map<OpportunityType, int> counts;
+  for (const Opportunity& o : final_aos.opportunities) ++counts[o.type];
+  std::string types;
+  for (const auto& [type, n] : counts) types += (types.empty() ? "" : ", ") + std::to_string(n) + " " + ToString(type);
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%d frames at %g fps, route %s, %d/%d walls observed, final truth AOS: %zu opportunities (%s), %s",
+                frames, fps, route.c_str(), observed_walls, truth_walls, final_aos.opportunities.size(), types.c_str(),
+                final_aos.AtPlace() ? "at a place" : "on a path");
+  return buf;
+}
+
+SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, const std::filesystem::path& out_dir) {
+  std::string why;
+  if (!request.IsValid(&why)) ThrowInputError("sequence", why);
+  std::unique_ptr<Renderer> renderer = MakeRenderer(request.backend, world, request.render);
+  return WriteSequence(world, request, *renderer, out_dir);
+}
+
+SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, Renderer& renderer, const std::filesystem::path& out_dir) {
+  const auto t_start = Clock::now();
+  std::string why;
+  if (!request.IsValid(&why)) ThrowInputError("sequence", why);
+  const Route route = RouteFromText(request.route, world.spec.graph, request.seed, "route");
+  const Trajectory traj = PlanTrajectory(world.spec.graph, route, request.trajectory);
+  CheckInFreeSpace(traj, world.free_space, route, request.trajectory.margin);
+
+  std::error_code ec;
+  for (const char* sub : {"rgb", "depth", "labels", "truth"}) {
+    std::filesystem::create_directories(out_dir / sub, ec);
+    if (ec) ThrowInputError(out_dir.string(), "cannot create directory " + std::string(sub) + ": " + ec.message());
+  }
+  WriteJsonFile(out_dir / "camera.json", CameraJson(request.rig));
+  WriteJsonFile(out_dir / "world.json", ToJson(world.spec));
+
+  TextFile groundtruth(out_dir / "groundtruth.txt", "# ground truth trajectory: T_world_camera of each frame\n# timestamp tx ty tz qx qy qz qw\n");
+  TextFile poses(out_dir / "pose.txt", "# robot pose on the map of each frame (T_world_robot)\n# id x y theta\n");
+  TextFile rgb_list(out_dir / "rgb.txt", "# color images\n# timestamp filename\n");
+  TextFile depth_list(out_dir / "depth.txt", "# depth maps (16-bit PNG, metres x 5000)\n# timestamp filename\n");
+  std::unique_ptr<TextFile> odometry;
+  if (request.noise.odometry_enabled())
+    odometry = std::make_unique<TextFile>(out_dir / "odometry.txt", "# noisy odometry of the robot (see manifest.json noise)\n# id x y theta\n");
+  NoisyOdometry noisy(request.noise, request.seed);
+
+  TruthTracker tracker(world.truth, request.rig.intrinsics, request.truth);
+  SequenceSummary summary;
+  summary.fps = request.trajectory.fps;
+  summary.route = route.ToString();
+  summary.truth_walls = static_cast<int>(world.truth.walls.size());
+  const int n = static_cast<int>(traj.frames().size());
+  FrameWriter writer(out_dir, request);
+  int next_report = 1;
+  for (int i = 0; i < n; ++i) {
+    const TimedPose& f = traj.frames()[static_cast<std::size_t>(i)];
+    const Isometry3 T_world_camera = request.rig.CameraPose(f.pose);
+    auto t0 = Clock::now();
+    FrameJob job;
+    job.index = i;
+    job.image = renderer.Render(request.rig.intrinsics, T_world_camera);
+    ApplyMotionBlur(renderer, request, traj, f.t, &job.image);
+    AddImageNoise(&job.image.rgb, request.noise.image_sigma, Rng(request.seed, Stream::kImageNoise).Fork(static_cast<std::uint64_t>(i)));
+    auto t1 = Clock::now();
+    summary.seconds_render += Seconds(t0, t1);
+    FrameTruth truth = tracker.Step(i, f.pose, T_world_camera);
+    job.truth_json = DumpJson(ToJson(truth));
+    if (i + 1 == n) summary.final_aos = truth.aos, summary.observed_walls = static_cast<int>(truth.psm.walls.size());
+    summary.seconds_truth += Seconds(t1, Clock::now());
+
+    const std::string stem = FrameStem(i);
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "%.6f", f.t);
+    groundtruth.Line(TumLine(f.t, T_world_camera));
+    poses.Line(PoseLine(i, f.pose));
+    rgb_list.Line(std::string(stamp) + " rgb/" + stem + ".png");
+    depth_list.Line(std::string(stamp) + " depth/" + stem + ".png");
+    if (odometry) odometry->Line(PoseLine(i, noisy.Next(i, f.pose)));
+    summary.seconds_wait += writer.Push(std::move(job));
+    if (request.progress && (i + 1) * 10 >= next_report * n) {
+      const double elapsed = Seconds(t_start, Clock::now());
+      std::fprintf(stderr, "sequence: %d/%d frames (%d%%), %.1f frames/s\n", i + 1, n, (i + 1) * 100 / n, (i + 1) / elapsed);
+      while ((i + 1) * 10 >= next_report * n) ++next_report;
+    }
+  }
+  summary.seconds_encode = writer.Finish();
+  groundtruth.Close();
+  poses.Close();
+  rgb_list.Close();
+  depth_list.Close();
+  if (odometry) odometry->Close();
+  summary.frames = n;
+  summary.seconds_total = Seconds(t_start, Clock::now());
+
+  Json manifest = {{"schema", kSequenceSchema},
+                   {"hallway_version", "0.1.0"},
+                   {"frames", n},
+                   {"fps", request.trajectory.fps},
+                   {"duration", n > 0 ? traj.frames().back().t : 0.0},
+                   {"renderer", std::string(renderer.name())},
+                   {"world", {{"layout", world.spec.layout}, {"seed", world.spec.seed}}},
+                   {"parameters", RequestJson(request, route)},
+                   {"files", {{"rgb", "rgb/NNNNNN.png"}, {"depth", "depth/NNNNNN.png"}, {"labels", "labels/NNNNNN.png"},
+                              {"truth", "truth/NNNNNN.json"}, {"groundtruth", "groundtruth.txt"}, {"pose", "pose.txt"},
+                              {"camera", "camera.json"}, {"world", "world.json"}}},
+                   {"summary", summary.OneLine()}};
+  if (request.write_float_depth) manifest["files"]["depth_float"] = "depth/NNNNNN.tiff";
+  if (odometry) manifest["files"]["odometry"] = "odometry.txt";
+  WriteJsonFile(out_dir / "manifest.json", manifest);
+  return summary;
+}
+
+SequenceRequest ShortSequenceRequest() {
+  SequenceRequest r;
+  r.rig.intrinsics = PinholeIntrinsics::FromHorizontalFov(320, 133, 82.0 * 3.14159265358979323846 / 180.0);
+  r.progress = false;
+  return r;
+}
+
+std::string WriteShortSequence(const World& world, const std::filesystem::path& out_dir, int max_frames, SequenceRequest request) {
+  request.trajectory.max_frames = max_frames;
+  return WriteSequence(world, request, out_dir).OneLine();
 }
 
 }  // namespace hallway

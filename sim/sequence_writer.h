@@ -2,11 +2,20 @@
 // Writing a whole sequence directory (docs/sequence-format.md): a route over
 // the world's layout graph, rendered frame by frame with exact poses and the
 // per-frame truth of what has been observed so far.
+//
+// Frames stream with bounded memory: each frame is rendered, its truth
+// computed, and handed to one writer thread through a queue of at most
+// `queue_frames` frames (PNG encoding runs beside the next render); nothing
+// per frame is kept. Progress goes to stderr (a line every 10%).
 
 #include <filesystem>
 #include <string>
 
+#include "engine/model/aos.h"
 #include "renderer/renderer.h"
+#include "sim/frame_truth.h"
+#include "sim/rig.h"
+#include "sim/trajectory.h"
 #include "worlds/world.h"
 
 namespace hallway {
@@ -16,10 +25,54 @@ struct SequenceRequest {
   std::uint64_t seed = 0;      // for --route auto and the noise streams
   Backend backend = Backend::kEmbree;
   RenderOptions render;
+  // Speed, turn rate, frame rate, margin and an optional frame limit.
+  TrajectoryOptions trajectory;
+  // Intrinsics and mounting.
+  CameraRig rig;
+  // Image noise, motion blur, noisy odometry (all off by default).
+  NoiseOptions noise;
+  // Visibility range, endpoint typing, scoring region, AOS extraction.
+  FrameTruthOptions truth;
+  // zlib level of the PNGs (0-9); 1 is fast and nearly as small.
+  int png_compression = 1;
+  // Also write depth/NNNNNN.tiff (exact 32-bit float z-depth).
+  bool write_float_depth = true;
+  // Frames waiting for the writer thread (bounds memory).
+  int queue_frames = 3;
+  // Progress lines on stderr.
+  bool progress = true;
+  bool IsValid(std::string* why) const;
+};
+
+// What a written sequence holds, and where the time went.
+struct SequenceSummary {
+  int frames = 0;
+  double fps = 0.0;
+  std::string route;      // the node ids driven through
+  int observed_walls = 0; // truth walls seen at the last frame
+  int truth_walls = 0;
+  Aos final_aos;          // the truth Aos at the last frame
+  double seconds_total = 0.0;
+  double seconds_render = 0.0;  // renderer calls (main thread)
+  double seconds_truth = 0.0;   // visibility, knowledge, AOS, region (main thread)
+  double seconds_encode = 0.0;  // image encoding and file writes (writer thread)
+  double seconds_wait = 0.0;    // main thread blocked on a full queue
+  // e.g. "120 frames at 10 fps, route 0,1,2, 7/9 walls observed, final truth AOS: 3 opportunities (observed, observed, observed) at a place"
+  std::string OneLine() const;
 };
 
 // Renders and writes the sequence; prints progress to stderr. Throws
 // InputError for a bad route or an unwritable directory.
-void WriteSequence(const World& world, const SequenceRequest& request, const std::filesystem::path& out_dir);
+SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, const std::filesystem::path& out_dir);
+
+// The same with a renderer the caller made (tests pass a fake one).
+SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, Renderer& renderer, const std::filesystem::path& out_dir);
+
+// The demo's settings: `--route auto`, 320 x 133 pixels (82 degrees), no progress lines.
+SequenceRequest ShortSequenceRequest();
+// For `hallway demo`: a short sequence (at most `max_frames` frames) of
+// `world` written to out_dir, returning SequenceSummary::OneLine().
+std::string WriteShortSequence(const World& world, const std::filesystem::path& out_dir, int max_frames = 100,
+                               SequenceRequest request = ShortSequenceRequest());
 
 }  // namespace hallway
