@@ -1,0 +1,600 @@
+#include "engine/aos/extract_aos.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "engine/core/error.h"
+
+namespace hallway {
+
+bool AosOptions::IsValid(std::string* why) const {
+  auto fail = [why](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  auto finite = [](double x) { return std::isfinite(x); };
+  if (!finite(field_radius) || field_radius <= 0) return fail("field_radius: must be > 0");
+  if (!finite(robot_width) || robot_width < 0) return fail("robot_width: must be >= 0");
+  if (!finite(similar_gateway_angle) || similar_gateway_angle < 0 || similar_gateway_angle > std::numbers::pi)
+    return fail("similar_gateway_angle: must be in [0, pi]");
+  if (!finite(similar_gateway_offset) || similar_gateway_offset < 0) return fail("similar_gateway_offset: must be >= 0");
+  if (!finite(exit_scan_step) || exit_scan_step < 0 || exit_scan_step > 0.5)
+    return fail("exit_scan_step: must be in [0, 0.5] (0: exact)");
+  if (!finite(min_exit_arc) || min_exit_arc < 0 || min_exit_arc >= std::numbers::pi) return fail("min_exit_arc: must be in [0, pi)");
+  if (!finite(path_similarity_threshold) || path_similarity_threshold <= 0 || path_similarity_threshold > 1)
+    return fail("path_similarity_threshold: must be in (0, 1]");
+  if (!finite(perpendicular_tolerance) || perpendicular_tolerance < 0 || perpendicular_tolerance >= std::numbers::pi / 4)
+    return fail("perpendicular_tolerance: must be in [0, pi/4)");
+  if (!finite(max_gateway_length) || max_gateway_length <= 0) return fail("max_gateway_length: must be > 0");
+  if (!finite(corner_tolerance) || corner_tolerance <= 0) return fail("corner_tolerance: must be > 0");
+  if (!finite(epsilon) || epsilon <= 0 || epsilon > corner_tolerance) return fail("epsilon: must be in (0, corner_tolerance]");
+  return true;
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// A wall segment flattened for the inner loops.
+struct Seg {
+  Vec2 a, b;     // first, second
+  Vec2 u;        // unit a -> b
+  Vec2 n;        // unit normal into free space
+  double len;
+  EndpointType ta, tb;
+};
+
+// A gateway being built. g is the unit direction p1 -> p2 (or the ray when
+// p2 is undetermined); psi_v the unit travel direction.
+struct Cand {
+  Vec2 p1 = Vec2::Zero(), p2 = Vec2::Zero();
+  bool has_p2 = false;
+  Vec2 g = Vec2::Zero();
+  Vec2 psi_v = Vec2::Zero();
+  OpportunityType type = OpportunityType::kObserved;
+  bool full_knowledge = true;  // anchored at a dihedral or occluding endpoint
+  double length = 0.0;         // |p2 - p1| or 0
+  int path = -1;
+  PathDirection dir = PathDirection::kPlus;
+
+  // The point that stands for the gateway (its centre; for an undetermined
+  // gateway a point just past p1 along it).
+  Vec2 Centre(double nominal) const { return has_p2 ? Vec2(0.5 * (p1 + p2)) : Vec2(p1 + 0.5 * nominal * g); }
+  Vec2 FarEnd(double nominal) const { return has_p2 ? p2 : Vec2(p1 + nominal * g); }
+};
+
+// Distance between two closed segments.
+double SegmentDistance(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
+  const Vec2 da = a1 - a0, db = b1 - b0;
+  const double den = Cross(da, db);
+  if (std::abs(den) > 1e-15) {
+    const double s = Cross(b0 - a0, db) / den, t = Cross(b0 - a0, da) / den;
+    if (s >= 0 && s <= 1 && t >= 0 && t <= 1) return 0.0;
+  }
+  return std::min({DistanceToSegment(a0, {b0, b1}), DistanceToSegment(a1, {b0, b1}), DistanceToSegment(b0, {a0, a1}),
+                   DistanceToSegment(b1, {a0, a1})});
+}
+
+// True when the open segments p-q and a-b cross at an interior point of both
+// (touching within tol does not count).
+bool ProperlyCrosses(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, double tol) {
+  const Vec2 d = q - p, e = b - a;
+  const double den = Cross(d, e);
+  const double dl = d.norm(), el = e.norm();
+  if (std::abs(den) <= 1e-12 * dl * el) return false;  // parallel: touching at most
+  const double t = Cross(a - p, e) / den;
+  const double s = Cross(a - p, d) / den;
+  return t * dl > tol && (1 - t) * dl > tol && s * el > tol && (1 - s) * el > tol;
+}
+
+// Ray p + t d (t > tol) against segment a-b: t of the hit, or nullopt.
+// Parallel rays (relative to the lengths) never hit.
+std::optional<double> RayHit(const Vec2& p, const Vec2& d, const Vec2& a, const Vec2& b, double tol) {
+  const Vec2 e = b - a;
+  const double den = Cross(d, e);
+  if (std::abs(den) <= 1e-12 * d.norm() * e.norm()) return std::nullopt;
+  const double t = Cross(a - p, e) / den;
+  const double u = Cross(a - p, d) / den;
+  if (t <= tol || u < 0.0 || u > 1.0) return std::nullopt;
+  return t;
+}
+
+class Extractor {
+ public:
+  Extractor(const Psm& psm, const Pose2& robot, const AosOptions& o) : o_(o), r_(robot.position()), heading_(robot.theta) {
+    // Segments that a gateway anchored in the field can reach.
+    const double reach = o.field_radius + o.max_gateway_length;
+    segs_.reserve(psm.SegmentCount());
+    for (const Wall& w : psm.walls)
+      for (const WallSegment& s : w.segments) {
+        const Segment2 s2 = s.segment();
+        if (DistanceToSegment(r_, s2) > reach) continue;
+        const double len = s.length();
+        if (!(len > 0)) continue;
+        const Vec2 u = (s.second.p - s.first.p) / len;
+        segs_.push_back({s.first.p, s.second.p, u, -Perp(u), len, s.first.type, s.second.type});
+      }
+    cos_perp_ = std::sin(o.perpendicular_tolerance);  // |cos| of the angle to a perpendicular wall
+  }
+
+  Aos Run() {
+    AnchorGateways();
+    RemoveSimilar();
+    KeepVisible();
+    ExitingGateways();
+    AssignPaths();
+    return Output();
+  }
+
+ private:
+  // --- step 1: anchored gateways -----------------------------------------
+  void AnchorGateways() {
+    cands_.reserve(4 * segs_.size());
+    const double r2 = o_.field_radius * o_.field_radius;
+    for (std::size_t k = 0; k < segs_.size(); ++k) {
+      const Seg& s = segs_[k];
+      for (int end = 0; end < 2; ++end) {
+        const Vec2& p = end == 0 ? s.a : s.b;
+        if ((p - r_).squaredNorm() > r2) continue;
+        const EndpointType type = end == 0 ? s.ta : s.tb;
+        const Vec2 e = end == 0 ? s.u : Vec2(-s.u);  // along the segment, away from p
+        // Of the four directions, e runs along the segment and -n behind the
+        // wall: only n (across the free space) and -e (past the end) remain.
+        TryGateway(p, type, s.n, e, s.n, /*along_line=*/false);
+        // Past the end along the wall line: the seed's gateway across an
+        // opening at an occluding end, and the frontier at an indefinite
+        // one. At a dihedral corner the other wall's perpendicular covers
+        // it when the walls are perpendicular; when they are not it would
+        // cut through the junction (a skew branch, unequal widths).
+        if (type != EndpointType::kDihedral) TryGateway(p, type, -e, e, s.n, /*along_line=*/true);
+      }
+    }
+  }
+
+  // True when direction d leaves corner p into free space: it lies in a free
+  // sector between the wall segments that end at p, and not along one.
+  bool FreeDirection(const Vec2& p, const Vec2& d) const {
+    const double tol = o_.corner_tolerance;
+    int count = 0;
+    double best_delta = 10.0;
+    bool best_free = false;
+    Vec2 single_n = Vec2::Zero();
+    for (const Seg& s : segs_) {
+      for (int end = 0; end < 2; ++end) {
+        const Vec2& q = end == 0 ? s.a : s.b;
+        if (std::abs(q.x() - p.x()) > tol || std::abs(q.y() - p.y()) > tol) continue;
+        const Vec2 e = end == 0 ? s.u : Vec2(-s.u);
+        if (e.dot(d) > 1.0 - 1e-9) return false;  // runs along this segment
+        ++count;
+        single_n = s.n;
+        // CCW angle from e to d in (0, 2 pi); the smallest names the sector.
+        double delta = std::atan2(Cross(e, d), e.dot(d));
+        if (delta <= 0) delta += kTwoPi;
+        if (delta < best_delta) {
+          best_delta = delta;
+          best_free = Cross(e, s.n) > 0;  // free space turns CCW off e
+        }
+      }
+    }
+    if (count <= 1) return count == 1 && d.dot(single_n) > -1e-9;
+    return best_free;
+  }
+
+  enum class HitKind { kNone, kValid, kBlocked };
+  struct Hit {
+    HitKind kind = HitKind::kNone;
+    double t = 0.0;
+  };
+
+  // The first wall the ray p + t d (0 < t <= max_gateway_length) meets.
+  // Valid when it meets a wall end or a wall perpendicular to d there;
+  // blocked when it meets an oblique wall first.
+  Hit CastGatewayRay(const Vec2& p, const Vec2& d) const {
+    const double tol = o_.corner_tolerance;
+    Hit best;
+    best.t = o_.max_gateway_length + tol;
+    auto offer = [&](double t, bool valid) {
+      if (t < best.t - tol) {
+        best.t = t;
+        best.kind = valid ? HitKind::kValid : HitKind::kBlocked;
+      } else if (t <= best.t + tol && valid && best.kind == HitKind::kBlocked) {
+        best.kind = HitKind::kValid;
+        best.t = std::min(best.t, t);
+      }
+    };
+    for (const Seg& s : segs_) {
+      const Vec2 w = s.a - p;
+      const Vec2 e = s.b - s.a;
+      const double den = Cross(d, e);
+      if (std::abs(den) < 1e-12 * s.len) {
+        // Parallel: only a collinear segment ahead matters (its nearer end).
+        if (std::abs(Cross(w, d)) > tol) continue;
+        const double ta = w.dot(d), tb = (s.b - p).dot(d);
+        const double lo = std::min(ta, tb), hi = std::max(ta, tb);
+        if (hi <= tol) continue;  // behind, or ends at p
+        if (lo <= tol) return {HitKind::kBlocked, 0.0};  // p inside a wall
+        offer(lo, true);
+        continue;
+      }
+      const double t = Cross(w, e) / den;
+      if (t <= tol || t > best.t + tol) continue;
+      const double u = Cross(w, d) / den;  // along the segment, 0..1
+      const double ul = u * s.len;
+      if (ul < -tol || ul > s.len + tol) continue;
+      const bool at_end = ul < tol || ul > s.len - tol;
+      const bool perpendicular = std::abs(d.dot(s.u)) < cos_perp_;
+      offer(t, at_end || perpendicular);
+    }
+    if (best.t > o_.max_gateway_length) best.kind = HitKind::kNone;
+    return best;
+  }
+
+  void TryGateway(const Vec2& p, EndpointType type, const Vec2& d, const Vec2& e, const Vec2& n_wall, bool along_line) {
+    if (!FreeDirection(p, d)) return;
+    const Hit hit = CastGatewayRay(p, d);
+    if (hit.kind == HitKind::kBlocked) return;
+    const bool indefinite = type == EndpointType::kIndefinite;
+    // Past an indefinite end the wall probably goes on: a gateway along its
+    // line means something only when another wall bounds it.
+    if (indefinite && along_line && hit.kind == HitKind::kNone) return;
+    Cand c;
+    c.p1 = p;
+    c.g = d;
+    c.has_p2 = hit.kind == HitKind::kValid;
+    if (c.has_p2) {
+      c.p2 = p + hit.t * d;
+      c.length = hit.t;
+      if (c.length < o_.robot_width) return;
+    }
+    c.full_knowledge = !indefinite;
+    c.psi_v = Perp(d);
+    if ((c.Centre(o_.robot_width) - r_).dot(c.psi_v) < 0) c.psi_v = -c.psi_v;
+    if (!indefinite) {
+      c.type = c.has_p2 ? OpportunityType::kObserved : OpportunityType::kPartiallyObserved;
+    } else {
+      // The observed side: where the segment lies (a gateway across the
+      // wall's end) or the wall's free side (a gateway past its end).
+      const Vec2 n_obs = along_line ? n_wall : e;
+      const bool robot_observed = (r_ - p).dot(n_obs) > 0;
+      c.type = robot_observed ? OpportunityType::kPotential : OpportunityType::kBeginning;
+      // Right of p1 -> p2 is -Perp(g); swap the ends when observed is on the left.
+      if (c.has_p2 && (-Perp(d)).dot(n_obs) < 0) {
+        std::swap(c.p1, c.p2);
+        c.g = -c.g;
+      }
+    }
+    cands_.push_back(c);
+  }
+
+  // --- step 2: duplicates, then what the robot sees -----------------------
+  static int Rank(const Cand& c) { return (c.has_p2 ? 0 : 2) + (c.full_knowledge ? 0 : 1); }
+
+  void RemoveSimilar() {
+    const double cos_sim = std::cos(o_.similar_gateway_angle);
+    const double nominal = o_.robot_width;
+    std::vector<char> dead(cands_.size(), 0);
+    for (std::size_t i = 0; i < cands_.size(); ++i) {
+      if (dead[i]) continue;
+      for (std::size_t j = i + 1; j < cands_.size(); ++j) {
+        if (dead[j]) continue;
+        const Cand& a = cands_[i];
+        const Cand& b = cands_[j];
+        if (a.psi_v.dot(b.psi_v) < cos_sim) continue;
+        if (SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) > o_.similar_gateway_offset) continue;
+        // Keep the better one: determined, full knowledge, shorter, first.
+        bool keep_a = true;
+        if (Rank(a) != Rank(b)) keep_a = Rank(a) < Rank(b);
+        else if (a.has_p2 && std::abs(a.length - b.length) > o_.corner_tolerance) keep_a = a.length < b.length;
+        if (keep_a) {
+          dead[j] = 1;
+        } else {
+          dead[i] = 1;
+          break;
+        }
+      }
+    }
+    Compact(dead);
+  }
+
+  // A gateway belongs to the robot's region when the sight line to its centre
+  // crosses no wall and no other gateway.
+  void KeepVisible() {
+    const double tol = o_.corner_tolerance;
+    const double nominal = o_.robot_width;
+    std::vector<char> dead(cands_.size(), 0);
+    for (std::size_t i = 0; i < cands_.size(); ++i) {
+      const Vec2 c = cands_[i].Centre(nominal);
+      bool hidden = false;
+      for (const Seg& s : segs_)
+        if (ProperlyCrosses(r_, c, s.a, s.b, tol)) {
+          hidden = true;
+          break;
+        }
+      for (std::size_t j = 0; !hidden && j < cands_.size(); ++j)
+        if (j != i && ProperlyCrosses(r_, c, cands_[j].p1, cands_[j].FarEnd(nominal), tol)) hidden = true;
+      dead[i] = hidden;
+    }
+    Compact(dead);
+  }
+
+  void Compact(const std::vector<char>& dead) {
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < cands_.size(); ++i)
+      if (!dead[i]) cands_[out++] = cands_[i];
+    cands_.resize(out);
+  }
+
+  // --- step 4: exiting opportunities --------------------------------------
+  // An element (wall segment or gateway) clipped to the field, seen from the
+  // robot as the CCW angular interval [start, start + width].
+  struct Interval {
+    double start, width;
+    Vec2 q_start, q_end;          // clipped ends at the start and end angles
+    bool start_on_circle, end_on_circle;
+    Vec2 u;                       // the element's direction
+  };
+
+  void AddInterval(const Vec2& a, const Vec2& b) {
+    const double R = o_.field_radius;
+    const Vec2 d = b - a;
+    const double dd = d.squaredNorm();
+    if (dd <= 0) return;
+    if (DistanceToSegment(r_, {a, b}) < o_.epsilon) return;  // the robot stands on it
+    // |a + s d - r|^2 = R^2
+    const Vec2 f = a - r_;
+    const double B = f.dot(d), C = f.squaredNorm() - R * R;
+    const double disc = B * B - dd * C;
+    if (disc <= 0) return;
+    const double sq = std::sqrt(disc);
+    const double s0 = std::max(0.0, (-B - sq) / dd), s1 = std::min(1.0, (-B + sq) / dd);
+    if (s1 <= s0) return;
+    Vec2 q0 = a + s0 * d, q1 = a + s1 * d;
+    bool c0 = s0 > 0.0, c1 = s1 < 1.0;
+    if (Cross(q0 - r_, q1 - r_) < 0) {
+      std::swap(q0, q1);
+      std::swap(c0, c1);
+    }
+    double start = std::atan2(q0.y() - r_.y(), q0.x() - r_.x());
+    if (start < 0) start += kTwoPi;
+    double width = std::atan2(Cross(q0 - r_, q1 - r_), (q0 - r_).dot(q1 - r_));
+    if (width < 0) width = 0;
+    intervals_.push_back({start, width, q0, q1, c0, c1, d / std::sqrt(dd)});
+  }
+
+  void ExitingGateways() {
+    intervals_.clear();
+    intervals_.reserve(segs_.size() + cands_.size());
+    for (const Seg& s : segs_) AddInterval(s.a, s.b);
+    const double nominal = o_.max_gateway_length;
+    const std::size_t anchored = cands_.size();
+    for (std::size_t i = 0; i < anchored; ++i) AddInterval(cands_[i].p1, cands_[i].has_p2 ? cands_[i].p2 : Vec2(cands_[i].p1 + nominal * cands_[i].g));
+    if (intervals_.empty()) return;
+    std::sort(intervals_.begin(), intervals_.end(), [](const Interval& x, const Interval& y) { return x.start < y.start; });
+    // Merge on the circle: sweep from the first start, twice round for the wrap.
+    struct Merged {
+      double start, end;
+      int first, last;  // intervals giving the start and the end
+    };
+    std::vector<Merged> merged;
+    merged.reserve(intervals_.size());
+    for (int i = 0; i < static_cast<int>(intervals_.size()); ++i) {
+      const Interval& iv = intervals_[i];
+      const double end = iv.start + iv.width;
+      if (!merged.empty() && iv.start <= merged.back().end) {
+        if (end > merged.back().end) {
+          merged.back().end = end;
+          merged.back().last = i;
+        }
+      } else {
+        merged.push_back({iv.start, end, i, i});
+      }
+    }
+    // Fold the wrap: the last run may reach past 2 pi into the first ones.
+    while (merged.size() > 1 && merged.back().end - kTwoPi >= merged.front().start) {
+      Merged& back = merged.back();
+      const Merged front = merged.front();
+      if (front.end + kTwoPi > back.end) {
+        back.end = front.end + kTwoPi;
+        back.last = front.last;
+      }
+      back.start = back.start;  // unchanged
+      merged.erase(merged.begin());
+    }
+    if (merged.size() == 1 && merged[0].end - merged[0].start >= kTwoPi - 1e-12) return;
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+      const Merged& m = merged[k];
+      const Merged& next = merged[(k + 1) % merged.size()];
+      double gap_start = m.end, gap_end = next.start;
+      while (gap_end <= gap_start) gap_end += kTwoPi;
+      if (gap_end - gap_start < o_.min_exit_arc) continue;
+      if (o_.exit_scan_step > 0 && !HoldsSample(gap_start, gap_end)) continue;
+      MakeExiting(intervals_[m.last], intervals_[next.first], gap_start, gap_end);
+    }
+  }
+
+  // True when a ray of the sampled scan (every exit_scan_step from the
+  // heading) lies strictly inside the arc.
+  bool HoldsSample(double a0, double a1) const {
+    const double step = o_.exit_scan_step;
+    const double k = std::floor((a0 - heading_) / step) + 1.0;
+    const double first = heading_ + k * step;
+    return first < a1;
+  }
+
+  void MakeExiting(const Interval& cw, const Interval& ccw, double gap_start, double gap_end) {
+    (void)gap_start;
+    (void)gap_end;
+    std::optional<Cand> best;
+    double best_reach = 0;
+    // The CW side is the end of `cw`, the CCW side the start of `ccw`.
+    for (int side = 0; side < 2; ++side) {
+      const Interval& iv = side == 0 ? cw : ccw;
+      const bool on_circle = side == 0 ? iv.end_on_circle : iv.start_on_circle;
+      if (!on_circle) continue;  // the element ends inside the field: unobserved, not a way out
+      const Vec2 p1 = side == 0 ? iv.q_end : iv.q_start;
+      const Vec2 tangent = side == 0 ? Perp(Vec2(p1 - r_)) : Vec2(-Perp(Vec2(p1 - r_)));  // into the gap
+      Vec2 d = Perp(iv.u);
+      if (d.dot(tangent) < 0) d = -d;
+      if (d.dot(tangent.normalized()) < 0.1) continue;  // element points at the robot
+      Cand c;
+      c.p1 = p1;
+      c.g = d;
+      c.type = OpportunityType::kExiting;
+      const double t = CastAny(p1, d);
+      if (t <= o_.max_gateway_length) {
+        if (t < o_.robot_width) continue;
+        c.has_p2 = true;
+        c.p2 = p1 + t * d;
+        c.length = t;
+      }
+      c.psi_v = Perp(d);
+      if ((c.Centre(o_.robot_width) - r_).dot(c.psi_v) < 0) c.psi_v = -c.psi_v;
+      // Of the two sides, the gateway that stays nearer the field (its far
+      // end nearer the robot) is the way out.
+      const double reach = c.has_p2 ? (c.p2 - r_).norm() : std::numeric_limits<double>::infinity();
+      if (!best || reach < best_reach - o_.epsilon) {
+        best = c;
+        best_reach = reach;
+      }
+    }
+    if (best) exiting_.push_back(*best);
+  }
+
+  // Nearest hit (t > tol) of the ray on any wall segment or anchored gateway;
+  // infinity if none.
+  double CastAny(const Vec2& p, const Vec2& d) const {
+    const double tol = o_.corner_tolerance;
+    double best = std::numeric_limits<double>::infinity();
+    auto test = [&](const Vec2& a, const Vec2& b) {
+      if (auto t = RayHit(p, d, a, b, tol); t && *t < best) best = *t;
+    };
+    for (const Seg& s : segs_) test(s.a, s.b);
+    for (const Cand& c : cands_) test(c.p1, c.FarEnd(o_.max_gateway_length));
+    return best;
+  }
+
+  // --- step 5: paths ------------------------------------------------------
+  void AssignPaths() {
+    for (Cand& c : exiting_) cands_.push_back(c);
+    const int n = static_cast<int>(cands_.size());
+    if (n == 0) return;
+    const double nominal = o_.robot_width;
+    // Points of the bounding box of all gateways.
+    box_.clear();
+    for (const Cand& c : cands_) {
+      box_.push_back(c.p1);
+      box_.push_back(c.has_p2 ? c.p2 : c.Centre(nominal));
+    }
+    // Candidates of each opportunity (up to two recorded; more is ambiguous).
+    std::vector<int> cand_count(n, 0), only(n, -1);
+    for (int i = 0; i < n; ++i) {
+      const Cand& gi = cands_[i];
+      const Vec2 ci = gi.Centre(nominal);
+      // l_gi: the box's extent along psi_i behind g_i's line.
+      double lo = ci.dot(gi.psi_v);
+      for (const Vec2& q : box_) lo = std::min(lo, q.dot(gi.psi_v));
+      const double l = ci.dot(gi.psi_v) - lo;
+      if (l <= o_.epsilon) continue;
+      for (int j = 0; j < n; ++j) {
+        if (j == i) continue;
+        const Cand& gj = cands_[j];
+        const double cos_d = gi.psi_v.dot(gj.psi_v);
+        const double across = (ci - gj.Centre(nominal)).dot(gi.psi_v);
+        const double sim = -cos_d * std::max(0.0, across / l);
+        if (sim >= o_.path_similarity_threshold) {
+          ++cand_count[i];
+          only[i] = j;
+        }
+      }
+    }
+    int paths = 0;
+    for (int i = 0; i < n; ++i) {
+      if (cands_[i].path >= 0) continue;
+      const int j = only[i];
+      if (cand_count[i] == 1 && cand_count[j] == 1 && only[j] == i && cands_[j].path < 0) {
+        cands_[i].path = cands_[j].path = paths++;
+      } else {
+        cands_[i].path = paths++;
+      }
+    }
+    // A lone opportunity gets an unnavigable one opposite. Its gateway is
+    // the point where the line from the lone gateway's centre along -psi
+    // meets the first wall (the obstacle that ends the path), or that centre
+    // mirrored across the robot when no wall is near; p2 undetermined.
+    std::vector<int> members(paths, 0);
+    for (const Cand& c : cands_) ++members[c.path];
+    for (int i = 0; i < n; ++i) {
+      if (members[cands_[i].path] != 1) continue;
+      const Cand& c = cands_[i];
+      Cand u = c;
+      u.type = OpportunityType::kUnnavigable;
+      u.psi_v = -c.psi_v;
+      u.has_p2 = false;
+      u.length = 0;
+      const Vec2 from = c.Centre(nominal);
+      double t = std::numeric_limits<double>::infinity();
+      for (const Seg& s : segs_)
+        if (auto h = RayHit(from, u.psi_v, s.a, s.b, o_.corner_tolerance); h && *h < t) t = *h;
+      if (!(t <= 2 * o_.field_radius + o_.max_gateway_length)) t = 2 * (from - r_).dot(c.psi_v);
+      u.p1 = from + t * u.psi_v;
+      u.g = Perp(u.psi_v);
+      cands_.push_back(u);
+    }
+  }
+
+  Aos Output() {
+    Aos aos;
+    std::vector<const Cand*> order;
+    order.reserve(cands_.size());
+    for (const Cand& c : cands_) order.push_back(&c);
+    auto psi_of = [](const Cand* c) { return WrapAngle(std::atan2(c->psi_v.y(), c->psi_v.x())); };
+    std::stable_sort(order.begin(), order.end(), [&](const Cand* a, const Cand* b) {
+      const double pa = psi_of(a), pb = psi_of(b);
+      if (pa != pb) return pa < pb;
+      return static_cast<int>(a->type) < static_cast<int>(b->type);
+    });
+    // Paths numbered by first appearance in CCW order; the first member is "+".
+    std::vector<int> renumber(cands_.size() + 1, -1);
+    int paths = 0;
+    for (const Cand* c : order) {
+      Opportunity op;
+      int& id = renumber[c->path];
+      const bool first = id < 0;
+      if (first) id = paths++;
+      op.path = id;
+      op.direction = first ? PathDirection::kPlus : PathDirection::kMinus;
+      op.type = c->type;
+      op.gateway.p1 = c->p1;
+      if (c->has_p2) op.gateway.p2 = c->p2;
+      op.gateway.psi = psi_of(c);
+      aos.opportunities.push_back(op);
+    }
+    aos.paths = paths;
+    return aos;
+  }
+
+  const AosOptions& o_;
+  Vec2 r_;
+  double heading_;
+  double cos_perp_;
+  std::vector<Seg> segs_;
+  std::vector<Cand> cands_;
+  std::vector<Cand> exiting_;
+  std::vector<Interval> intervals_;
+  std::vector<Vec2> box_;
+};
+
+}  // namespace
+
+Aos ExtractAos(const Psm& psm, const Pose2& robot, const AosOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) ThrowInputError("aos options", why);
+  return Extractor(psm, robot, options).Run();
+}
+
+}  // namespace hallway

@@ -1,0 +1,326 @@
+// ExtractAos on hand-built models whose stars are known exactly.
+#include "engine/aos/extract_aos.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <iostream>
+
+#include "engine/core/error.h"
+#include "engine/model/model_json.h"
+#include "tests/testing/aos_checks.h"
+
+namespace hallway {
+namespace {
+
+using testing::ExpectAosInvariants;
+using testing::PsmFromPolygon;
+constexpr double kPi = std::numbers::pi;
+constexpr double h = 1.0;   // half width of every corridor here
+constexpr double L = 20.0;  // arm length
+
+using OT = OpportunityType;
+
+Psm Plus() {
+  return PsmFromPolygon({{h, -h}, {L, -h}, {L, h}, {h, h}, {h, L}, {-h, L}, {-h, h}, {-L, h}, {-L, -h}, {-h, -h}, {-h, -L}, {h, -L}});
+}
+Psm Tee() { return PsmFromPolygon({{h, -h}, {L, -h}, {L, h}, {-L, h}, {-L, -h}, {-h, -h}, {-h, -L}, {h, -L}}); }
+Psm Ell() { return PsmFromPolygon({{h, -h}, {h, L}, {-h, L}, {-h, h}, {-L, h}, {-L, -h}}); }
+Psm Corridor(double x0 = -L, double x1 = L) { return PsmFromPolygon({{x0, -h}, {x1, -h}, {x1, h}, {x0, h}}); }
+
+// A junction of straight corridors leaving the origin at the given angles
+// (CCW order, every gap below 180 degrees), width 2 h.
+Psm Junction(const std::vector<double>& angles) {
+  const int n = static_cast<int>(angles.size());
+  auto corner = [&](int i) {  // left wall of branch i meets right wall of branch i+1
+    const Vec2 ui = UnitVector(angles[i]), uj = UnitVector(angles[(i + 1) % n]);
+    const Vec2 pi = h * Perp(ui), pj = -h * Perp(uj);
+    const double t = Cross(pj - pi, uj) / Cross(ui, uj);
+    return Vec2(pi + t * ui);
+  };
+  std::vector<Vec2> poly;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 u = UnitVector(angles[i]);
+    poly.push_back(corner((i + n - 1) % n));
+    poly.push_back(L * u - h * Perp(u));
+    poly.push_back(L * u + h * Perp(u));
+  }
+  return PsmFromPolygon(poly);
+}
+
+std::vector<OT> Types(const Aos& aos) {
+  std::vector<OT> t;
+  for (const auto& o : aos.opportunities) t.push_back(o.type);
+  return t;
+}
+std::vector<double> Psis(const Aos& aos) {
+  std::vector<double> t;
+  for (const auto& o : aos.opportunities) t.push_back(o.gateway.psi);
+  return t;
+}
+void ExpectPsis(const Aos& aos, const std::vector<double>& want) {
+  ASSERT_EQ(aos.opportunities.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(aos.opportunities[i].gateway.psi, want[i], 1e-9) << i;
+}
+bool SamePath(const Aos& aos, int i, int j) { return aos.opportunities[i].path == aos.opportunities[j].path; }
+
+Aos Extract(const Psm& psm, Pose2 at) {
+  Aos aos = ExtractAos(psm, at);
+  EXPECT_TRUE(ExpectAosInvariants(psm, at, aos));
+  if (::testing::Test::HasFailure()) std::cerr << DumpJson(ToJson(aos));
+  return aos;
+}
+
+TEST(AosExtract, PlusHasFourObservedOnTwoPaths) {
+  const Aos aos = Extract(Plus(), {0.2, -0.3, 1.0});
+  ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
+  EXPECT_EQ(Types(aos), std::vector<OT>(4, OT::kObserved));
+  EXPECT_EQ(aos.paths, 2);
+  EXPECT_TRUE(SamePath(aos, 0, 2));
+  EXPECT_TRUE(SamePath(aos, 1, 3));
+  EXPECT_TRUE(aos.AtPlace());
+  // The mouth of the east arm: x = h from y = -h to h.
+  const Gateway& east = aos.opportunities[1].gateway;
+  ASSERT_TRUE(east.p2);
+  EXPECT_NEAR(east.p1.x(), h, 1e-12);
+  EXPECT_NEAR(std::abs(east.p1.y() - east.p2->y()), 2 * h, 1e-12);
+}
+
+TEST(AosExtract, TeeHasThreeObservedAndOneUnnavigable) {
+  const Aos aos = Extract(Tee(), {0, 0, 0});
+  ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kObserved, OT::kUnnavigable, OT::kObserved}));
+  EXPECT_EQ(aos.paths, 2);
+  EXPECT_TRUE(SamePath(aos, 1, 3));
+  EXPECT_TRUE(SamePath(aos, 0, 2));
+  // The unnavigable gateway marks the wall opposite the stem.
+  EXPECT_NEAR(aos.opportunities[2].gateway.p1.y(), h, 1e-12);
+  EXPECT_FALSE(aos.opportunities[2].gateway.p2);
+}
+
+TEST(AosExtract, EllHasTwoObservedAndTwoUnnavigable) {
+  const Aos aos = Extract(Ell(), {0, 0, 0});
+  ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kUnnavigable, OT::kUnnavigable, OT::kObserved, OT::kObserved}));
+  EXPECT_EQ(aos.paths, 2);
+  EXPECT_TRUE(SamePath(aos, 0, 2));
+  EXPECT_TRUE(SamePath(aos, 1, 3));
+}
+
+TEST(AosExtract, SymmetricYHasThreePaths) {
+  const Aos aos = Extract(Junction({0, 2 * kPi / 3, -2 * kPi / 3}), {0, 0, 0});
+  EXPECT_EQ(aos.paths, 3);
+  int observed = 0, unnavigable = 0;
+  for (const auto& o : aos.opportunities) (o.type == OT::kObserved ? observed : unnavigable) += 1;
+  EXPECT_EQ(observed, 3);
+  EXPECT_EQ(unnavigable, 3);
+  for (const auto& o : aos.opportunities)
+    if (o.type == OT::kObserved) {
+      const double a = std::remainder(o.gateway.psi, 2 * kPi / 3);
+      EXPECT_NEAR(a, 0, 1e-9) << "observed psi along a branch: " << o.gateway.psi;
+    }
+}
+
+TEST(AosExtract, SkewBranchGivesOneOpportunityAlongTheBranch) {
+  // A straight corridor (0 and 180 deg) with a branch at 60 deg.
+  const Aos aos = Extract(Junction({0, kPi / 3, kPi}), {0, 0, 0});
+  ExpectPsis(aos, {-2 * kPi / 3, 0, kPi / 3, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kUnnavigable, OT::kObserved, OT::kObserved, OT::kObserved}));
+  EXPECT_TRUE(SamePath(aos, 1, 3));
+  EXPECT_TRUE(SamePath(aos, 0, 2));
+}
+
+TEST(AosExtract, MiddleOfALongCorridorIsOnAPath) {
+  const Pose2 at{0.0, 0.3, 0.0};
+  const Aos aos = Extract(Corridor(), at);
+  ExpectPsis(aos, {0, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kExiting, OT::kExiting}));
+  EXPECT_EQ(aos.paths, 1);
+  EXPECT_FALSE(aos.AtPlace());
+  for (const auto& o : aos.opportunities) {
+    ASSERT_TRUE(o.gateway.p2);
+    EXPECT_NEAR(std::abs(o.gateway.p1.x() - o.gateway.p2->x()), 0, 1e-9) << "perpendicular to the walls";
+    EXPECT_LE((o.gateway.p1 - at.position()).norm(), 4.0 + 1e-9);
+    EXPECT_LE((*o.gateway.p2 - at.position()).norm(), 4.0 + 1e-9);
+  }
+}
+
+TEST(AosExtract, DeadEndIsTheEndOfAPath) {
+  const Aos aos = Extract(Corridor(-L, 0.0), {-1.0, 0.0, 0.0});
+  ExpectPsis(aos, {0, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kUnnavigable, OT::kExiting}));
+  EXPECT_EQ(aos.paths, 1);
+  EXPECT_TRUE(aos.AtPlace());
+}
+
+TEST(AosExtract, ApproachingAJunctionIsOnAPath) {
+  // In the east arm of the plus, outside the junction square.
+  const Aos aos = Extract(Plus(), {2.0, 0.2, 0.0});
+  ExpectPsis(aos, {0, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kExiting, OT::kObserved}));
+  EXPECT_FALSE(aos.AtPlace());
+  EXPECT_NEAR(aos.opportunities[1].gateway.p1.x(), h, 1e-12);
+}
+
+TEST(AosExtract, ShortCorridorBetweenJunctionMouthsIsOnAPath) {
+  // Two plus-like mouths 3 m apart seen from between them: a corridor closed
+  // by two observed gateways.
+  const Psm psm = PsmFromPolygon({{-2.5, -h}, {2.5, -h}, {2.5, -5}, {4.5, -5}, {4.5, 5}, {2.5, 5}, {2.5, h}, {-2.5, h},
+                                  {-2.5, 5}, {-4.5, 5}, {-4.5, -5}, {-2.5, -5}});
+  const Aos aos = Extract(psm, {0, 0, 0});
+  ExpectPsis(aos, {0, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kObserved}));
+  EXPECT_FALSE(aos.AtPlace());
+}
+
+// Cutting the walls of the plus's east arm away leaves the corners at its
+// mouth indefinite: the opportunity they bounded becomes potential.
+TEST(AosExtract, CutArmBecomesPotential) {
+  Psm psm = Plus();
+  Psm cut;
+  for (Wall w : psm.walls) {
+    std::vector<WallSegment> keep;
+    for (WallSegment s : w.segments) {
+      const bool east_arm = s.first.p.x() >= h - 1e-9 && s.second.p.x() >= h - 1e-9 && std::abs(s.first.p.y()) <= h + 1e-9 &&
+                            std::abs(s.second.p.y()) <= h + 1e-9;
+      if (east_arm) continue;
+      for (Endpoint* e : {&s.first, &s.second})
+        if (std::abs(e->p.x() - h) < 1e-9 && std::abs(std::abs(e->p.y()) - h) < 1e-9) e->type = EndpointType::kIndefinite;
+      keep.push_back(s);
+    }
+    if (!keep.empty()) cut.walls.push_back(MakeWall(w.id, keep));
+  }
+  const Aos aos = Extract(cut, {0, 0, 0});
+  ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kPotential, OT::kObserved, OT::kObserved}));
+  EXPECT_TRUE(SamePath(aos, 1, 3));
+  // Observed region (the junction) on the right of p1 -> p2.
+  const Gateway& g = aos.opportunities[1].gateway;
+  ASSERT_TRUE(g.p2);
+  EXPECT_LT(Cross(*g.p2 - g.p1, Vec2(-1, 0)), 0);
+}
+
+TEST(AosExtract, WallsSeenOnlyAheadGiveABeginning) {
+  // Seed figure 5, frame 20: the robot stands behind what it has observed.
+  Psm psm = Corridor(2.0, L);
+  for (Wall& w : psm.walls)
+    for (WallSegment& s : w.segments)
+      for (Endpoint* e : {&s.first, &s.second})
+        if (std::abs(e->p.x() - 2.0) < 1e-9 || std::abs(e->p.x() - L) < 1e-9) e->type = EndpointType::kIndefinite;
+  psm.walls.erase(std::remove_if(psm.walls.begin(), psm.walls.end(),
+                                 [](const Wall& w) { return std::abs(w.segments[0].first.p.x() - w.segments[0].second.p.x()) < 1e-9; }),
+                  psm.walls.end());
+  const Aos aos = Extract(psm, {0, 0, 0});
+  ASSERT_GE(aos.opportunities.size(), 1u);
+  bool beginning = false;
+  for (const auto& o : aos.opportunities)
+    if (o.type == OT::kBeginning) {
+      beginning = true;
+      EXPECT_NEAR(o.gateway.psi, 0, 1e-9);
+      EXPECT_NEAR(o.gateway.p1.x(), 2.0, 1e-9);
+    }
+  EXPECT_TRUE(beginning);
+}
+
+TEST(AosExtract, IndefiniteEndsAheadArePotential) {
+  Psm psm = Corridor(-L, 3.0);
+  psm.walls.erase(std::remove_if(psm.walls.begin(), psm.walls.end(),
+                                 [](const Wall& w) { return std::abs(w.segments[0].first.p.x() - w.segments[0].second.p.x()) < 1e-9; }),
+                  psm.walls.end());
+  for (Wall& w : psm.walls)
+    for (WallSegment& s : w.segments)
+      for (Endpoint* e : {&s.first, &s.second}) e->type = EndpointType::kIndefinite;
+  const Aos aos = Extract(psm, {0, 0, 0});
+  ExpectPsis(aos, {0, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kPotential, OT::kExiting}));
+  EXPECT_FALSE(aos.AtPlace());
+}
+
+TEST(AosExtract, OccludingEndAtAnOpeningWithUnseenFarWallIsPartiallyObserved) {
+  // One wall with a side opening, the opposite wall not seen: the gateway
+  // across the opening is observed (p2 is the other end of the opening), the
+  // one into the opening finds no far wall.
+  Psm psm;
+  psm.walls.push_back(MakeWall(0, {{{{5, -h}, EndpointType::kIndefinite}, {{1, -h}, EndpointType::kOccluding}},
+                                   {{{-1, -h}, EndpointType::kOccluding}, {{-5, -h}, EndpointType::kIndefinite}}}));
+  const Aos aos = Extract(psm, {0, 0, 0});
+  bool across = false, partial = false;
+  for (const auto& o : aos.opportunities) {
+    if (o.type == OT::kObserved && std::abs(o.gateway.psi + kPi / 2) < 1e-9) across = true;
+    if (o.type == OT::kPartiallyObserved) partial = true;
+  }
+  EXPECT_TRUE(across);
+  EXPECT_TRUE(partial);
+}
+
+TEST(AosExtract, NarrowStemIsNotAGateway) {
+  // A T whose stem is 0.4 m wide: too narrow for a 0.6 m robot, so only the
+  // through corridor remains and the robot is on a path.
+  const double n = 0.2;
+  const Psm psm = PsmFromPolygon({{n, -h}, {L, -h}, {L, h}, {-L, h}, {-L, -h}, {-n, -h}, {-n, -L}, {n, -L}});
+  const Aos aos = Extract(psm, {0, 0, 0});
+  ExpectPsis(aos, {0, kPi});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kObserved}));
+  EXPECT_FALSE(aos.AtPlace());
+}
+
+TEST(AosExtract, InvariantUnderRigidMotionAndMirror) {
+  const std::vector<std::pair<Psm, std::vector<Pose2>>> cases = {
+      {Plus(), {{0.1, 0.2, 0}, {2.5, 0.1, 0}, {-0.3, 3.0, 0}, {0.0, 7.0, 0}}},
+      {Tee(), {{0.1, 0.2, 0}, {-4.5, 0.3, 0}, {0.2, -6.0, 0}}},
+      {Ell(), {{0.1, 0.2, 0}, {-3.0, -0.5, 0}, {0.5, 9.0, 0}}},
+      {Junction({0.3, 2.0, 3.9}), {{0.1, 0.2, 0}, {2.5, 0.5, 0}}}};
+  for (const auto& [psm, poses] : cases) {
+    for (const Pose2& at : poses) {
+      const Aos a = ExtractAos(psm, at);
+      const Rigid2 T{3.0, -7.0, 0.7};
+      const Aos b = ExtractAos(Transform(psm, T), T * at);
+      ASSERT_EQ(a.opportunities.size(), b.opportunities.size());
+      ASSERT_EQ(a.paths, b.paths);
+      // Same multiset of (type, psi + 0.7).
+      for (const auto& oa : a.opportunities) {
+        bool found = false;
+        for (const auto& ob : b.opportunities)
+          if (ob.type == oa.type && std::abs(std::remainder(ob.gateway.psi - oa.gateway.psi - 0.7, 2 * kPi)) < 1e-9) found = true;
+        EXPECT_TRUE(found) << ToString(oa.type) << " " << oa.gateway.psi;
+      }
+      const Aos m = ExtractAos(MirrorY(psm), {at.x, -at.y, -at.theta});
+      ASSERT_EQ(a.opportunities.size(), m.opportunities.size());
+      for (const auto& oa : a.opportunities) {
+        bool found = false;
+        for (const auto& om : m.opportunities)
+          if (om.type == oa.type && std::abs(std::remainder(om.gateway.psi + oa.gateway.psi, 2 * kPi)) < 1e-9) found = true;
+        EXPECT_TRUE(found) << ToString(oa.type) << " " << oa.gateway.psi << " at " << at.x << "," << at.y << "\n"
+                           << DumpJson(ToJson(a)) << DumpJson(ToJson(m));
+      }
+    }
+  }
+}
+
+TEST(AosExtract, HeadingDoesNotMatter) {
+  const Aos a = ExtractAos(Tee(), {0.1, 0.1, 0.0});
+  const Aos b = ExtractAos(Tee(), {0.1, 0.1, 2.0});
+  EXPECT_EQ(Psis(a), Psis(b));
+  EXPECT_EQ(Types(a), Types(b));
+}
+
+TEST(AosExtract, EmptyModelGivesEmptyStar) {
+  const Aos aos = ExtractAos(Psm{}, {0, 0, 0});
+  EXPECT_TRUE(aos.opportunities.empty());
+  EXPECT_EQ(aos.paths, 0);
+}
+
+TEST(AosExtract, InvalidOptionsAreInputErrors) {
+  AosOptions o;
+  o.field_radius = -1;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("field_radius"), std::string::npos);
+  EXPECT_THROW(ExtractAos(Plus(), {0, 0, 0}, o), InputError);
+  EXPECT_TRUE(AosOptions{}.IsValid(&why));
+}
+
+}  // namespace
+}  // namespace hallway
