@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "engine/core/error.h"
 #include "worlds/floorplan_boost.h"
@@ -71,22 +72,19 @@ FloorPlan FromMulti(const BMultiPolygon& multi, const FloorPlanOptions& o) {
   return plan;
 }
 
+// Adds the pieces one at a time, in the given order. BuildFloorPlan orders
+// them so that each piece shares an edge with what is already there: a
+// union of two pieces that only touch at a corner (the corridors on either
+// side of a junction corner) is the degenerate case where Boost.Geometry
+// 1.74 can drop a piece.
 BMultiPolygon Union(const std::vector<BPolygon>& pieces) {
-  // Pairwise, as a balanced tree: cheaper than growing one polygon.
-  std::vector<BMultiPolygon> level;
-  for (const BPolygon& p : pieces) level.push_back(BMultiPolygon{p});
-  if (level.empty()) return {};
-  while (level.size() > 1) {
-    std::vector<BMultiPolygon> next;
-    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
-      BMultiPolygon out;
-      bg::union_(level[i], level[i + 1], out);
-      next.push_back(std::move(out));
-    }
-    if (level.size() % 2 == 1) next.push_back(std::move(level.back()));
-    level = std::move(next);
+  BMultiPolygon acc;
+  for (const BPolygon& p : pieces) {
+    BMultiPolygon out;
+    bg::union_(acc, p, out);
+    acc = std::move(out);
   }
-  return level.front();
+  return acc;
 }
 
 // Lexicographic key of a point in the canonical frame, quantised so that
@@ -161,11 +159,44 @@ FloorPlan UnionOfPolygons(const std::vector<std::vector<Vec2>>& polygons, const 
 FloorPlan BuildFloorPlan(const WorldSpec& spec, const LayoutGeometry& geometry, const FloorPlanOptions& options) {
   std::string why;
   HALLWAY_CHECK(options.IsValid(&why)) << why;
+  // Pieces in breadth-first order over the graph: a junction, then its
+  // corridors counter-clockwise, then the junctions at their far ends, ...
   std::vector<BPolygon> pieces;
-  for (const NodeGeometry& n : geometry.nodes)
-    if (n.junction.size() >= 3) pieces.push_back(detail::ToBoost(n.junction));
-  for (const auto& c : geometry.corridors) pieces.push_back(detail::ToBoost({c.begin(), c.end()}));
-  FloorPlan plan = FromMulti(Union(pieces), options);
+  const std::size_t n_nodes = geometry.nodes.size();
+  std::vector<bool> node_done(n_nodes, false), edge_done(geometry.corridors.size(), false);
+  for (std::size_t start = 0; start < n_nodes; ++start) {
+    if (node_done[start]) continue;
+    std::vector<std::size_t> queue{start};
+    node_done[start] = true;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const NodeGeometry& node = geometry.nodes[queue[q]];
+      if (node.junction.size() >= 3) pieces.push_back(detail::ToBoost(node.junction));
+      for (const ArmGeometry& arm : node.arms) {
+        const auto e = static_cast<std::size_t>(arm.edge);
+        if (!edge_done[e]) {
+          edge_done[e] = true;
+          pieces.push_back(detail::ToBoost({geometry.corridors[e].begin(), geometry.corridors[e].end()}));
+        }
+        const auto other = static_cast<std::size_t>(arm.other);
+        if (!node_done[other]) {
+          node_done[other] = true;
+          queue.push_back(other);
+        }
+      }
+    }
+  }
+  // The pieces only share edges, so the union's area is the sum of theirs:
+  // a cheap guard against a degenerate union that lost a piece.
+  double pieces_area = 0;
+  for (const BPolygon& p : pieces) pieces_area += bg::area(p);
+  BMultiPolygon multi = Union(pieces);
+  if (std::abs(bg::area(multi) - pieces_area) > 1e-9 * std::max(1.0, pieces_area)) {
+    std::reverse(pieces.begin(), pieces.end());
+    multi = Union(pieces);
+    if (std::abs(bg::area(multi) - pieces_area) > 1e-9 * std::max(1.0, pieces_area))
+      throw std::logic_error("BuildFloorPlan: the union of the layout pieces lost area (Boost.Geometry degenerate case)");
+  }
+  FloorPlan plan = FromMulti(multi, options);
   // The canonical frame: origin at node a of edge 0, x along that edge.
   const GraphEdge& e0 = spec.graph.edges.front();
   const Vec2 a = spec.graph.FindNode(e0.a)->p, b = spec.graph.FindNode(e0.b)->p;
