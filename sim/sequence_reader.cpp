@@ -1,0 +1,184 @@
+#include "sim/sequence_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/core/error.h"
+#include "sim/sequence_format.h"
+
+namespace hallway {
+namespace {
+
+bool IsImage(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" || ext == ".pgm";
+}
+
+// The last run of digits in a file name, or -1.
+long long NumberIn(const std::string& stem) {
+  long long value = -1;
+  for (std::size_t i = 0; i < stem.size();) {
+    if (std::isdigit(static_cast<unsigned char>(stem[i]))) {
+      std::size_t j = i;
+      while (j < stem.size() && std::isdigit(static_cast<unsigned char>(stem[j]))) ++j;
+      value = std::stoll(stem.substr(i, std::min<std::size_t>(j - i, 18)));
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return value;
+}
+
+cv::Mat ReadImage(const std::filesystem::path& file, int flags) {
+  cv::Mat m = cv::imread(file.string(), flags);
+  if (m.empty()) ThrowInputError(file.string(), "cannot read image");
+  return m;
+}
+
+}  // namespace
+
+SequenceReader SequenceReader::Open(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  SequenceReader r;
+  r.dir_ = dir;
+  if (!fs::is_directory(dir)) ThrowInputError(dir.string(), "not a directory");
+  const fs::path camera = dir / "camera.json";
+  if (fs::exists(camera)) {
+    const Json doc = ReadJsonFile(camera);
+    r.rig_ = WithFileContext(camera, [&] { return CameraRigFromJson(JsonReader(doc, "")); });
+  }
+  if (fs::exists(dir / "manifest.json")) {
+    // Our own format.
+    r.hallway_ = true;
+    const fs::path mf = dir / "manifest.json";
+    r.manifest_ = ReadJsonFile(mf);
+    const int n = WithFileContext(mf, [&] {
+      const JsonReader m(*r.manifest_, "");
+      m.ExpectSchema(kSequenceSchema);
+      r.fps_ = m.At("fps").NumberAbove(0);
+      return static_cast<int>(m.At("frames").UInt());
+    });
+    if (!fs::exists(camera)) ThrowInputError(camera.string(), "missing (every sequence has one)");
+    const std::vector<StampedCameraPose> gt = ReadTumFile(dir / "groundtruth.txt");
+    const std::vector<IndexedRobotPose> poses = ReadPoseFile(dir / "pose.txt");
+    if (static_cast<int>(gt.size()) != n)
+      ThrowInputError((dir / "groundtruth.txt").string(), std::to_string(gt.size()) + " poses, manifest.json says " + std::to_string(n) + " frames");
+    if (static_cast<int>(poses.size()) != n)
+      ThrowInputError((dir / "pose.txt").string(), std::to_string(poses.size()) + " poses, manifest.json says " + std::to_string(n) + " frames");
+    for (int i = 0; i < n; ++i) {
+      if (poses[static_cast<std::size_t>(i)].id != i) ThrowInputError((dir / "pose.txt").string(), "frame ids must run 0, 1, 2, ... (line for frame " + std::to_string(i) + ")");
+      Entry e;
+      e.t = gt[static_cast<std::size_t>(i)].t;
+      e.camera = gt[static_cast<std::size_t>(i)].T_world_camera;
+      e.robot = poses[static_cast<std::size_t>(i)].T_world_robot;
+      const std::string stem = FrameStem(i);
+      e.rgb = dir / "rgb" / (stem + ".png");
+      e.depth_png = dir / "depth" / (stem + ".png");
+      e.depth_float = dir / "depth" / (stem + ".tiff");
+      e.labels = dir / "labels" / (stem + ".png");
+      e.truth = dir / "truth" / (stem + ".json");
+      r.frames_.push_back(e);
+    }
+    return r;
+  }
+  // The seed dataset's style: images and pose.txt.
+  const fs::path pose_file = dir / "pose.txt";
+  if (!fs::exists(pose_file)) ThrowInputError(dir.string(), "neither a hallway sequence (no manifest.json) nor a dataset folder (no pose.txt)");
+  fs::path image_dir = dir;
+  for (const char* sub : {"rgb", "images", "image"})
+    if (fs::is_directory(dir / sub)) image_dir = dir / sub;
+  std::vector<fs::path> images;
+  for (const auto& entry : fs::directory_iterator(image_dir))
+    if (entry.is_regular_file() && IsImage(entry.path())) images.push_back(entry.path());
+  std::sort(images.begin(), images.end());
+  if (images.empty()) ThrowInputError(image_dir.string(), "no images (.png, .jpg, ...) found");
+  // Match poses to images by the number in the file name when every name
+  // has a distinct one, else by sorted order.
+  std::map<long long, fs::path> by_number;
+  for (const fs::path& p : images) by_number[NumberIn(p.stem().string())] = p;
+  const bool numbered = by_number.size() == images.size() && !by_number.count(-1);
+  const std::vector<IndexedRobotPose> poses = ReadPoseFile(pose_file);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    Entry e;
+    e.robot = poses[i].T_world_robot;
+    e.camera = r.rig_.CameraPose(e.robot);
+    e.t = static_cast<double>(i);
+    if (numbered) {
+      const auto it = by_number.find(poses[i].id);
+      if (it == by_number.end()) ThrowInputError(pose_file.string(), "frame id " + std::to_string(poses[i].id) + " has no image with that number in " + image_dir.string());
+      e.rgb = it->second;
+    } else {
+      if (i >= images.size()) ThrowInputError(pose_file.string(), std::to_string(poses.size()) + " poses but only " + std::to_string(images.size()) + " images");
+      e.rgb = images[i];
+    }
+    r.frames_.push_back(e);
+  }
+  if (r.frames_.empty()) ThrowInputError(pose_file.string(), "no poses");
+  return r;
+}
+
+void SequenceReader::CheckIndex(int i) const {
+  if (i < 0 || i >= size())
+    ThrowInputError(dir_.string(), "frame " + std::to_string(i) + " out of range (the sequence has " + std::to_string(size()) + " frames)");
+}
+
+Pose2 SequenceReader::RobotPose(int i) const {
+  CheckIndex(i);
+  return frames_[static_cast<std::size_t>(i)].robot;
+}
+Isometry3 SequenceReader::CameraPose(int i) const {
+  CheckIndex(i);
+  return frames_[static_cast<std::size_t>(i)].camera;
+}
+double SequenceReader::Time(int i) const {
+  CheckIndex(i);
+  return frames_[static_cast<std::size_t>(i)].t;
+}
+
+SequenceFrame SequenceReader::ReadFrame(int i, bool images) const {
+  CheckIndex(i);
+  const Entry& e = frames_[static_cast<std::size_t>(i)];
+  SequenceFrame f;
+  f.index = i;
+  f.t = e.t;
+  f.T_world_robot = e.robot;
+  f.T_world_camera = e.camera;
+  if (!images) return f;
+  f.rgb = ReadImage(e.rgb, cv::IMREAD_COLOR);
+  if (f.rgb.cols != rig_.intrinsics.width || f.rgb.rows != rig_.intrinsics.height)
+    ThrowInputError(e.rgb.string(), std::to_string(f.rgb.cols) + " x " + std::to_string(f.rgb.rows) + " pixels, camera.json says " +
+                                        std::to_string(rig_.intrinsics.width) + " x " + std::to_string(rig_.intrinsics.height));
+  if (!hallway_) return f;
+  if (std::filesystem::exists(e.depth_float)) {
+    f.depth = ReadImage(e.depth_float, cv::IMREAD_UNCHANGED);
+    if (f.depth.type() != CV_32FC1) ThrowInputError(e.depth_float.string(), "expected a 32-bit float single-channel image");
+  } else if (std::filesystem::exists(e.depth_png)) {
+    const cv::Mat d16 = ReadImage(e.depth_png, cv::IMREAD_UNCHANGED);
+    if (d16.type() != CV_16UC1) ThrowInputError(e.depth_png.string(), "expected a 16-bit single-channel PNG");
+    f.depth = DepthFromTum16(d16);
+  }
+  if (std::filesystem::exists(e.labels)) {
+    f.labels = ReadImage(e.labels, cv::IMREAD_UNCHANGED);
+    if (f.labels.type() != CV_16UC1) ThrowInputError(e.labels.string(), "expected a 16-bit single-channel PNG");
+  }
+  return f;
+}
+
+std::optional<FrameTruth> SequenceReader::ReadTruth(int i) const {
+  CheckIndex(i);
+  const Entry& e = frames_[static_cast<std::size_t>(i)];
+  if (!hallway_ || !std::filesystem::exists(e.truth)) return std::nullopt;
+  return ReadFrameTruthFile(e.truth);
+}
+
+std::optional<std::filesystem::path> SequenceReader::WorldFile() const {
+  if (!hallway_ || !std::filesystem::exists(dir_ / "world.json")) return std::nullopt;
+  return dir_ / "world.json";
+}
+
+}  // namespace hallway
