@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <assimp/Exporter.hpp>
+#include <boost/polygon/polygon.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -17,7 +18,6 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/core/error.h"
-#include "worlds/floorplan.h"
 #include "worlds/materials.h"
 #include "worlds/mesh_builder.h"
 #include "worlds/truth.h"
@@ -171,6 +171,99 @@ std::unique_ptr<aiScene> MakeScene(const World& world, MeshFormat format, const 
   return scene;
 }
 
+// Distance from p to the line through a and b.
+double DistanceToLine(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  return len > 0 ? std::abs(Cross(d, p - a)) / len : (p - a).norm();
+}
+
+double RingArea(const std::vector<Vec2>& ring) {
+  double twice = 0.0;
+  for (std::size_t k = 0; k < ring.size(); ++k) twice += Cross(ring[k], ring[(k + 1) % ring.size()]);
+  return 0.5 * twice;
+}
+
+// Drops duplicate and collinear vertices (within `tolerance` metres), turns
+// the ring counter-clockwise when `ccw` (else clockwise) and starts it at
+// its lexicographically smallest vertex. False when too little is left.
+bool CleanRing(std::vector<Vec2>& ring, double tolerance, bool ccw) {
+  for (bool changed = true; changed && ring.size() >= 3;) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() >= 3; ++i) {
+      const std::size_t n = ring.size();
+      const Vec2& prev = ring[(i + n - 1) % n];
+      const Vec2& next = ring[(i + 1) % n];
+      if ((ring[i] - prev).norm() <= tolerance || DistanceToLine(ring[i], prev, next) <= tolerance) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+  if (ring.size() < 3 || std::abs(RingArea(ring)) < tolerance * tolerance) return false;
+  if ((RingArea(ring) > 0) != ccw) std::reverse(ring.begin(), ring.end());
+  const auto first = std::min_element(ring.begin(), ring.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::rotate(ring.begin(), first, ring.end());
+  return true;
+}
+
+// The union of floor triangles as a FloorPlan. Boost.Polygon's union is
+// exact on integer coordinates, so the triangles are snapped to a grid
+// (10 um, coarser for huge meshes) and the output vertices mapped back to
+// the input vertices they came from; only new crossing points keep the
+// snapped value. (Boost.Geometry's floating-point union_ fills holes and
+// splits regions on triangulations whose triangles meet at bridge vertices.)
+FloorPlan UnionOfTriangles(const std::vector<std::array<Vec2, 3>>& triangles, double tolerance) {
+  namespace bp = boost::polygon;
+  double extent = 1.0;
+  for (const auto& t : triangles) {
+    for (const Vec2& p : t) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+  }
+  const double scale = std::min(1e5, static_cast<double>(1 << 29) / extent);
+  std::map<std::pair<int, int>, Vec2> original;
+  bp::polygon_set_data<int> set;
+  for (const auto& t : triangles) {
+    std::array<bp::point_data<int>, 3> pts;
+    for (int c = 0; c < 3; ++c) {
+      const int x = static_cast<int>(std::lround(t[c].x() * scale));
+      const int y = static_cast<int>(std::lround(t[c].y() * scale));
+      pts[c] = bp::point_data<int>(x, y);
+      original.try_emplace({x, y}, t[c]);
+    }
+    bp::polygon_data<int> poly;
+    poly.set(pts.begin(), pts.end());
+    set.insert(poly);
+  }
+  std::vector<bp::polygon_with_holes_data<int>> out;
+  set.get(out);
+  auto unsnap = [&](const bp::point_data<int>& q) {
+    const auto it = original.find({q.x(), q.y()});
+    return it != original.end() ? it->second : Vec2(q.x() / scale, q.y() / scale);
+  };
+  FloorPlan plan;
+  for (const auto& poly : out) {
+    Polygon2 region;
+    for (auto it = poly.begin(); it != poly.end(); ++it) region.outer.push_back(unsnap(*it));
+    if (!CleanRing(region.outer, tolerance, /*ccw=*/true)) continue;
+    for (auto h = poly.begin_holes(); h != poly.end_holes(); ++h) {
+      std::vector<Vec2> hole;
+      for (auto it = h->begin(); it != h->end(); ++it) hole.push_back(unsnap(*it));
+      if (CleanRing(hole, tolerance, /*ccw=*/false)) region.holes.push_back(std::move(hole));
+    }
+    std::sort(region.holes.begin(), region.holes.end(), [](const auto& a, const auto& b) {
+      return a[0].x() < b[0].x() || (a[0].x() == b[0].x() && a[0].y() < b[0].y());
+    });
+    plan.regions.push_back(std::move(region));
+  }
+  std::sort(plan.regions.begin(), plan.regions.end(), [](const Polygon2& a, const Polygon2& b) {
+    return a.outer[0].x() < b.outer[0].x() || (a.outer[0].x() == b.outer[0].x() && a.outer[0].y() < b.outer[0].y());
+  });
+  return plan;
+}
+
 const char* ExporterId(MeshFormat format) {
   switch (format) {
     case MeshFormat::kGlb: return "glb2";
@@ -270,23 +363,16 @@ World ImportWorldMesh(const std::filesystem::path& file, const MeshImportOptions
   for (const auto& tri : floors) {
     for (const Vec3& p : tri) floor_z = std::min(floor_z, p.z());
   }
-  // Union of the floor triangles at the lowest level, welded to a grid.
-  const double grid = options.weld_tolerance * 0.1;
-  auto weld = [&](double x) { return std::round(x / grid) * grid; };
-  std::vector<std::vector<Vec2>> pieces;
+  // Union of the floor triangles at the lowest level.
+  std::vector<std::array<Vec2, 3>> pieces;
   for (const auto& tri : floors) {
     bool at_floor = true;
     for (const Vec3& p : tri) at_floor = at_floor && p.z() - floor_z <= options.floor_tolerance;
     if (!at_floor) continue;
-    std::vector<Vec2> ring;
-    for (const Vec3& p : tri) ring.push_back({weld(p.x()), weld(p.y())});
-    if (Cross(ring[1] - ring[0], ring[2] - ring[0]) > 0) pieces.push_back(std::move(ring));
+    pieces.push_back({tri[0].head<2>(), tri[1].head<2>(), tri[2].head<2>()});
   }
-  FloorPlanOptions plan_options;
-  plan_options.duplicate_tolerance = options.weld_tolerance;
-  plan_options.collinear_tolerance = options.weld_tolerance;
   World world;
-  world.free_space = UnionOfPolygons(pieces, plan_options);
+  world.free_space = UnionOfTriangles(pieces, options.weld_tolerance);
   if (world.free_space.regions.empty()) ThrowInputError(where, "the floor faces enclose no area");
   const double ceiling = wall_top - floor_z;
   if (!(ceiling > 0.1)) ThrowInputError(where, "the walls are lower than 0.1 m above the floor");

@@ -57,8 +57,9 @@ struct MeshImportOptions {
   bool IsValid(std::string* why) const;
 };
 
-// A world from a user's mesh file: free space from the union (Boost.Geometry)
-// of the floor faces, truth from DerivePsm, mesh and materials rebuilt as for
+// A world from a user's mesh file: free space from the union of the floor
+// faces (Boost.Polygon, exact on a 10 um grid, vertices mapped back to the
+// file's), truth from DerivePsm, mesh and materials rebuilt as for
 // generated worlds; ceiling height from the top of the vertical faces. The
 // spec has layout "mesh" and an empty graph. Throws InputError naming the
 // file and the reason (unreadable, no floor, no walls, invalid options).

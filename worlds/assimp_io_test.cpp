@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
+#include "worlds/generate.h"
 #include "worlds/mesh_builder.h"
 #include "worlds/mesh_test_worlds.h"
 #include "worlds/truth.h"
@@ -96,7 +97,9 @@ TEST_F(WorldsAssimpIo, EveryFormatIsReadBackWithAllTriangles) {
     const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate);
     ASSERT_NE(scene, nullptr) << file << ": " << importer.GetErrorString();
     EXPECT_EQ(FaceCount(*scene), w.mesh.triangles.size()) << file;
-    if (f != MeshFormat::kPly) EXPECT_GE(scene->mNumMaterials, w.materials.size()) << file;
+    if (f != MeshFormat::kPly) {
+      EXPECT_GE(scene->mNumMaterials, w.materials.size() - 1) << file;  // readers may drop an unused one
+    }
     if (f == MeshFormat::kGlb) {
       // Embedded PNGs (assimp's reader keeps those of the materials in use).
       std::set<std::uint16_t> used(w.mesh.materials.begin(), w.mesh.materials.end());
@@ -127,6 +130,20 @@ TEST_F(WorldsAssimpIo, ObjRoundTripGivesTheSamePsm) {
   EXPECT_EQ(back.spec.layout, "mesh");
   EXPECT_FALSE(back.mesh.triangles.empty());
   EXPECT_FALSE(back.materials.empty());
+}
+
+TEST_F(WorldsAssimpIo, GeneratedWorldsOfEveryKindRoundTripThroughObj) {
+  for (std::string_view kind : kLayoutKinds) {
+    WorldSpec spec = SampleSpec(kind, 3);
+    spec.materials.richness = 0.0;  // fewer textures to write; the walls are what matters
+    const World w = GenerateWorld(spec);
+    const fs::path file = dir_ / (std::string(kind) + ".obj");
+    ExportWorldMesh(w, file, MeshFormat::kObj);
+    const World back = ImportWorldMesh(file);
+    SCOPED_TRACE(std::string(kind));
+    ExpectSameWalls(back.truth, w.truth, 1e-4);
+    EXPECT_NEAR(back.spec.ceiling_height, w.spec.ceiling_height, 1e-5);
+  }
 }
 
 TEST_F(WorldsAssimpIo, GlbRoundTripUndoesTheYUpTurn) {

@@ -6,92 +6,19 @@
 #include <gtest/gtest.h>
 
 #include "worlds/mesh_test_worlds.h"
-#include "worlds/triangulate.h"
 
 namespace hallway {
 namespace {
-
-// Signed area of a ring (shoelace; positive when counter-clockwise).
-double RingArea(const std::vector<Vec2>& ring) {
-  double twice = 0.0;
-  for (std::size_t k = 0; k < ring.size(); ++k) twice += Cross(ring[k], ring[(k + 1) % ring.size()]);
-  return 0.5 * twice;
-}
 
 using testing::CorridorPlan;
 using testing::HandWorld;
 using testing::LoopPlan;
 using testing::LPlan;
 
-Eigen::Vector3d P(const Mesh& m, std::uint32_t i) { return m.positions[i].cast<double>(); }
-
-Eigen::Vector3d FaceNormal(const Mesh& m, std::size_t t) {
-  const auto& tri = m.triangles[t];
-  return (P(m, tri[1]) - P(m, tri[0])).cross(P(m, tri[2]) - P(m, tri[0]));
-}
-
-double FreeSpaceArea(const FloorPlan& plan) {
-  double area = 0.0;
-  for (const auto& r : plan.regions) {
-    area += std::abs(RingArea(r.outer));
-    for (const auto& h : r.holes) area -= std::abs(RingArea(h));
-  }
-  return area;
-}
-
 // The structural invariants every mesh must meet.
 void ExpectMeshInvariants(const World& world) {
-  const Mesh& m = world.mesh;
-  ASSERT_EQ(m.positions.size(), m.normals.size());
-  ASSERT_EQ(m.positions.size(), m.uvs.size());
-  ASSERT_EQ(m.triangles.size(), m.labels.size());
-  ASSERT_EQ(m.triangles.size(), m.materials.size());
-  const double h = world.spec.ceiling_height;
-  double floor_area = 0.0, ceiling_area = 0.0;
-  std::map<int, double> wall_area;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    for (std::uint32_t i : m.triangles[t]) ASSERT_LT(i, m.positions.size());
-    ASSERT_LT(m.materials[t], world.materials.size());
-    const Eigen::Vector3d n = FaceNormal(m, t);
-    const double area = 0.5 * n.norm();
-    ASSERT_GT(area, 0.0) << "degenerate triangle " << t;
-    // Counter-clockwise seen from free space: the winding normal agrees
-    // with the vertex normals, which face free space.
-    for (std::uint32_t i : m.triangles[t]) {
-      EXPECT_NEAR(m.normals[i].norm(), 1.0f, 1e-6f);
-      EXPECT_GT(n.normalized().dot(m.normals[i].cast<double>()), 0.999) << "triangle " << t;
-    }
-    const std::uint16_t label = m.labels[t];
-    if (label == kLabelGround) {
-      for (std::uint32_t i : m.triangles[t]) EXPECT_EQ(m.positions[i].z(), 0.0f);
-      EXPECT_GT(n.z(), 0.0);
-      floor_area += area;
-    } else if (label == kLabelCeiling) {
-      for (std::uint32_t i : m.triangles[t]) EXPECT_NEAR(m.positions[i].z(), h, 1e-6);
-      EXPECT_LT(n.z(), 0.0);
-      ceiling_area += area;
-    } else {
-      ASSERT_TRUE(IsWallLabel(label));
-      const Wall* wall = world.truth.FindWall(WallIdOfLabel(label));
-      ASSERT_NE(wall, nullptr) << "label " << label;
-      for (std::uint32_t i : m.triangles[t]) {
-        const Eigen::Vector3d p = P(m, i);
-        EXPECT_NEAR(wall->line.SignedDistance(p.head<2>()), 0.0, 1e-5) << "wall " << wall->id;
-        EXPECT_GE(p.z(), -1e-6);
-        EXPECT_LE(p.z(), h + 1e-5);
-      }
-      wall_area[wall->id] += area;
-    }
-  }
-  const double free_area = FreeSpaceArea(world.free_space);
-  EXPECT_NEAR(floor_area, free_area, 1e-5 * free_area);
-  EXPECT_NEAR(ceiling_area, free_area, 1e-5 * free_area);
-  // Each wall is covered exactly: its segments' total length times height.
-  for (const Wall& wall : world.truth.walls) {
-    double length = 0.0;
-    for (const auto& s : wall.segments) length += s.length();
-    EXPECT_NEAR(wall_area[wall.id], length * h, 1e-5 * length * h) << "wall " << wall.id;
-  }
+  const std::optional<std::string> violation = testing::MeshViolation(world);
+  EXPECT_FALSE(violation.has_value()) << *violation;
 }
 
 TEST(WorldsMesh, CorridorMeetsInvariants) {

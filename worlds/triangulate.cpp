@@ -349,6 +349,15 @@ std::vector<std::array<int, 3>> TriangulatePolygon(const Polygon2& polygon) {
   if (outer == nullptr || outer->next == outer->prev) return triangles;
   if (!polygon.holes.empty()) outer = clipper.EliminateHoles(polygon, outer);
   clipper.EarcutLinked(outer, 0);
+  // Collinear runs (the two sides of a side opening) can leave triangles of
+  // zero area; they cover nothing, so dropping them keeps the cover exact.
+  const std::vector<Vec2> v = PolygonVertices(polygon);
+  double extent = 0.0;
+  for (const Vec2& p : v) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+  const double min_twice_area = 1e-13 * std::max(1.0, extent * extent);
+  std::erase_if(triangles, [&](const std::array<int, 3>& t) {
+    return Cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]) <= min_twice_area;
+  });
   return triangles;
 }
 

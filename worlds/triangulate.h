@@ -13,7 +13,8 @@ namespace hallway {
 
 // Triangles as indices into the polygon's vertices numbered outer ring first,
 // then each hole in order. Every triangle is counter-clockwise (positive
-// area) whatever the rings' orientation. Degenerate rings (fewer than three
+// area) whatever the rings' orientation; triangles of (nearly) zero area,
+// which collinear runs of vertices can produce, are dropped. Degenerate rings (fewer than three
 // distinct points) give no triangles.
 std::vector<std::array<int, 3>> TriangulatePolygon(const Polygon2& polygon);
 
