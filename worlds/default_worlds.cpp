@@ -12,7 +12,7 @@ std::vector<WorldSpec> DefaultWorldSpecs() {
     std::uint64_t seed;
   };
   static constexpr Default kDefaults[] = {
-      {"corridor", 1}, {"L", 2}, {"T", 3}, {"plus", 4}, {"Y", 5}, {"deadend", 6}, {"network", 7},
+      {"corridor", 1}, {"L", 2}, {"T", 3}, {"plus", 4}, {"Y", 5}, {"deadend", 6}, {"network", 29},
   };
   std::vector<WorldSpec> specs;
   for (const Default& d : kDefaults) specs.push_back(SampleSpec(d.layout, d.seed));

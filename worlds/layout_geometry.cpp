@@ -182,6 +182,7 @@ void CheckSeparation(const LayoutGraph& graph, const Graph& g, const LayoutGeome
     std::string name;
     std::vector<std::size_t> nodes;
     BPolygon poly;
+    detail::bg::model::box<detail::BPoint> box;
   };
   std::vector<Piece> pieces;
   for (std::size_t i = 0; i < geo.nodes.size(); ++i)
@@ -191,12 +192,18 @@ void CheckSeparation(const LayoutGraph& graph, const Graph& g, const LayoutGeome
     pieces.push_back({EdgePath(e), {g.a[e], g.b[e]},
                       detail::ToBoost({geo.corridors[e].begin(), geo.corridors[e].end()})});
   (void)graph;
+  for (Piece& p : pieces) detail::bg::envelope(p.poly, p.box);
+  auto far_apart = [&](const Piece& p, const Piece& q) {  // boxes further apart than the wall thickness
+    const double gap_x = std::max(q.box.min_corner().x() - p.box.max_corner().x(), p.box.min_corner().x() - q.box.max_corner().x());
+    const double gap_y = std::max(q.box.min_corner().y() - p.box.max_corner().y(), p.box.min_corner().y() - q.box.max_corner().y());
+    return gap_x >= o.min_wall_thickness || gap_y >= o.min_wall_thickness;
+  };
   for (std::size_t x = 0; x < pieces.size(); ++x)
     for (std::size_t y = 0; y < x; ++y) {
       bool shared = false;
       for (std::size_t a : pieces[x].nodes)
         for (std::size_t b : pieces[y].nodes) shared = shared || a == b;
-      if (shared) continue;
+      if (shared || far_apart(pieces[x], pieces[y])) continue;
       const double dist = detail::bg::distance(pieces[x].poly, pieces[y].poly);
       if (dist < o.min_wall_thickness) {
         // Name the later piece: edges come after junctions, so an edge is named first.

@@ -121,7 +121,12 @@ void SampleNetwork(Builder& b, double h) {
         if (!has_vertical || rng.Bernoulli(0.35)) b.Arm(id(r, c), out_b, len, col_width[cw]);
         continue;
       }
-      if (!has_vertical) continue;  // a dead end at the end of its row
+      if (!has_vertical) {
+        // The end of a row: a dead end, or with probability 1/2 a turn away
+        // from the other row (L).
+        if (rng.Bernoulli(0.5)) b.Arm(id(r, c), out_b, len, col_width[cw]);
+        continue;
+      }
       // A corner: stays an L, or continues a line (T), or forks (Y).
       switch (rng.UniformInt(0, 2)) {
         case 0: break;
