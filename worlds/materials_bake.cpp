@@ -14,56 +14,77 @@ using Rgb = std::array<float, 3>;
 
 bool IsPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
-// Value noise on a periodic lattice of cells_x x cells_y cells covering the
-// whole texture: At(x, y) for texel coordinates in [0, width) x [0, height).
-class PeriodicNoise {
- public:
-  PeriodicNoise(Rng rng, int cells_x, int cells_y, int width, int height)
-      : cells_x_(cells_x), cells_y_(cells_y), sx_(static_cast<double>(cells_x) / width),
-        sy_(static_cast<double>(cells_y) / height), lattice_(static_cast<std::size_t>(cells_x) * cells_y) {
-    for (double& v : lattice_) v = rng.Uniform01();
-  }
-  // In [0, 1].
-  double At(int x, int y) const {
-    const double fx = (x + 0.5) * sx_, fy = (y + 0.5) * sy_;
-    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-    const double tx = Smooth(fx - x0), ty = Smooth(fy - y0);
-    const int xa = x0 % cells_x_, xb = (x0 + 1) % cells_x_;
-    const int ya = y0 % cells_y_, yb = (y0 + 1) % cells_y_;
-    const double a = L(xa, ya) + tx * (L(xb, ya) - L(xa, ya));
-    const double b = L(xa, yb) + tx * (L(xb, yb) - L(xa, yb));
-    return a + ty * (b - a);
-  }
-
- private:
-  static double Smooth(double t) { return t * t * (3.0 - 2.0 * t); }
-  double L(int x, int y) const { return lattice_[static_cast<std::size_t>(y) * cells_x_ + x]; }
-  int cells_x_, cells_y_;
-  double sx_, sy_;
-  std::vector<double> lattice_;
-};
-
-// Fractal sum of periodic value noise, octaves doubling from `cells` cells;
-// result in [0, 1].
+// Fractal value noise on periodic lattices over a width x height texture:
+// octave o has (cells_x << o) x (cells_y << o) random lattice values,
+// smoothstep-interpolated at texel centres and halved in weight per octave.
+// Precomputed as an image with separable per-column / per-row tables, so a
+// texel costs a few lookups. Values in [0, 1].
 class Fbm {
  public:
-  Fbm(const Rng& rng, int cells_x, int cells_y, int octaves, int width, int height) {
+  Fbm(const Rng& rng, int cells_x, int cells_y, int octaves, int width, int height)
+      : width_(width), value_(static_cast<std::size_t>(width) * height, 0.0f) {
+    double total_weight = 0.0, weight = 1.0;
     for (int o = 0; o < octaves; ++o) {
-      layers_.emplace_back(rng.Fork(o), cells_x << o, cells_y << o, width, height);
+      const int cx = cells_x << o, cy = cells_y << o;
+      Rng lattice_rng = rng.Fork(o);
+      std::vector<float> lattice(static_cast<std::size_t>(cx) * cy);
+      for (float& v : lattice) v = static_cast<float>(lattice_rng.Uniform01());
+      const std::vector<Axis> xs = AxisTable(cx, width), ys = AxisTable(cy, height);
+      for (int y = 0; y < height; ++y) {
+        const float* row_a = &lattice[static_cast<std::size_t>(ys[y].a) * cx];
+        const float* row_b = &lattice[static_cast<std::size_t>(ys[y].b) * cx];
+        const float ty = ys[y].t;
+        float* out = &value_[static_cast<std::size_t>(y) * width];
+        for (int x = 0; x < width; ++x) {
+          const Axis& ax = xs[x];
+          const float top = row_a[ax.a] + ax.t * (row_a[ax.b] - row_a[ax.a]);
+          const float bottom = row_b[ax.a] + ax.t * (row_b[ax.b] - row_b[ax.a]);
+          out[x] += static_cast<float>(weight) * (top + ty * (bottom - top));
+        }
+      }
+      total_weight += weight;
+      weight *= 0.5;
     }
+    const float inv = static_cast<float>(1.0 / total_weight);
+    for (float& v : value_) v *= inv;
   }
-  double At(int x, int y) const {
-    double sum = 0.0, weight = 0.0, w = 1.0;
-    for (const PeriodicNoise& layer : layers_) {
-      sum += w * layer.At(x, y);
-      weight += w;
-      w *= 0.5;
+  double At(int x, int y) const { return value_[static_cast<std::size_t>(y) * width_ + x]; }
+
+ private:
+  struct Axis {
+    int a = 0, b = 0;  // lattice cells either side
+    float t = 0.0f;    // smoothstep weight of b
+  };
+  static std::vector<Axis> AxisTable(int cells, int texels) {
+    std::vector<Axis> table(texels);
+    const double s = static_cast<double>(cells) / texels;
+    for (int i = 0; i < texels; ++i) {
+      const double f = (i + 0.5) * s;
+      const int c = static_cast<int>(f);
+      const double t = f - c;
+      table[i] = {c % cells, (c + 1) % cells, static_cast<float>(t * t * (3.0 - 2.0 * t))};
     }
-    return sum / weight;
+    return table;
+  }
+  int width_;
+  std::vector<float> value_;
+};
+
+// Per-texel white noise in [0, 1): one 64-bit mix of a key drawn from the
+// generator and the texel's index (cheaper than a full Rng draw per texel).
+class WhiteNoise {
+ public:
+  explicit WhiteNoise(Rng rng) : key_(rng.NextU64()) {}
+  float At(std::uint64_t index) const {
+    std::uint64_t z = key_ + (index + 1) * 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return static_cast<float>(z >> 40) * 0x1.0p-24f;
   }
 
  private:
-  std::vector<PeriodicNoise> layers_;
+  std::uint64_t key_;
 };
 
 // A float RGB image that becomes the RGB8 texture.
@@ -96,7 +117,7 @@ class Canvas {
     for (std::size_t k = 0; k < px_.size(); ++k) {
       for (int c = 0; c < 3; ++c) {
         const float v = std::clamp(px_[k][c], 0.0f, 1.0f);
-        t.rgb[3 * k + c] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
+        t.rgb[3 * k + c] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);  // round half up
       }
     }
     return t;
@@ -125,10 +146,11 @@ void PaintWall(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
     return;
   }
   const Fbm noise(rng.Fork(1), 4, 4, 4, canvas.width(), canvas.height());
-  Rng grain = rng.Fork(2);
+  const WhiteNoise grain(rng.Fork(2));
   for (int y = 0; y < canvas.height(); ++y) {
     for (int x = 0; x < canvas.width(); ++x) {
-      const double s = 1.0 + blotch * 2.0 * (noise.At(x, y) - 0.5) + speckle * (grain.Uniform01() - 0.5);
+      const double s = 1.0 + blotch * 2.0 * (noise.At(x, y) - 0.5) +
+                       speckle * (grain.At(static_cast<std::uint64_t>(y) * canvas.width() + x) - 0.5);
       canvas.At(x, y) = Scale(r.base_rgb, s);
     }
   }
@@ -142,18 +164,18 @@ void PaintFloor(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
   Rng tiles = rng.Fork(2);
   std::array<double, kTiles * kTiles> shade{};
   for (double& s : shade) s = 1.0 + tiles.Uniform(-0.10, 0.10);
-  Rng grain = rng.Fork(3);
+  const WhiteNoise grain(rng.Fork(3));
   const Rgb grout = Scale(r.base_rgb, 0.55);
   const int tw = canvas.width() / kTiles, th = canvas.height() / kTiles;
   for (int y = 0; y < canvas.height(); ++y) {
     for (int x = 0; x < canvas.width(); ++x) {
       const int gx = x % tw, gy = y % th;
+      const float g = grain.At(static_cast<std::uint64_t>(y) * canvas.width() + x);
       if (gx < 2 || gy < 2) {
-        canvas.At(x, y) = Scale(grout, 1.0 + 0.1 * (grain.Uniform01() - 0.5));
+        canvas.At(x, y) = Scale(grout, 1.0 + 0.1 * (g - 0.5));
         continue;
       }
-      const double s = shade[(y / th) * kTiles + x / tw] * (1.0 + 0.16 * (noise.At(x, y) - 0.5)) *
-                       (1.0 + 0.06 * (grain.Uniform01() - 0.5));
+      const double s = shade[(y / th) * kTiles + x / tw] * (1.0 + 0.16 * (noise.At(x, y) - 0.5)) * (1.0 + 0.06 * (g - 0.5));
       canvas.At(x, y) = Scale(r.base_rgb, s);
     }
   }
@@ -162,7 +184,7 @@ void PaintFloor(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
 // Ceiling: 4 x 4 acoustic tiles in a T-bar grid, one of them a light panel.
 void PaintCeiling(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
   constexpr int kTiles = 4;
-  Rng grain = rng.Fork(1);
+  const WhiteNoise grain(rng.Fork(1));
   Rng pick = rng.Fork(2);
   const int light_x = static_cast<int>(pick.UniformInt(0, kTiles - 1));
   const int light_y = static_cast<int>(pick.UniformInt(0, kTiles - 1));
@@ -177,7 +199,7 @@ void PaintCeiling(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
       } else if (x / tw == light_x && y / th == light_y) {
         canvas.At(x, y) = (gx % 8 == 0) ? Scale(light, 0.9) : light;
       } else {
-        canvas.At(x, y) = Scale(r.base_rgb, 1.0 + 0.10 * (grain.Uniform01() - 0.5));
+        canvas.At(x, y) = Scale(r.base_rgb, 1.0 + 0.10 * (grain.At(static_cast<std::uint64_t>(y) * canvas.width() + x) - 0.5));
       }
     }
   }
@@ -186,10 +208,11 @@ void PaintCeiling(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
 // Baseboard: a dark strip with a lighter top edge and horizontal grain.
 void PaintBaseboard(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
   const Fbm grain(rng.Fork(1), 16, 1, 3, canvas.width(), canvas.height());
-  Rng speck = rng.Fork(2);
+  const WhiteNoise speck(rng.Fork(2));
   for (int y = 0; y < canvas.height(); ++y) {
     for (int x = 0; x < canvas.width(); ++x) {
-      double s = 1.0 + 0.25 * (grain.At(x, y) - 0.5) + 0.08 * (speck.Uniform01() - 0.5);
+      double s = 1.0 + 0.25 * (grain.At(x, y) - 0.5) +
+                 0.08 * (speck.At(static_cast<std::uint64_t>(y) * canvas.width() + x) - 0.5);
       if (y >= canvas.height() - 3) s *= 1.5;  // bevelled top edge catches the light
       canvas.At(x, y) = Scale(r.base_rgb, s);
     }
@@ -259,6 +282,11 @@ void PaintPoster(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
         break;
     }
   }
+  // Shapes stay inside the border.
+  canvas.FillRect(0, 0, border, h, paper);
+  canvas.FillRect(w - border, 0, w, h, paper);
+  canvas.FillRect(0, 0, w, border, paper);
+  canvas.FillRect(0, h - border, w, h, paper);
   // Text: rows of dark word blocks in the lower part (row 0 is the bottom).
   const Rgb ink = Scale(r.base_rgb, 0.15);
   Rng words = rng.Fork(2);
