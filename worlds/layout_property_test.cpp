@@ -4,6 +4,7 @@
 // regeneration from the written spec is byte-identical, and a rigid motion
 // of the spec moves the truth with it (same wall ids).
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -21,14 +22,13 @@ namespace {
 
 constexpr double kTol = 1e-7;
 
-rc::Gen<std::string> AnyLayout() {
-  return rc::gen::element<std::string>("corridor", "L", "T", "plus", "Y", "deadend", "network");
-}
-
-WorldSpec AnySpec() {
-  const std::string layout = *AnyLayout();
-  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  return SampleSpec(layout, seed);
+// One spec of every layout kind from one random seed: each property sees
+// as many specs of each kind as RapidCheck runs cases (100 by default).
+std::vector<WorldSpec> SpecsOfEveryKind() {
+  const auto seed = *rc::gen::inRange<std::uint64_t>(0, std::numeric_limits<std::uint64_t>::max());
+  std::vector<WorldSpec> specs;
+  for (std::string_view kind : kLayoutKinds) specs.push_back(SampleSpec(kind, seed));
+  return specs;
 }
 
 // Boundary edges of the free space, directed with free space on the right.
@@ -58,70 +58,73 @@ int CircleCrossings(const Segment2& s, const Vec2& c, double r) {
 bool OnSegment(const Vec2& p, const Segment2& s) { return DistanceToSegment(p, s) <= kTol; }
 
 RC_GTEST_PROP(WorldsLayoutProperty, TruthIsValidAndIsExactlyTheBoundary, ()) {
-  const WorldSpec spec = AnySpec();
-  const World world = GenerateLayout(spec);
-  const auto why = ValidatePsm(world.truth);
-  RC_ASSERT(!why.has_value());
-  for (std::size_t i = 0; i < world.truth.walls.size(); ++i) RC_ASSERT(world.truth.walls[i].id == static_cast<int>(i));
-  const std::vector<Segment2> boundary = BoundaryEdges(world.free_space);
-  double boundary_length = 0, segment_length = 0;
-  for (const Segment2& e : boundary) boundary_length += e.length();
-  // Every wall segment lies on the boundary (checked at 9 points along it)
-  // and has free space on its right.
-  for (const Wall& w : world.truth.walls)
-    for (const WallSegment& s : w.segments) {
-      segment_length += s.length();
-      for (int k = 0; k <= 8; ++k) {
-        const Vec2 p = s.first.p + (k / 8.0) * (s.second.p - s.first.p);
-        RC_ASSERT(world.free_space.DistanceToBoundary(p) <= kTol);
-      }
-      const Vec2 inside = s.segment().midpoint() + 1e-3 * s.free_normal();
-      const Vec2 outside = s.segment().midpoint() - 1e-3 * s.free_normal();
-      RC_ASSERT(world.free_space.Contains(inside));
-      RC_ASSERT(!world.free_space.Contains(outside));
-    }
-  // Every boundary edge belongs to exactly one segment, running its way.
-  for (const Segment2& e : boundary) {
-    int owners = 0;
+  for (const WorldSpec& spec : SpecsOfEveryKind()) {
+    const World world = GenerateLayout(spec);
+    const auto why = ValidatePsm(world.truth);
+    RC_ASSERT(!why.has_value());
+    for (std::size_t i = 0; i < world.truth.walls.size(); ++i) RC_ASSERT(world.truth.walls[i].id == static_cast<int>(i));
+    const std::vector<Segment2> boundary = BoundaryEdges(world.free_space);
+    double boundary_length = 0, segment_length = 0;
+    for (const Segment2& e : boundary) boundary_length += e.length();
+    // Every wall segment lies on the boundary (checked at 9 points along it)
+    // and has free space on its right.
     for (const Wall& w : world.truth.walls)
-      for (const WallSegment& s : w.segments)
-        if (OnSegment(e.a, s.segment()) && OnSegment(e.b, s.segment()) && (e.b - e.a).dot(s.second.p - s.first.p) > 0) ++owners;
-    RC_ASSERT(owners == 1);
+      for (const WallSegment& s : w.segments) {
+        segment_length += s.length();
+        for (int k = 0; k <= 8; ++k) {
+          const Vec2 p = s.first.p + (k / 8.0) * (s.second.p - s.first.p);
+          RC_ASSERT(world.free_space.DistanceToBoundary(p) <= kTol);
+        }
+        const Vec2 inside = s.segment().midpoint() + 1e-3 * s.free_normal();
+        const Vec2 outside = s.segment().midpoint() - 1e-3 * s.free_normal();
+        RC_ASSERT(world.free_space.Contains(inside));
+        RC_ASSERT(!world.free_space.Contains(outside));
+      }
+    // Every boundary edge belongs to exactly one segment, running its way.
+    for (const Segment2& e : boundary) {
+      int owners = 0;
+      for (const Wall& w : world.truth.walls)
+        for (const WallSegment& s : w.segments)
+          if (OnSegment(e.a, s.segment()) && OnSegment(e.b, s.segment()) && (e.b - e.a).dot(s.second.p - s.first.p) > 0) ++owners;
+      RC_ASSERT(owners == 1);
+    }
+    RC_ASSERT(std::abs(boundary_length - segment_length) <= 1e-6);
+    // The pieces (corridor rectangles, junction polygons) only share edges:
+    // the free space's area is the sum of theirs.
+    const LayoutGeometry geometry = ComputeLayoutGeometry(spec);
+    double pieces_area = 0;
+    for (const NodeGeometry& n : geometry.nodes) pieces_area += SignedArea(n.junction);
+    for (const auto& c : geometry.corridors) pieces_area += SignedArea({c.begin(), c.end()});
+    RC_ASSERT(std::abs(Area(world.free_space) - pieces_area) <= 1e-6);
   }
-  RC_ASSERT(std::abs(boundary_length - segment_length) <= 1e-6);
-  // The pieces (corridor rectangles, junction polygons) only share edges:
-  // the free space's area is the sum of theirs.
-  const LayoutGeometry geometry = ComputeLayoutGeometry(spec);
-  double pieces_area = 0;
-  for (const NodeGeometry& n : geometry.nodes) pieces_area += SignedArea(n.junction);
-  for (const auto& c : geometry.corridors) pieces_area += SignedArea({c.begin(), c.end()});
-  RC_ASSERT(std::abs(Area(world.free_space) - pieces_area) <= 1e-6);
 }
 
 RC_GTEST_PROP(WorldsLayoutProperty, OpeningCountsMatchTheNodeKinds, ()) {
-  const WorldSpec spec = AnySpec();
-  const World world = GenerateLayout(spec);
-  for (std::size_t i = 0; i < spec.graph.nodes.size(); ++i) {
-    const GraphNode& n = spec.graph.nodes[i];
-    const int expected = n.kind == NodeKind::kPlus ? 4 : n.kind == NodeKind::kT || n.kind == NodeKind::kY ? 3 : n.kind == NodeKind::kL ? 2 : 1;
-    RC_ASSERT(static_cast<int>(spec.graph.Neighbours(n.id).size()) == expected);
-    const double r = JunctionRadius(spec, i) + 0.25;
-    RC_ASSERT(CountOpenings(world.free_space, n.p, r) == expected);
-    // The truth agrees: the circle crosses two wall segments per opening.
-    int crossings = 0;
-    for (const Wall& w : world.truth.walls)
-      for (const WallSegment& s : w.segments) crossings += CircleCrossings(s.segment(), n.p, r);
-    RC_ASSERT(crossings == 2 * expected);
+  for (const WorldSpec& spec : SpecsOfEveryKind()) {
+    const World world = GenerateLayout(spec);
+    for (std::size_t i = 0; i < spec.graph.nodes.size(); ++i) {
+      const GraphNode& n = spec.graph.nodes[i];
+      const int expected = n.kind == NodeKind::kPlus ? 4 : n.kind == NodeKind::kT || n.kind == NodeKind::kY ? 3 : n.kind == NodeKind::kL ? 2 : 1;
+      RC_ASSERT(static_cast<int>(spec.graph.Neighbours(n.id).size()) == expected);
+      const double r = JunctionRadius(spec, i) + 0.25;
+      RC_ASSERT(CountOpenings(world.free_space, n.p, r) == expected);
+      // The truth agrees: the circle crosses two wall segments per opening.
+      int crossings = 0;
+      for (const Wall& w : world.truth.walls)
+        for (const WallSegment& s : w.segments) crossings += CircleCrossings(s.segment(), n.p, r);
+      RC_ASSERT(crossings == 2 * expected);
+    }
   }
 }
 
 RC_GTEST_PROP(WorldsLayoutProperty, RegenerationFromTheWrittenSpecIsByteIdentical, ()) {
-  const WorldSpec spec = AnySpec();
-  const std::string spec_text = DumpJson(ToJson(spec));
-  const std::string psm_text = DumpJson(ToJson(GenerateLayout(spec).truth));
-  const WorldSpec again = WorldSpecFromJson(JsonReader(Json::parse(spec_text), ""));
-  RC_ASSERT(DumpJson(ToJson(again)) == spec_text);
-  RC_ASSERT(DumpJson(ToJson(GenerateLayout(again).truth)) == psm_text);
+  for (const WorldSpec& spec : SpecsOfEveryKind()) {
+    const std::string spec_text = DumpJson(ToJson(spec));
+    const std::string psm_text = DumpJson(ToJson(GenerateLayout(spec).truth));
+    const WorldSpec again = WorldSpecFromJson(JsonReader(Json::parse(spec_text), ""));
+    RC_ASSERT(DumpJson(ToJson(again)) == spec_text);
+    RC_ASSERT(DumpJson(ToJson(GenerateLayout(again).truth)) == psm_text);
+  }
 }
 
 // The same line up to the (alpha, d) ~ (alpha +- pi, -d) fold at +-pi/2.
@@ -133,25 +136,52 @@ bool SameLine(const Line2& a, const Line2& b, double tol) {
 }
 
 RC_GTEST_PROP(WorldsLayoutProperty, RigidMotionMovesTheTruth, ()) {
-  const WorldSpec spec = AnySpec();
   const Rigid2 T{*rc::gen::inRange(-100, 100) * 0.37, *rc::gen::inRange(-100, 100) * 0.41,
                  *rc::gen::inRange(-180, 180) * std::numbers::pi / 180.0 + 0.001};
-  WorldSpec moved = spec;
-  for (GraphNode& n : moved.graph.nodes) n.p = T * n.p;
-  const Psm expected = Transform(GenerateLayout(spec).truth, T);
-  const Psm actual = GenerateLayout(moved).truth;
-  RC_ASSERT(actual.walls.size() == expected.walls.size());
-  for (std::size_t i = 0; i < actual.walls.size(); ++i) {
-    const Wall& a = actual.walls[i];
-    const Wall& e = expected.walls[i];
-    RC_ASSERT(a.id == e.id);
-    RC_ASSERT(SameLine(a.line, e.line, 1e-6));
-    RC_ASSERT(a.segments.size() == e.segments.size());
-    for (std::size_t j = 0; j < a.segments.size(); ++j) {
-      RC_ASSERT((a.segments[j].first.p - e.segments[j].first.p).norm() <= 1e-6);
-      RC_ASSERT((a.segments[j].second.p - e.segments[j].second.p).norm() <= 1e-6);
-      RC_ASSERT(a.segments[j].first.type == e.segments[j].first.type);
-      RC_ASSERT(a.segments[j].second.type == e.segments[j].second.type);
+  for (const WorldSpec& spec : SpecsOfEveryKind()) {
+    WorldSpec moved = spec;
+    for (GraphNode& n : moved.graph.nodes) n.p = T * n.p;
+    const Psm expected = Transform(GenerateLayout(spec).truth, T);
+    const Psm actual = GenerateLayout(moved).truth;
+    RC_ASSERT(actual.walls.size() == expected.walls.size());
+    for (std::size_t i = 0; i < actual.walls.size(); ++i) {
+      const Wall& a = actual.walls[i];
+      const Wall& e = expected.walls[i];
+      RC_ASSERT(a.id == e.id);
+      RC_ASSERT(SameLine(a.line, e.line, 1e-6));
+      RC_ASSERT(a.segments.size() == e.segments.size());
+      for (std::size_t j = 0; j < a.segments.size(); ++j) {
+        RC_ASSERT((a.segments[j].first.p - e.segments[j].first.p).norm() <= 1e-6);
+        RC_ASSERT((a.segments[j].second.p - e.segments[j].second.p).norm() <= 1e-6);
+        RC_ASSERT(a.segments[j].first.type == e.segments[j].first.type);
+        RC_ASSERT(a.segments[j].second.type == e.segments[j].second.type);
+      }
+    }
+  }
+}
+
+// Mirroring the spec (y -> -y) mirrors the truth: the same walls and
+// segments with the same endpoint types, matched by line (mirroring changes
+// the canonical start of the rings, so ids may differ).
+RC_GTEST_PROP(WorldsLayoutProperty, MirroringTheSpecMirrorsTheTruth, ()) {
+  for (const WorldSpec& spec : SpecsOfEveryKind()) {
+    WorldSpec mirrored = spec;
+    for (GraphNode& n : mirrored.graph.nodes) n.p.y() = -n.p.y();
+    const Psm expected = MirrorY(GenerateLayout(spec).truth);
+    const Psm actual = GenerateLayout(mirrored).truth;
+    RC_ASSERT(actual.walls.size() == expected.walls.size());
+    for (const Wall& e : expected.walls) {
+      const Wall* match = nullptr;
+      for (const Wall& a : actual.walls)
+        if (SameLine(a.line, e.line, 1e-6) && a.segments.size() == e.segments.size() &&
+            (a.segments[0].first.p - e.segments[0].first.p).norm() <= 1e-6)
+          match = &a;
+      RC_ASSERT(match != nullptr);
+      for (std::size_t j = 0; j < e.segments.size(); ++j) {
+        RC_ASSERT((match->segments[j].second.p - e.segments[j].second.p).norm() <= 1e-6);
+        RC_ASSERT(match->segments[j].first.type == e.segments[j].first.type);
+        RC_ASSERT(match->segments[j].second.type == e.segments[j].second.type);
+      }
     }
   }
 }
