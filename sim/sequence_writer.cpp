@@ -97,11 +97,15 @@ class FrameWriter {
 
   void Write(const FrameJob& job) const {
     const std::string stem = FrameStem(job.index);
-    const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, request_.png_compression};
+    // Measured (sequence_bench): Huffman-only coding is the fastest for rgb at
+    // the same size; run-length coding gives the smallest depth and label
+    // PNGs at the same speed.
+    const std::vector<int> png_rgb{cv::IMWRITE_PNG_COMPRESSION, request_.png_compression, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY};
+    const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, request_.png_compression, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE};
     auto write = [&](const std::filesystem::path& file, const cv::Mat& m, const std::vector<int>& params) {
       if (!cv::imwrite(file.string(), m, params)) ThrowInputError(file.string(), "cannot write image");
     };
-    write(dir_ / "rgb" / (stem + ".png"), job.image.rgb, png);
+    write(dir_ / "rgb" / (stem + ".png"), job.image.rgb, png_rgb);
     write(dir_ / "depth" / (stem + ".png"), DepthToTum16(job.image.depth), png);
     if (request_.write_float_depth) write(dir_ / "depth" / (stem + ".tiff"), job.image.depth, {});
     write(dir_ / "labels" / (stem + ".png"), job.image.labels, png);
