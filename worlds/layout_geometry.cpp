@@ -45,6 +45,10 @@ Graph IndexGraph(const LayoutGraph& graph, const LayoutOptions& options) {
     if (!by_id.emplace(n.id, i).second) ThrowInputError(NodePath(i) + ".id", "duplicate node id " + std::to_string(n.id));
     if (!std::isfinite(n.p.x())) ThrowInputError(NodePath(i) + ".x", "must be finite");
     if (!std::isfinite(n.p.y())) ThrowInputError(NodePath(i) + ".y", "must be finite");
+    for (int k = 0; k < 2; ++k)
+      if (std::abs(n.p[k]) > options.max_coordinate)
+        ThrowInputError(NodePath(i) + (k == 0 ? ".x" : ".y"),
+                        "must be within +-" + Num(options.max_coordinate) + " m (got " + Num(n.p[k]) + ")");
   }
   if (graph.edges.empty()) ThrowInputError("graph.edges", "a layout needs at least one edge");
   g.arms.resize(graph.nodes.size());
@@ -56,6 +60,8 @@ Graph IndexGraph(const LayoutGraph& graph, const LayoutOptions& options) {
     if (edge.a == edge.b) ThrowInputError(EdgePath(e), "joins node " + std::to_string(edge.a) + " to itself");
     if (!std::isfinite(edge.width)) ThrowInputError(EdgePath(e) + ".width", "must be finite");
     if (!(edge.width > 0)) ThrowInputError(EdgePath(e) + ".width", "must be > 0 (got " + Num(edge.width) + ")");
+    if (edge.width < options.min_width)
+      ThrowInputError(EdgePath(e) + ".width", "must be >= " + Num(options.min_width) + " m (got " + Num(edge.width) + ")");
     if (edge.width > options.max_size)
       ThrowInputError(EdgePath(e) + ".width", "must be <= " + Num(options.max_size) + " m (got " + Num(edge.width) + ")");
     for (std::size_t f = 0; f < e; ++f) {
@@ -230,6 +236,8 @@ bool LayoutOptions::IsValid(std::string* why) const {
   if (!(min_corridor_length > 0)) return fail("min_corridor_length must be > 0");
   if (!(min_wall_thickness >= 0)) return fail("min_wall_thickness must be >= 0");
   if (!(max_size > 0)) return fail("max_size must be > 0");
+  if (!(min_width > 0 && min_width < max_size)) return fail("min_width must be in (0, max_size)");
+  if (!(max_coordinate > 0)) return fail("max_coordinate must be > 0");
   return true;
 }
 

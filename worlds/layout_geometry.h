@@ -33,6 +33,12 @@ struct LayoutOptions {
   double min_wall_thickness = 0.1;
   // Widths and ceiling heights above this are rejected (metres).
   double max_size = 50.0;
+  // Corridors narrower than this are rejected (metres): a robot cannot use
+  // them and their floor plans degenerate.
+  double min_width = 0.2;
+  // Node coordinates beyond +-this are rejected (metres), keeping the
+  // polygon union well inside double precision.
+  double max_coordinate = 1e4;
   bool IsValid(std::string* why) const;
 };
 

@@ -114,6 +114,12 @@ TEST(WorldsSpecJson, RejectsNonPositiveAndNonFiniteWidths) {
     EXPECT_STREQ(e.what(), "graph.nodes[2].x: must be finite");
   }
   spec = Tee();
+  spec.graph.edges[1].width = 0.05;
+  EXPECT_EQ(ErrorOf(spec), "graph.edges[1].width: must be >= 0.2 m (got 0.05)");
+  spec = Tee();
+  spec.graph.nodes[1].p.y() = 2e5;
+  EXPECT_EQ(ErrorOf(spec), "graph.nodes[1].y: must be within +-1e+04 m (got 2e+05)");
+  spec = Tee();
   spec.ceiling_height = -1;
   EXPECT_EQ(ErrorOf(spec), "ceiling_height: must be > 0 (got -1)");
 }
