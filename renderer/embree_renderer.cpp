@@ -64,6 +64,14 @@ struct RayFrame {
   }
 };
 
+// What shading needs of one triangle, gathered in one place.
+struct TriangleShading {
+  float n[3][3];
+  float uv[3][2];
+  std::uint16_t label;
+  std::uint16_t material;
+};
+
 // A batch of up to 16 image points to trace together.
 struct Batch {
   int n = 0;
@@ -78,7 +86,8 @@ struct Batch {
 struct EmbreeRenderer::Impl {
   RenderOptions options;
   EmbreeQuery query;
-  World world;  // free space, spec and mesh (materials live in the atlas)
+  World world;  // free space and spec, for the camera checks
+  std::vector<TriangleShading> tri_shading;
   TextureAtlas atlas;
   SrgbTables srgb;
   RTCDevice device = nullptr;
@@ -149,18 +158,20 @@ struct EmbreeRenderer::Impl {
     }
   }
 
-  // Linear radiance of hit k of batch b.
+  // Linear radiance of hit k of batch b (barycentric interpolation of the
+  // vertex normals and uvs, then renderer/shading.h).
   Eigen::Vector3f Shade(const RayFrame& f, const Batch& b, int k) const {
     const Hit& h = b.hit[k];
-    const Mesh& m = world.mesh;
-    const auto& tri = m.triangles[h.prim];
+    const TriangleShading& s = tri_shading[h.prim];
     const float w0 = 1.0f - h.u - h.v;
-    const Eigen::Vector3f n_raw = w0 * m.normals[tri[0]] + h.u * m.normals[tri[1]] + h.v * m.normals[tri[2]];
-    const Eigen::Vector3f n = n_raw * (1.0f / std::sqrt(n_raw.dot(n_raw)));
-    const Eigen::Vector2f uv = w0 * m.uvs[tri[0]] + h.u * m.uvs[tri[1]] + h.v * m.uvs[tri[2]];
+    Eigen::Vector3f n;
+    for (int c = 0; c < 3; ++c) n[c] = w0 * s.n[0][c] + h.u * s.n[1][c] + h.v * s.n[2][c];
+    n *= 1.0f / std::sqrt(n.dot(n));
+    const float u = w0 * s.uv[0][0] + h.u * s.uv[1][0] + h.v * s.uv[2][0];
+    const float v = w0 * s.uv[0][1] + h.u * s.uv[1][1] + h.v * s.uv[2][1];
     const Eigen::Vector3f c_world(f.org[0], f.org[1], f.org[2]);
-    const Eigen::Vector3f p_world = c_world + h.t * Eigen::Vector3f(b.dir[k][0], b.dir[k][1], b.dir[k][2]);
-    const Eigen::Vector3f albedo = render_detail::SampleAlbedo(atlas, srgb, m.materials[h.prim], uv.x(), uv.y());
+    const Eigen::Vector3f p_world(f.org[0] + h.t * b.dir[k][0], f.org[1] + h.t * b.dir[k][1], f.org[2] + h.t * b.dir[k][2]);
+    const Eigen::Vector3f albedo = render_detail::SampleAlbedo(atlas, srgb, s.material, u, v);
     return render_detail::ShadeLinear(albedo, p_world, n, c_world);
   }
 
@@ -187,7 +198,7 @@ struct EmbreeRenderer::Impl {
           const Hit& h = b.hit[k];
           depth[col + k] = h.prim == kNoHit ? kNoDepth : h.t;
           if (bare) continue;
-          labels[col + k] = h.prim == kNoHit ? kLabelNothing : world.mesh.labels[h.prim];
+          labels[col + k] = h.prim == kNoHit ? kLabelNothing : tri_shading[h.prim].label;
           if (ss == 1) {
             std::uint8_t* px = bgr + 3 * (col + k);
             if (h.prim == kNoHit) {
@@ -258,8 +269,18 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
   impl_->query = query;
   impl_->world.spec = world.spec;
   impl_->world.free_space = world.free_space;
-  impl_->world.mesh = world.mesh;
   impl_->atlas = TextureAtlas::Build(world.materials);
+  for (std::size_t t = 0; t < world.mesh.triangles.size(); ++t) {
+    TriangleShading s;
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t v = world.mesh.triangles[t][i];
+      for (int c = 0; c < 3; ++c) s.n[i][c] = world.mesh.normals[v][c];
+      for (int c = 0; c < 2; ++c) s.uv[i][c] = world.mesh.uvs[v][c];
+    }
+    s.label = world.mesh.labels[t];
+    s.material = world.mesh.materials[t];
+    impl_->tri_shading.push_back(s);
+  }
 
   // One build thread: the BVH, and so the hit reported on a shared edge, is
   // the same whatever the machine's core count.

@@ -13,13 +13,14 @@
 namespace hallway {
 
 // How primary rays are handed to Embree: one at a time (rtcIntersect1) or
-// as packets of 4, 8 or 16 along an image row (rtcIntersect4/8/16).
+// as packets of 4, 8 or 16 along an image row (rtcIntersect4/8/16). Packets
+// of 16 are the fastest on this machine (AVX-512; `hallway bench render`).
 enum class EmbreeQuery { kSingle = 1, kPacket4 = 4, kPacket8 = 8, kPacket16 = 16 };
 
 class EmbreeRenderer final : public Renderer {
  public:
   // Throws InputError for an empty or inconsistent world or bad options.
-  EmbreeRenderer(const World& world, const RenderOptions& options, EmbreeQuery query = EmbreeQuery::kPacket8);
+  EmbreeRenderer(const World& world, const RenderOptions& options, EmbreeQuery query = EmbreeQuery::kPacket16);
   ~EmbreeRenderer() override;
   EmbreeRenderer(const EmbreeRenderer&) = delete;
   EmbreeRenderer& operator=(const EmbreeRenderer&) = delete;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "engine/core/error.h"
@@ -15,6 +16,19 @@ double SrgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 
 SrgbTables::SrgbTables() {
   for (int k = 0; k < 256; ++k) decode[k] = static_cast<float>(SrgbToLinear(k / 255.0));
   for (int k = 0; k < 255; ++k) thresholds[k] = static_cast<float>(SrgbToLinear((k + 0.5) / 255.0));
+  const std::uint32_t one = 0x3F800000u;  // bits of 1.0f
+  bucket_code.resize((one >> kBucketShift) + 1);
+  for (std::uint32_t b = 0; b < bucket_code.size(); ++b) {
+    float lowest;
+    const std::uint32_t bits = b << kBucketShift;
+    std::memcpy(&lowest, &bits, sizeof lowest);
+    bucket_code[b] = EncodeBySearch(lowest);
+    // A bucket must hold at most one threshold for Encode to be exact.
+    const std::uint32_t last_bits = bits + (1u << kBucketShift) - 1;
+    float last;
+    std::memcpy(&last, &last_bits, sizeof last);
+    HALLWAY_CHECK(b == bucket_code.size() - 1 || EncodeBySearch(last) <= bucket_code[b] + 1) << "sRGB bucket " << b << " holds two thresholds";
+  }
 }
 
 TextureAtlas TextureAtlas::Build(const std::vector<Material>& materials) {
@@ -38,6 +52,8 @@ TextureAtlas TextureAtlas::Build(const std::vector<Material>& materials) {
     e.texels_per_v = static_cast<float>(t.height / static_cast<double>(m.tile_size_m[1]));
     e.wrap_u = t.width * ((16777216 + t.width - 1) / t.width);
     e.wrap_v = t.height * ((16777216 + t.height - 1) / t.height);
+    e.mask_u = (t.width & (t.width - 1)) == 0 ? t.width - 1 : -1;
+    e.mask_v = (t.height & (t.height - 1)) == 0 ? t.height - 1 : -1;
     atlas.entries.push_back(e);
     texels += static_cast<std::size_t>(t.width) * t.height;
     if (texels > (1u << 27)) ThrowInputError(where, "textures exceed 2^27 texels in total");
@@ -54,39 +70,6 @@ TextureAtlas TextureAtlas::Build(const std::vector<Material>& materials) {
     }
   }
   return atlas;
-}
-
-Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables& srgb, int m, float u, float v) {
-  const TextureAtlas::Entry& e = atlas.entries[m];
-  // Texel coordinates with texel centres at integers.
-  const float s = u * e.texels_per_u - 0.5f;
-  const float t = v * e.texels_per_v - 0.5f;
-  const float s0 = std::floor(s);
-  const float t0 = std::floor(t);
-  const float fs = s - s0;
-  const float ft = t - t0;
-  // Repeat wrapping: |s0|, |t0| <= 2^24 after clamping, so adding a
-  // positive multiple of the size >= 2^24 makes the remainder well defined.
-  const int x0 = (static_cast<int>(std::clamp(s0, -16777216.0f, 16777216.0f)) + e.wrap_u) % e.width;
-  const int y0 = (static_cast<int>(std::clamp(t0, -16777216.0f, 16777216.0f)) + e.wrap_v) % e.height;
-  const int x1 = x0 + 1 == e.width ? 0 : x0 + 1;
-  const int y1 = y0 + 1 == e.height ? 0 : y0 + 1;
-  const std::uint8_t* base = atlas.rgba.data() + static_cast<std::size_t>(e.offset) * 4;
-  const std::uint8_t* c00 = base + (static_cast<std::size_t>(y0) * e.width + x0) * 4;
-  const std::uint8_t* c10 = base + (static_cast<std::size_t>(y0) * e.width + x1) * 4;
-  const std::uint8_t* c01 = base + (static_cast<std::size_t>(y1) * e.width + x0) * 4;
-  const std::uint8_t* c11 = base + (static_cast<std::size_t>(y1) * e.width + x1) * 4;
-  Eigen::Vector3f out;
-  for (int c = 0; c < 3; ++c) {
-    const float a = srgb.decode[c00[c]];
-    const float b = srgb.decode[c10[c]];
-    const float cc = srgb.decode[c01[c]];
-    const float d = srgb.decode[c11[c]];
-    const float top = a + (b - a) * fs;
-    const float bottom = cc + (d - cc) * fs;
-    out[c] = top + (bottom - top) * ft;
-  }
-  return out;
 }
 
 }  // namespace hallway::render_detail

@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,13 +42,32 @@ struct SrgbTables {
   std::array<float, 256> decode;      // sRGB code -> linear
   std::array<float, 255> thresholds;  // linear value where code k becomes k + 1
   SrgbTables();
-  std::uint8_t Encode(float linear) const {
+
+  // The sRGB code of a linear value: the number of thresholds below it
+  // (a binary search; the GLSL mirror runs exactly this loop).
+  std::uint8_t EncodeBySearch(float linear) const {
     int idx = 0;
     for (int step = 128; step > 0; step >>= 1) {
       if (thresholds[idx + step - 1] < linear) idx += step;
     }
     return static_cast<std::uint8_t>(idx);
   }
+  // The same function, faster: the float's top bits pick a bucket that
+  // holds at most one threshold (buckets are 2^-8 wide relative, thresholds
+  // at least 0.8% apart), so one comparison finishes it. Equal to
+  // EncodeBySearch for every float (checked exhaustively in a test).
+  std::uint8_t Encode(float linear) const {
+    if (!(linear > 0.0f)) return 0;
+    if (linear >= 1.0f) return 255;
+    std::uint32_t bits;
+    std::memcpy(&bits, &linear, sizeof bits);
+    const std::uint8_t lo = bucket_code[bits >> kBucketShift];
+    return lo == 255 ? lo : static_cast<std::uint8_t>(lo + (thresholds[lo] < linear ? 1 : 0));
+  }
+
+  static constexpr int kBucketShift = 15;
+  // Code of the smallest float of each bucket of [0, 1).
+  std::vector<std::uint8_t> bucket_code;
 };
 
 // All material textures of a world packed one after the other (RGBA8, alpha
@@ -61,6 +81,8 @@ struct TextureAtlas {
     float texels_per_v = 1.0f;  // height / tile_size_m[1]
     std::int32_t wrap_u = 0;    // a multiple of width >= 2^24 (for repeat wrapping)
     std::int32_t wrap_v = 0;    // a multiple of height >= 2^24
+    std::int32_t mask_u = -1;   // width - 1 for a power-of-two width, else -1
+    std::int32_t mask_v = -1;   // height - 1 for a power-of-two height, else -1
   };
   std::vector<Entry> entries;           // one per World::materials
   std::vector<std::uint8_t> rgba;       // 4 bytes per texel
@@ -69,7 +91,41 @@ struct TextureAtlas {
 };
 
 // Linear albedo of material `m` at surface coordinates uv.
-Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables& srgb, int m, float u, float v);
+inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables& srgb, int m, float u, float v) {
+  const TextureAtlas::Entry& e = atlas.entries[m];
+  // Texel coordinates with texel centres at integers.
+  const float s = u * e.texels_per_u - 0.5f;
+  const float t = v * e.texels_per_v - 0.5f;
+  const float s0 = std::floor(s);
+  const float t0 = std::floor(t);
+  const float fs = s - s0;
+  const float ft = t - t0;
+  // Repeat wrapping: |s0|, |t0| <= 2^24 after clamping, so adding a
+  // positive multiple of the size >= 2^24 makes the remainder well defined.
+  const int xi = static_cast<int>(std::clamp(s0, -16777216.0f, 16777216.0f)) + e.wrap_u;
+  const int yi = static_cast<int>(std::clamp(t0, -16777216.0f, 16777216.0f)) + e.wrap_v;
+  // Non-negative here, so a mask equals % for power-of-two sizes.
+  const int x0 = e.mask_u >= 0 ? (xi & e.mask_u) : xi % e.width;
+  const int y0 = e.mask_v >= 0 ? (yi & e.mask_v) : yi % e.height;
+  const int x1 = x0 + 1 == e.width ? 0 : x0 + 1;
+  const int y1 = y0 + 1 == e.height ? 0 : y0 + 1;
+  const std::uint8_t* base = atlas.rgba.data() + static_cast<std::size_t>(e.offset) * 4;
+  const std::uint8_t* c00 = base + (static_cast<std::size_t>(y0) * e.width + x0) * 4;
+  const std::uint8_t* c10 = base + (static_cast<std::size_t>(y0) * e.width + x1) * 4;
+  const std::uint8_t* c01 = base + (static_cast<std::size_t>(y1) * e.width + x0) * 4;
+  const std::uint8_t* c11 = base + (static_cast<std::size_t>(y1) * e.width + x1) * 4;
+  Eigen::Vector3f out;
+  for (int c = 0; c < 3; ++c) {
+    const float a = srgb.decode[c00[c]];
+    const float b = srgb.decode[c10[c]];
+    const float cc = srgb.decode[c01[c]];
+    const float d = srgb.decode[c11[c]];
+    const float top = a + (b - a) * fs;
+    const float bottom = cc + (d - cc) * fs;
+    out[c] = top + (bottom - top) * ft;
+  }
+  return out;
+}
 
 // Linear radiance of a surface point with unit normal n_world, seen by a
 // camera (and lit by its lamp) at c_world.
