@@ -62,7 +62,10 @@ int Run(const RenderArgs& a) {
     request.seed = spec.seed;
     request.backend = *backend;
     request.render = options;
-    WriteSequence(world, request, a.out);
+    request.rig.intrinsics = K;
+    request.rig.mount = mount;
+    const SequenceSummary summary = WriteSequence(world, request, a.out);
+    std::printf("%s\n", summary.OneLine().c_str());
     return kExitOk;
   }
   const Pose2 pose = ParsePose(a.pose, "--pose");
