@@ -58,6 +58,7 @@ struct Cand {
   Vec2 psi_v = Vec2::Zero();
   OpportunityType type = OpportunityType::kObserved;
   bool full_knowledge = true;  // anchored at a dihedral or occluding endpoint
+  bool across = true;          // across its anchor's wall (not past its end)
   double length = 0.0;         // |p2 - p1| or 0
   int path = -1;
   PathDirection dir = PathDirection::kPlus;
@@ -107,13 +108,11 @@ std::optional<double> RayHit(const Vec2& p, const Vec2& d, const Vec2& a, const 
 class Extractor {
  public:
   Extractor(const Psm& psm, const Pose2& robot, const AosOptions& o) : o_(o), r_(robot.position()), heading_(robot.theta) {
-    // Segments that a gateway anchored in the field can reach.
-    const double reach = o.field_radius + o.max_gateway_length;
+    // Every segment: a gateway ray is decided by the first wall it meets,
+    // however far (a closed world leaves no ray undetermined).
     segs_.reserve(psm.SegmentCount());
     for (const Wall& w : psm.walls)
       for (const WallSegment& s : w.segments) {
-        const Segment2 s2 = s.segment();
-        if (DistanceToSegment(r_, s2) > reach) continue;
         const double len = s.length();
         if (!(len > 0)) continue;
         const Vec2 u = (s.second.p - s.first.p) / len;
@@ -191,13 +190,15 @@ class Extractor {
     double t = 0.0;
   };
 
-  // The first wall the ray p + t d (0 < t <= max_gateway_length) meets.
-  // Valid when it meets a wall end or a wall perpendicular to d there;
-  // blocked when it meets an oblique wall first.
+  // The first wall the ray p + t d (t > 0) meets. Valid when it meets a
+  // wall end or a wall perpendicular to d within max_gateway_length; blocked
+  // when it meets an oblique wall first, however far (the gateway would
+  // cross it), or a valid one farther (a ray along a corridor, not across
+  // a passage); kNone when it meets nothing (unobserved space).
   Hit CastGatewayRay(const Vec2& p, const Vec2& d) const {
     const double tol = o_.corner_tolerance;
     Hit best;
-    best.t = o_.max_gateway_length + tol;
+    best.t = std::numeric_limits<double>::infinity();
     auto offer = [&](double t, bool valid) {
       if (t < best.t - tol) {
         best.t = t;
@@ -230,7 +231,7 @@ class Extractor {
       const bool perpendicular = std::abs(d.dot(s.u)) < cos_perp_;
       offer(t, at_end || perpendicular);
     }
-    if (best.t > o_.max_gateway_length) best.kind = HitKind::kNone;
+    if (best.kind == HitKind::kValid && best.t > o_.max_gateway_length) best.kind = HitKind::kBlocked;
     return best;
   }
 
@@ -252,6 +253,7 @@ class Extractor {
       if (c.length < o_.robot_width) return;
     }
     c.full_knowledge = !indefinite;
+    c.across = !along_line;
     c.psi_v = Perp(d);
     if ((c.Centre(o_.robot_width) - r_).dot(c.psi_v) < 0) c.psi_v = -c.psi_v;
     if (!indefinite) {
@@ -272,8 +274,6 @@ class Extractor {
   }
 
   // --- step 2: duplicates, then what the robot sees -----------------------
-  static int Rank(const Cand& c) { return (c.has_p2 ? 0 : 2) + (c.full_knowledge ? 0 : 1); }
-
   void RemoveSimilar() {
     const double cos_sim = std::cos(o_.similar_gateway_angle);
     const double nominal = o_.robot_width;
@@ -286,10 +286,13 @@ class Extractor {
         const Cand& b = cands_[j];
         if (a.psi_v.dot(b.psi_v) < cos_sim) continue;
         if (SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) > o_.similar_gateway_offset) continue;
-        // Keep the better one: determined, full knowledge, shorter, first.
+        // Keep the better one: determined; shorter (the cross-section, not a
+        // slanted cut); full knowledge; across its wall; found first.
         bool keep_a = true;
-        if (Rank(a) != Rank(b)) keep_a = Rank(a) < Rank(b);
-        else if (a.has_p2 && std::abs(a.length - b.length) > o_.corner_tolerance) keep_a = a.length < b.length;
+        if (a.has_p2 != b.has_p2) keep_a = a.has_p2;
+        else if (a.has_p2 && std::abs(a.length - b.length) > o_.epsilon) keep_a = a.length < b.length;
+        else if (a.full_knowledge != b.full_knowledge) keep_a = a.full_knowledge;
+        else if (a.across != b.across) keep_a = a.across;
         if (keep_a) {
           dead[j] = 1;
         } else {

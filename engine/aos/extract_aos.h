@@ -66,7 +66,9 @@ struct AosOptions {
   // A ray meets a wall "perpendicular" to it within this angle (rad).
   double perpendicular_tolerance = 0.05;
 
-  // Furthest (m) p2 is looked for from p1; beyond it p2 is undetermined.
+  // Longest gateway (m): a ray whose first wall is farther runs along a
+  // corridor rather than across a passage, and makes no gateway. p2 is
+  // undetermined only when the ray meets no wall at all.
   double max_gateway_length = 8.0;
 
   // Endpoints closer than this (m) are one corner.

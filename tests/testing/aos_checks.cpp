@@ -96,7 +96,7 @@ bool ExpectAosInvariants(const Psm& psm, const Pose2& robot, const Aos& aos, con
       if (nav && along.norm() < options.robot_width - tol) fail(what + ": narrower than the robot");
     }
     const Vec2 centre = g.p2 ? Vec2(0.5 * (g.p1 + *g.p2)) : g.p1;
-    if ((centre - r).dot(psi_v) < -tol) fail(what + ": psi points towards the robot");
+    if (nav && (centre - r).dot(psi_v) < -tol) fail(what + ": psi points towards the robot");
     const Vec2 far = g.p2 ? *g.p2 : g.p1;
     for (const Wall& w : psm.walls)
       for (const WallSegment& s : w.segments) {

@@ -18,7 +18,8 @@ namespace hallway::testing {
 //  - path ids 0 .. paths-1, each path one or two opportunities, two on one
 //    path in opposite directions with travel directions more than 90 degrees
 //    apart; an unnavigable one has a navigable partner exactly opposite;
-//  - psi points away from the robot; every gateway lies in free space (it
+//  - psi of a navigable one points away from the robot (an unnavigable
+//    one's gateway only marks the obstacle); every gateway lies in free space (it
 //    crosses no wall, and the robot sees it without crossing one);
 //  - observed: p2 set, partially observed: p2 undetermined; determined
 //    navigable gateways are at least options.robot_width wide;
