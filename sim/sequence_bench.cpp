@@ -8,6 +8,7 @@
 
 #include "renderer/renderer.h"
 #include "sim/frame_truth.h"
+#include "sim/png_writer.h"
 #include "sim/sequence_format.h"
 #include "worlds/generate.h"
 
@@ -83,6 +84,30 @@ BENCHMARK(BM_EncodeDepthPng) PNG_ARGS;
 BENCHMARK(BM_EncodeLabelsPng) PNG_ARGS;
 BENCHMARK(BM_EncodeDepthTiff)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthToTum16)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hallway
+
+namespace hallway {
+namespace {
+
+void EncodeOwn(benchmark::State& state, const cv::Mat& m) {
+  std::vector<std::uint8_t> buf;
+  const PngOptions o{1, static_cast<PngFilter>(state.range(0) % 10), state.range(0) >= 10};
+  for (auto _ : state) {
+    EncodePng(m, o, &buf);
+    benchmark::DoNotOptimize(buf.data());
+  }
+  state.counters["kB"] = buf.size() / 1024.0;
+}
+void BM_OwnPngRgb(benchmark::State& state) { EncodeOwn(state, Frame().rgb); }
+void BM_OwnPngDepth(benchmark::State& state) { EncodeOwn(state, DepthToTum16(Frame().depth)); }
+void BM_OwnPngLabels(benchmark::State& state) { EncodeOwn(state, Frame().labels); }
+// Filters: 0 none, 1 sub, 2 up, 3 average, 4 paeth, 5 adaptive (all five).
+// 10 + filter: the same with zlib's Huffman-only strategy.
+BENCHMARK(BM_OwnPngRgb)->DenseRange(0, 5)->Arg(11)->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OwnPngDepth)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OwnPngLabels)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hallway

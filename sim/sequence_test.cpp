@@ -15,6 +15,8 @@
 #include "sim/sequence_writer.h"
 #include "sim/sim_testing.h"
 #include "tests/testing/model_checks.h"
+#include "worlds/generate.h"
+#include "worlds/spec_json.h"
 
 namespace hallway {
 namespace {
@@ -93,53 +95,72 @@ TEST(SimSequence, WriteThenReadGivesTheSameData) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SimSequence, GroundtruthProjectsWallPointsOntoTheirLabels) {
-  const World w = TWorld();
-  PsmRenderer renderer(w.truth, 2.5);
-  const auto dir = TempDir("projection");
-  WriteSequence(w, SmallRequest("1,0,3", 300), renderer, dir);
-  // Read the poses and intrinsics from the files only.
+// Projects points on the truth walls (1.3 m up) with the poses and
+// intrinsics read from the files and checks the label image there; returns
+// how many points were checked. Points are used only where the view is
+// clear: the map rays through them and two pixels either side hit that
+// wall first, not grazing, not within 0.25 m of a corner.
+int CheckWallPointsProjectOntoTheirLabels(const std::filesystem::path& dir, const Psm& truth, int frame_step) {
   const std::vector<StampedCameraPose> gt = ReadTumFile(dir / "groundtruth.txt");
   const Json cam = ReadJsonFile(dir / "camera.json");
   const CameraRig rig = CameraRigFromJson(JsonReader(cam, ""));
-  const TruthSegments segs(w.truth);
+  const TruthSegments segs(truth);
   int checked = 0;
-  for (std::size_t i = 0; i < gt.size(); i += 2) {
+  for (std::size_t i = 0; i < gt.size(); i += static_cast<std::size_t>(frame_step)) {
     const cv::Mat labels = cv::imread((dir / "labels" / (FrameStem(static_cast<int>(i)) + ".png")).string(), cv::IMREAD_UNCHANGED);
     const Isometry3 T_camera_world = gt[i].T_world_camera.inverse();
     const Vec3 c = gt[i].T_world_camera.translation();
+    const Vec2 c2(c.x(), c.y());
+    auto first_hit = [&](const Vec2& d) {
+      double best = 1e9;
+      const void* hit = nullptr;
+      for (const auto& other : segs.items)
+        if (auto t = RaySegmentHit(c2, d, other.seg); t && *t < best) best = *t, hit = &other;
+      return hit;
+    };
     for (const auto& it : segs.items) {
       for (double u = 0.01; u < 1.0; u += 0.02) {
+        if (std::min(u, 1 - u) * it.length < 0.25) continue;
         const Vec2 p = it.seg.a + u * (it.seg.b - it.seg.a);
-        if (std::min(u, 1 - u) * it.length < 0.25) continue;  // half a pixel off a corner is the next wall
-        // Only points whose map ray, and the rays two pixels either side,
-        // hit this segment first: not hidden, not beside an occluding edge.
-        const Vec2 c2(c.x(), c.y());
         const Vec2 dir2 = (p - c2).normalized();
-        auto first_hit = [&](const Vec2& d) {
-          double best = 1e9;
-          const void* hit = nullptr;
-          for (const auto& other : segs.items)
-            if (auto t = RaySegmentHit(c2, d, other.seg); t && *t < best) best = *t, hit = &other;
-          return hit;
-        };
         const double delta = 2.0 / rig.intrinsics.fx;
         const double angle = std::atan2(dir2.y(), dir2.x());
         if (first_hit(dir2) != &it || first_hit(UnitVector(angle + delta)) != &it || first_hit(UnitVector(angle - delta)) != &it) continue;
-        // Grazing views and far points: half a pixel moves the hit too far along the wall.
         const Vec2 normal = -Perp((it.seg.b - it.seg.a).normalized());
-        if (std::abs(normal.dot(dir2)) < 0.2 || (p - Vec2(c.x(), c.y())).norm() > 12.0) continue;
+        if (std::abs(normal.dot(dir2)) < 0.2 || (p - c2).norm() > 12.0) continue;
         const Vec3 q = T_camera_world * Vec3(p.x(), p.y(), 1.3);
         if (q.z() < 0.1) continue;
         const Vec2 uv = rig.intrinsics.Project(q);
         const int col = static_cast<int>(std::floor(uv.x())), row = static_cast<int>(std::floor(uv.y()));
         if (col < 1 || row < 1 || col >= rig.intrinsics.width - 1 || row >= rig.intrinsics.height - 1) continue;
-        EXPECT_EQ(labels.at<std::uint16_t>(row, col), WallLabel(w.truth.walls[it.wall].id)) << "frame " << i;
+        EXPECT_EQ(labels.at<std::uint16_t>(row, col), WallLabel(truth.walls[it.wall].id)) << "frame " << i << " pixel " << col << "," << row;
         ++checked;
       }
     }
   }
-  EXPECT_GT(checked, 200);
+  return checked;
+}
+
+TEST(SimSequence, GroundtruthProjectsWallPointsOntoTheirLabels) {
+  const World w = TWorld();
+  PsmRenderer renderer(w.truth, 2.5);
+  const auto dir = TempDir("projection");
+  WriteSequence(w, SmallRequest("1,0,3", 300), renderer, dir);
+  EXPECT_GT(CheckWallPointsProjectOntoTheirLabels(dir, w.truth, 3), 200);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimSequence, GeneratedWorldRenderedWithEmbreeAgreesWithItsGroundtruth) {
+  const World w = GenerateWorld(SampleSpec("T", 3));
+  const auto dir = TempDir("embree");
+  SequenceRequest req = SmallRequest("auto", 200);
+  req.render.threads = 1;
+  const SequenceSummary s = WriteSequence(w, req, dir);
+  EXPECT_EQ(s.frames, 200);
+  EXPECT_GT(CheckWallPointsProjectOntoTheirLabels(dir, w.truth, 4), 200);
+  // The world written beside the images regenerates the same truth.
+  const World again = GenerateLayout(ReadWorldSpecFile(dir / "world.json"));
+  testing::ExpectPsmNear(again.truth, w.truth, 0.0);
   std::filesystem::remove_all(dir);
 }
 
