@@ -2,7 +2,10 @@
 // A corridor world: its layout graph (the spec), the free space it encloses,
 // the exact complete-knowledge Psm derived from that free space, and the
 // textured mesh that renderers draw. A World is a pure function of its
-// WorldSpec (GenerateWorld in worlds/generate.h).
+// WorldSpec (GenerateWorld in worlds/generate.h). Layout kinds, the spec
+// JSON, validation and the truth rules: docs/worlds.md. Corridor
+// centrelines for planners (trimmed to the junction mouths or not):
+// worlds/layout.h.
 
 #include <cstdint>
 #include <optional>
@@ -14,8 +17,10 @@
 
 namespace hallway {
 
-// Junction kinds of the layout graph. A dead end is a corridor closed by an
-// end wall; the far end of every arm is one.
+// Junction kinds of the layout graph, implied by a node's edges (checked):
+// deadend degree 1 (a corridor closed by an end wall through the node; the
+// far end of every arm is one), L degree 2 not collinear, T degree 3 with
+// one collinear pair, Y degree 3 with none, plus degree 4.
 enum class NodeKind { kL, kT, kPlus, kY, kDeadEnd };
 
 struct GraphNode {
