@@ -90,14 +90,22 @@ struct TextureAtlas {
   static TextureAtlas Build(const std::vector<Material>& materials);
 };
 
+// floor(x), exactly, without a libm call on baseline x86-64 (floats of
+// magnitude >= 2^23 are integers already; NaN passes through).
+inline float FloorExact(float x) {
+  if (!(std::abs(x) < 8388608.0f)) return x;
+  const float t = static_cast<float>(static_cast<int>(x));
+  return t > x ? t - 1.0f : t;
+}
+
 // Linear albedo of material `m` at surface coordinates uv.
 inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables& srgb, int m, float u, float v) {
   const TextureAtlas::Entry& e = atlas.entries[m];
   // Texel coordinates with texel centres at integers.
   const float s = u * e.texels_per_u - 0.5f;
   const float t = v * e.texels_per_v - 0.5f;
-  const float s0 = std::floor(s);
-  const float t0 = std::floor(t);
+  const float s0 = FloorExact(s);
+  const float t0 = FloorExact(t);
   const float fs = s - s0;
   const float ft = t - t0;
   // Repeat wrapping: |s0|, |t0| <= 2^24 after clamping, so adding a
