@@ -1,13 +1,15 @@
 // `hallway demo`: the main job of the README on the embedded default worlds.
 // For each default world: generate it (layout, truth, mesh, materials), write
 // world.json, psm.json and world.glb, and print a summary line; then render a
-// short sequence of it with its per-frame truth and print a line for it.
+// short sequence of it (sim's ShortSequenceRequest: route auto, 320 x 133
+// pixels) with its per-frame truth, and print a line for it.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "engine/model/model_json.h"
+#include "sim/sequence_writer.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "worlds/assimp_io.h"
@@ -20,6 +22,7 @@ namespace {
 struct DemoArgs {
   std::string out = "out/demo";
   bool no_sequences = false;
+  int max_frames = 300;
 };
 
 std::string WorldSummary(const World& world) {
@@ -55,7 +58,10 @@ int RunDemo(const DemoArgs& args) {
     WriteJsonFile(dir / "world.json", ToJson(spec));
     WritePsmFile(dir / "psm.json", world.truth);
     ExportWorldMesh(world, dir / "world.glb", MeshFormat::kGlb);
-    std::printf("world %-14s %s (%.1f ms)\n", name.c_str(), WorldSummary(world).c_str(), ms);
+    std::printf("world    %-12s %s (%.1f ms)\n", name.c_str(), WorldSummary(world).c_str(), ms);
+    if (!args.no_sequences)
+      std::printf("sequence %-12s %s\n", name.c_str(), WriteShortSequence(world, dir / "sequence", args.max_frames).c_str());
+    std::fflush(stdout);
   }
   return kExitOk;
 }
@@ -67,6 +73,7 @@ void AddDemoCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("demo", "The main job: generate every embedded default world, render a sequence of each, print summaries");
   cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
   cmd->add_flag("--no-sequences", args->no_sequences, "Only generate the worlds");
+  cmd->add_option("--max-frames", args->max_frames, "Frames per sequence at most")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->callback([args] { RunCommand("demo", [&] { return RunDemo(*args); }); });
 }
 
