@@ -1,6 +1,7 @@
 // Google Benchmark of ExtractAos on hand-built models (the engine links no
-// world generator): a plus junction, and a comb network of 22 walls (a
-// 40 m corridor crossed by three corridors), at a junction and mid-corridor.
+// world generator): a plus junction, and a comb network (a 40 m corridor
+// crossed by three corridors: 12 walls), at a junction and mid-corridor.
+// `hallway bench aos` times generated worlds (a 20-wall network).
 #include <benchmark/benchmark.h>
 
 #include "engine/aos/extract_aos.h"
