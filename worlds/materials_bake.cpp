@@ -87,45 +87,47 @@ class WhiteNoise {
   std::uint64_t key_;
 };
 
-// A float RGB image that becomes the RGB8 texture.
+// The RGB8 texture being painted: colours in [0, 1] are clamped and rounded
+// as they are written (no float copy of the image: fresh memory is costly).
 class Canvas {
  public:
-  Canvas(int width, int height) : width_(width), height_(height), px_(static_cast<std::size_t>(width) * height) {}
+  Canvas(int width, int height) : width_(width), height_(height), px_(static_cast<std::size_t>(width) * height * 3) {}
   int width() const { return width_; }
   int height() const { return height_; }
-  Rgb& At(int x, int y) { return px_[static_cast<std::size_t>(y) * width_ + x]; }
-  void Fill(const Rgb& c) { std::fill(px_.begin(), px_.end(), c); }
+  void Set(int x, int y, const Rgb& c) {
+    std::uint8_t* p = &px_[(static_cast<std::size_t>(y) * width_ + x) * 3];
+    for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+  }
+  void Fill(const Rgb& c) {
+    for (int y = 0; y < height_; ++y) {
+      for (int x = 0; x < width_; ++x) Set(x, y, c);
+    }
+  }
   // Fills texels whose centre lies in [x0, x1) x [y0, y1) (texel units).
   void FillRect(double x0, double y0, double x1, double y1, const Rgb& c) {
     for (int y = std::max(0, static_cast<int>(std::ceil(y0 - 0.5))); y < height_ && y + 0.5 < y1; ++y) {
-      for (int x = std::max(0, static_cast<int>(std::ceil(x0 - 0.5))); x < width_ && x + 0.5 < x1; ++x) At(x, y) = c;
+      for (int x = std::max(0, static_cast<int>(std::ceil(x0 - 0.5))); x < width_ && x + 0.5 < x1; ++x) Set(x, y, c);
     }
   }
   void FillDisc(double cx, double cy, double r, const Rgb& c) {
     for (int y = std::max(0, static_cast<int>(cy - r)); y < height_ && y <= cy + r; ++y) {
       for (int x = std::max(0, static_cast<int>(cx - r)); x < width_ && x <= cx + r; ++x) {
         const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
-        if (dx * dx + dy * dy <= r * r) At(x, y) = c;
+        if (dx * dx + dy * dy <= r * r) Set(x, y, c);
       }
     }
   }
-  Texture ToTexture() const {
+  Texture ToTexture() && {
     Texture t;
     t.width = width_;
     t.height = height_;
-    t.rgb.resize(px_.size() * 3);
-    for (std::size_t k = 0; k < px_.size(); ++k) {
-      for (int c = 0; c < 3; ++c) {
-        const float v = std::clamp(px_[k][c], 0.0f, 1.0f);
-        t.rgb[3 * k + c] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);  // round half up
-      }
-    }
+    t.rgb = std::move(px_);
     return t;
   }
 
  private:
   int width_, height_;
-  std::vector<Rgb> px_;
+  std::vector<std::uint8_t> px_;
 };
 
 Rgb Scale(const Rgb& c, double s) {
@@ -151,7 +153,7 @@ void PaintWall(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
     for (int x = 0; x < canvas.width(); ++x) {
       const double s = 1.0 + blotch * 2.0 * (noise.At(x, y) - 0.5) +
                        speckle * (grain.At(static_cast<std::uint64_t>(y) * canvas.width() + x) - 0.5);
-      canvas.At(x, y) = Scale(r.base_rgb, s);
+      canvas.Set(x, y, Scale(r.base_rgb, s));
     }
   }
 }
@@ -172,11 +174,11 @@ void PaintFloor(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
       const int gx = x % tw, gy = y % th;
       const float g = grain.At(static_cast<std::uint64_t>(y) * canvas.width() + x);
       if (gx < 2 || gy < 2) {
-        canvas.At(x, y) = Scale(grout, 1.0 + 0.1 * (g - 0.5));
+        canvas.Set(x, y, Scale(grout, 1.0 + 0.1 * (g - 0.5)));
         continue;
       }
       const double s = shade[(y / th) * kTiles + x / tw] * (1.0 + 0.16 * (noise.At(x, y) - 0.5)) * (1.0 + 0.06 * (g - 0.5));
-      canvas.At(x, y) = Scale(r.base_rgb, s);
+      canvas.Set(x, y, Scale(r.base_rgb, s));
     }
   }
 }
@@ -195,11 +197,11 @@ void PaintCeiling(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
     for (int x = 0; x < canvas.width(); ++x) {
       const int gx = x % tw, gy = y % th;
       if (gx < 2 || gy < 2) {
-        canvas.At(x, y) = bar;
+        canvas.Set(x, y, bar);
       } else if (x / tw == light_x && y / th == light_y) {
-        canvas.At(x, y) = (gx % 8 == 0) ? Scale(light, 0.9) : light;
+        canvas.Set(x, y, (gx % 8 == 0) ? Scale(light, 0.9) : light);
       } else {
-        canvas.At(x, y) = Scale(r.base_rgb, 1.0 + 0.10 * (grain.At(static_cast<std::uint64_t>(y) * canvas.width() + x) - 0.5));
+        canvas.Set(x, y, Scale(r.base_rgb, 1.0 + 0.10 * (grain.At(static_cast<std::uint64_t>(y) * canvas.width() + x) - 0.5)));
       }
     }
   }
@@ -214,7 +216,7 @@ void PaintBaseboard(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
       double s = 1.0 + 0.25 * (grain.At(x, y) - 0.5) +
                  0.08 * (speck.At(static_cast<std::uint64_t>(y) * canvas.width() + x) - 0.5);
       if (y >= canvas.height() - 3) s *= 1.5;  // bevelled top edge catches the light
-      canvas.At(x, y) = Scale(r.base_rgb, s);
+      canvas.Set(x, y, Scale(r.base_rgb, s));
     }
   }
 }
@@ -227,7 +229,7 @@ void PaintDoor(const MaterialRecipe& r, Rng rng, Canvas& canvas) {
   const double px_per_m_y = h / static_cast<double>(r.tile_size_m[1]);
   const Rgb frame = Scale(r.base_rgb, 0.6);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) canvas.At(x, y) = Scale(r.base_rgb, 1.0 + 0.3 * (grain.At(x, y) - 0.5));
+    for (int x = 0; x < w; ++x) canvas.Set(x, y, Scale(r.base_rgb, 1.0 + 0.3 * (grain.At(x, y) - 0.5)));
   }
   const double fx = 0.05 * px_per_m_x, fy = 0.05 * px_per_m_y;  // 5 cm frame
   canvas.FillRect(0, 0, fx, h, frame);
@@ -338,7 +340,7 @@ Material BakeMaterial(const MaterialRecipe& recipe) {
   }
   Material m;
   m.name = recipe.name;
-  m.albedo = canvas.ToTexture();
+  m.albedo = std::move(canvas).ToTexture();
   m.tile_size_m = recipe.tile_size_m;
   m.bake_key = RecipeKey(recipe);
   return m;
