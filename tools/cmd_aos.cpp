@@ -29,7 +29,15 @@ int RunAos(const AosArgs& args) {
   if (args.at.empty()) ThrowInputError("--at", "required (X,Y,THETA)");
   const Pose2 robot = ParsePose(args.at, "--at");
   std::string why;
-  if (!args.options.IsValid(&why)) ThrowInputError("--" + why.substr(0, why.find(':')), why.substr(why.find(':') + 2));
+  if (!args.options.IsValid(&why)) {
+    // Name the flag when the option has one.
+    const std::string field = why.substr(0, why.find(':'));
+    const std::string flag = field == "field_radius"                ? "--field-radius"
+                             : field == "robot_width"               ? "--robot-width"
+                             : field == "path_similarity_threshold" ? "--path-threshold"
+                                                                    : field;
+    ThrowInputError(flag, why.substr(why.find(':') + 2));
+  }
   const Psm psm = ReadPsmFile(args.psm_file);
   const Aos aos = ExtractAos(psm, robot, args.options);
   if (!args.png.empty()) {

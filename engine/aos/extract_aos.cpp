@@ -47,6 +47,7 @@ struct Seg {
   Vec2 n;        // unit normal into free space
   double len;
   EndpointType ta, tb;
+  int wall;  // index of its Wall in the Psm
 };
 
 // A gateway being built. g is the unit direction p1 -> p2 (or the ray when
@@ -111,13 +112,16 @@ class Extractor {
     // Every segment: a gateway ray is decided by the first wall it meets,
     // however far (a closed world leaves no ray undetermined).
     segs_.reserve(psm.SegmentCount());
-    for (const Wall& w : psm.walls)
+    int wall_index = 0;
+    for (const Wall& w : psm.walls) {
+      ++wall_index;
       for (const WallSegment& s : w.segments) {
         const double len = s.length();
         if (!(len > 0)) continue;
         const Vec2 u = (s.second.p - s.first.p) / len;
-        segs_.push_back({s.first.p, s.second.p, u, -Perp(u), len, s.first.type, s.second.type});
+        segs_.push_back({s.first.p, s.second.p, u, -Perp(u), len, s.first.type, s.second.type, wall_index});
       }
+    }
     cos_perp_ = std::sin(o.perpendicular_tolerance);  // |cos| of the angle to a perpendicular wall
   }
 
@@ -144,13 +148,13 @@ class Extractor {
         const Vec2 e = end == 0 ? s.u : Vec2(-s.u);  // along the segment, away from p
         // Of the four directions, e runs along the segment and -n behind the
         // wall: only n (across the free space) and -e (past the end) remain.
-        TryGateway(p, type, s.n, e, s.n, /*along_line=*/false);
+        TryGateway(p, type, s.n, e, s.n, /*along_line=*/false, s.wall);
         // Past the end along the wall line: the seed's gateway across an
         // opening at an occluding end, and the frontier at an indefinite
         // one. At a dihedral corner the other wall's perpendicular covers
         // it when the walls are perpendicular; when they are not it would
         // cut through the junction (a skew branch, unequal widths).
-        if (type != EndpointType::kDihedral) TryGateway(p, type, -e, e, s.n, /*along_line=*/true);
+        if (type != EndpointType::kDihedral) TryGateway(p, type, -e, e, s.n, /*along_line=*/true, s.wall);
       }
     }
   }
@@ -188,6 +192,7 @@ class Extractor {
   struct Hit {
     HitKind kind = HitKind::kNone;
     double t = 0.0;
+    int same_line_wall = -1;  // the wall whose collinear segment the ray reached (an opening's far end)
   };
 
   // The first wall the ray p + t d (t > 0) meets. Valid when it meets a
@@ -199,13 +204,17 @@ class Extractor {
     const double tol = o_.corner_tolerance;
     Hit best;
     best.t = std::numeric_limits<double>::infinity();
-    auto offer = [&](double t, bool valid) {
+    auto offer = [&](double t, bool valid, int same_line_wall) {
       if (t < best.t - tol) {
         best.t = t;
         best.kind = valid ? HitKind::kValid : HitKind::kBlocked;
-      } else if (t <= best.t + tol && valid && best.kind == HitKind::kBlocked) {
-        best.kind = HitKind::kValid;
-        best.t = std::min(best.t, t);
+        best.same_line_wall = same_line_wall;
+      } else if (t <= best.t + tol) {
+        if (valid && best.kind == HitKind::kBlocked) {
+          best.kind = HitKind::kValid;
+          best.t = std::min(best.t, t);
+        }
+        if (same_line_wall >= 0) best.same_line_wall = same_line_wall;
       }
     };
     for (const Seg& s : segs_) {
@@ -219,7 +228,7 @@ class Extractor {
         const double lo = std::min(ta, tb), hi = std::max(ta, tb);
         if (hi <= tol) continue;  // behind, or ends at p
         if (lo <= tol) return {HitKind::kBlocked, 0.0};  // p inside a wall
-        offer(lo, true);
+        offer(lo, true, s.wall);
         continue;
       }
       const double t = Cross(w, e) / den;
@@ -229,20 +238,21 @@ class Extractor {
       if (ul < -tol || ul > s.len + tol) continue;
       const bool at_end = ul < tol || ul > s.len - tol;
       const bool perpendicular = std::abs(d.dot(s.u)) < cos_perp_;
-      offer(t, at_end || perpendicular);
+      offer(t, at_end || perpendicular, -1);
     }
     if (best.kind == HitKind::kValid && best.t > o_.max_gateway_length) best.kind = HitKind::kBlocked;
     return best;
   }
 
-  void TryGateway(const Vec2& p, EndpointType type, const Vec2& d, const Vec2& e, const Vec2& n_wall, bool along_line) {
+  void TryGateway(const Vec2& p, EndpointType type, const Vec2& d, const Vec2& e, const Vec2& n_wall, bool along_line, int wall) {
     if (!FreeDirection(p, d)) return;
     const Hit hit = CastGatewayRay(p, d);
     if (hit.kind == HitKind::kBlocked) return;
     const bool indefinite = type == EndpointType::kIndefinite;
-    // Past an indefinite end the wall probably goes on: a gateway along its
-    // line means something only when another wall bounds it.
-    if (indefinite && along_line && hit.kind == HitKind::kNone) return;
+    // Past the end along the wall line, the seed's rule: p2 is the other end
+    // of an opening of the same wall. (Anything else cuts slanted through a
+    // junction; past an indefinite end the wall may simply go on.)
+    if (along_line && (hit.kind != HitKind::kValid || hit.same_line_wall != wall)) return;
     Cand c;
     c.p1 = p;
     c.g = d;
