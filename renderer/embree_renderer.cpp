@@ -22,7 +22,7 @@ using render_detail::TextureAtlas;
 
 namespace {
 
-constexpr int kTile = 16;
+constexpr int kBandRows = 4;
 constexpr unsigned kNoHit = RTC_INVALID_GEOMETRY_ID;
 
 // Embree's packet types by width.
@@ -30,13 +30,6 @@ template <int N> struct Packet;
 template <> struct Packet<4> { using Type = RTCRayHit4; static void Intersect(const int* v, RTCScene s, RTCIntersectContext* c, Type* r) { rtcIntersect4(v, s, c, r); } };
 template <> struct Packet<8> { using Type = RTCRayHit8; static void Intersect(const int* v, RTCScene s, RTCIntersectContext* c, Type* r) { rtcIntersect8(v, s, c, r); } };
 template <> struct Packet<16> { using Type = RTCRayHit16; static void Intersect(const int* v, RTCScene s, RTCIntersectContext* c, Type* r) { rtcIntersect16(v, s, c, r); } };
-
-struct Hit {
-  float t = 0.0f;
-  unsigned prim = kNoHit;
-  float u = 0.0f;
-  float v = 0.0f;
-};
 
 // Camera data in float, shared by every ray of one Render call.
 struct RayFrame {
@@ -55,13 +48,6 @@ struct RayFrame {
     inv_fx = static_cast<float>(1.0 / K.fx);
     inv_fy = static_cast<float>(1.0 / K.fy);
   }
-  // World direction of the ray through image point (u, v), camera z = 1,
-  // so the hit distance is the z-depth.
-  void Direction(float u, float v, float d[3]) const {
-    const float x = (u - cx) * inv_fx;
-    const float y = (v - cy) * inv_fy;
-    for (int i = 0; i < 3; ++i) d[i] = r[i][0] * x + r[i][1] * y + r[i][2];
-  }
 };
 
 // What shading needs of one triangle, gathered in one place.
@@ -72,14 +58,47 @@ struct TriangleShading {
   std::uint16_t material;
 };
 
-// A batch of up to 16 image points to trace together.
+constexpr int kBatch = 16;
+
+// A batch of up to 16 image points traced and shaded together, in
+// structure-of-arrays form so the shading loops vectorise (SSE, 4 lanes;
+// the same IEEE operations in the same order as scalar code, so the bytes
+// do not depend on the vector width).
 struct Batch {
   int n = 0;
-  float u[16];
-  float v[16];
-  Hit hit[16];
-  float dir[16][3];
+  alignas(64) float u[kBatch];
+  alignas(64) float v[kBatch];
+  alignas(64) float dir[3][kBatch];  // world direction, camera z = 1: the hit distance is the z-depth
+  alignas(64) float t[kBatch];       // hit distance (0 where nothing was hit)
+  alignas(64) unsigned prim[kBatch]; // hit triangle or kNoHit
+  alignas(64) float bu[kBatch];      // barycentrics of the hit
+  alignas(64) float bv[kBatch];
+
+  // World directions of the rays through (u, v).
+  void Directions(const RayFrame& f) {
+    for (int k = 0; k < kBatch; ++k) {
+      const float x = (u[k] - f.cx) * f.inv_fx;
+      const float y = (v[k] - f.cy) * f.inv_fy;
+      for (int i = 0; i < 3; ++i) dir[i][k] = f.r[i][0] * x + f.r[i][1] * y + f.r[i][2];
+    }
+  }
+  void SetHit(int k, bool hit, float tfar, unsigned primID, float hu, float hv) {
+    t[k] = hit ? tfar : 0.0f;
+    prim[k] = hit ? primID : kNoHit;
+    bu[k] = hit ? hu : 0.0f;
+    bv[k] = hit ? hv : 0.0f;
+  }
 };
+
+// floor(x) as render_detail::FloorExact, written without branches so the
+// loop around it vectorises.
+inline float FloorSelect(float x) {
+  const bool small = std::abs(x) < 8388608.0f;
+  const float xs = small ? x : 0.0f;
+  const float t = static_cast<float>(static_cast<int>(xs));
+  const float r = t > xs ? t - 1.0f : t;
+  return small ? r : x;
+}
 
 }  // namespace
 
@@ -99,7 +118,7 @@ struct EmbreeRenderer::Impl {
   }
 
   void Trace(const RayFrame& f, RTCIntersectContext* ctx, Batch& b) const {
-    for (int k = 0; k < b.n; ++k) f.Direction(b.u[k], b.v[k], b.dir[k]);
+    b.Directions(f);
     const int width = static_cast<int>(query);
     if (width == 1) {
       for (int k = 0; k < b.n; ++k) {
@@ -107,9 +126,9 @@ struct EmbreeRenderer::Impl {
         rh.ray.org_x = f.org[0];
         rh.ray.org_y = f.org[1];
         rh.ray.org_z = f.org[2];
-        rh.ray.dir_x = b.dir[k][0];
-        rh.ray.dir_y = b.dir[k][1];
-        rh.ray.dir_z = b.dir[k][2];
+        rh.ray.dir_x = b.dir[0][k];
+        rh.ray.dir_y = b.dir[1][k];
+        rh.ray.dir_z = b.dir[2][k];
         rh.ray.tnear = 0.0f;
         rh.ray.tfar = std::numeric_limits<float>::infinity();
         rh.ray.time = 0.0f;
@@ -119,7 +138,7 @@ struct EmbreeRenderer::Impl {
         rh.hit.geomID = kNoHit;
         rh.hit.primID = kNoHit;
         rtcIntersect1(scene, ctx, &rh);
-        b.hit[k] = rh.hit.geomID == kNoHit ? Hit{} : Hit{rh.ray.tfar, rh.hit.primID, rh.hit.u, rh.hit.v};
+        b.SetHit(k, rh.hit.geomID != kNoHit, rh.ray.tfar, rh.hit.primID, rh.hit.u, rh.hit.v);
       }
       return;
     }
@@ -136,13 +155,12 @@ struct EmbreeRenderer::Impl {
       for (int k = 0; k < N; ++k) {
         const int i = start + k;
         valid[k] = i < b.n ? -1 : 0;
-        const int s = i < b.n ? i : start;
         rh.ray.org_x[k] = f.org[0];
         rh.ray.org_y[k] = f.org[1];
         rh.ray.org_z[k] = f.org[2];
-        rh.ray.dir_x[k] = b.dir[s][0];
-        rh.ray.dir_y[k] = b.dir[s][1];
-        rh.ray.dir_z[k] = b.dir[s][2];
+        rh.ray.dir_x[k] = b.dir[0][i];  // i < kBatch; entries past n hold a valid copy
+        rh.ray.dir_y[k] = b.dir[1][i];
+        rh.ray.dir_z[k] = b.dir[2][i];
         rh.ray.tnear[k] = 0.0f;
         rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
         rh.ray.time[k] = 0.0f;
@@ -154,25 +172,94 @@ struct EmbreeRenderer::Impl {
       }
       Packet<N>::Intersect(valid, scene, ctx, &rh);
       for (int k = 0; k < N && start + k < b.n; ++k)
-        b.hit[start + k] = rh.hit.geomID[k] == kNoHit ? Hit{} : Hit{rh.ray.tfar[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k]};
+        b.SetHit(start + k, rh.hit.geomID[k] != kNoHit, rh.ray.tfar[k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k]);
     }
   }
 
-  // Linear radiance of hit k of batch b (barycentric interpolation of the
-  // vertex normals and uvs, then renderer/shading.h).
-  Eigen::Vector3f Shade(const RayFrame& f, const Batch& b, int k) const {
-    const Hit& h = b.hit[k];
-    const TriangleShading& s = tri_shading[h.prim];
-    const float w0 = 1.0f - h.u - h.v;
-    Eigen::Vector3f n;
-    for (int c = 0; c < 3; ++c) n[c] = w0 * s.n[0][c] + h.u * s.n[1][c] + h.v * s.n[2][c];
-    n *= 1.0f / std::sqrt(n.dot(n));
-    const float u = w0 * s.uv[0][0] + h.u * s.uv[1][0] + h.v * s.uv[2][0];
-    const float v = w0 * s.uv[0][1] + h.u * s.uv[1][1] + h.v * s.uv[2][1];
-    const Eigen::Vector3f c_world(f.org[0], f.org[1], f.org[2]);
-    const Eigen::Vector3f p_world(f.org[0] + h.t * b.dir[k][0], f.org[1] + h.t * b.dir[k][1], f.org[2] + h.t * b.dir[k][2]);
-    const Eigen::Vector3f albedo = render_detail::SampleAlbedo(atlas, srgb, s.material, u, v);
-    return render_detail::ShadeLinear(albedo, p_world, n, c_world);
+  // Linear radiance of every point of batch b (all kBatch entries; entries
+  // that hit nothing get some value the caller ignores): barycentric
+  // interpolation of the vertex normals and uvs, then renderer/shading.h's
+  // SampleAlbedo and ShadeLinear, operation for operation (Eigen's Vector3f
+  // dot product is n0^2 + (n1^2 + n2^2)), one stage at a time across the
+  // batch so that the arithmetic vectorises.
+  void ShadeBatch(const RayFrame& f, const Batch& b, float lin[3][kBatch]) const {
+    alignas(64) float vn[3][3][kBatch];   // vertex i, component c
+    alignas(64) float vuv[3][2][kBatch];
+    alignas(64) float tpu[kBatch], tpv[kBatch];
+    int mat[kBatch];
+    for (int k = 0; k < kBatch; ++k) {
+      const TriangleShading& s = tri_shading[b.prim[k] == kNoHit ? 0u : b.prim[k]];
+      for (int i = 0; i < 3; ++i) {
+        for (int c = 0; c < 3; ++c) vn[i][c][k] = s.n[i][c];
+        for (int c = 0; c < 2; ++c) vuv[i][c][k] = s.uv[i][c];
+      }
+      mat[k] = s.material;
+      tpu[k] = atlas.entries[s.material].texels_per_u;
+      tpv[k] = atlas.entries[s.material].texels_per_v;
+    }
+    // Geometry and lighting (everything but the albedo).
+    alignas(64) float light[kBatch], fs[kBatch], ft[kBatch], s0[kBatch], t0[kBatch];
+    const float inv_range2 = 1.0f / (render_detail::kLampRange * render_detail::kLampRange);
+    for (int k = 0; k < kBatch; ++k) {
+      const float hu = b.bu[k], hv = b.bv[k];
+      const float w0 = 1.0f - hu - hv;
+      float n[3];
+      for (int c = 0; c < 3; ++c) n[c] = w0 * vn[0][c][k] + hu * vn[1][c][k] + hv * vn[2][c][k];
+      const float inv_n = 1.0f / std::sqrt(n[0] * n[0] + (n[1] * n[1] + n[2] * n[2]));
+      for (int c = 0; c < 3; ++c) n[c] *= inv_n;
+      const float u = w0 * vuv[0][0][k] + hu * vuv[1][0][k] + hv * vuv[2][0][k];
+      const float v = w0 * vuv[0][1][k] + hu * vuv[1][1][k] + hv * vuv[2][1][k];
+      // ShadeLinear
+      const float lx = f.org[0] - (f.org[0] + b.t[k] * b.dir[0][k]);
+      const float ly = f.org[1] - (f.org[1] + b.t[k] * b.dir[1][k]);
+      const float lz = f.org[2] - (f.org[2] + b.t[k] * b.dir[2][k]);
+      const float d2 = lx * lx + ly * ly + lz * lz;
+      const float inv_d = 1.0f / std::sqrt(d2);
+      const float dot_l = (n[0] * lx + n[1] * ly + n[2] * lz) * inv_d;
+      const float cos_l = 0.0f < dot_l ? dot_l : 0.0f;
+      const float lamp = render_detail::kLampGain * cos_l / (1.0f + d2 * inv_range2);
+      const float nz = 0.0f < n[2] ? n[2] : 0.0f;
+      const float overhead = render_detail::kOverheadGain * nz;
+      light[k] = render_detail::kAmbient + lamp + overhead;
+      // SampleAlbedo, the float part.
+      const float s = u * tpu[k] - 0.5f;
+      const float t = v * tpv[k] - 0.5f;
+      s0[k] = FloorSelect(s);
+      t0[k] = FloorSelect(t);
+      fs[k] = s - s0[k];
+      ft[k] = t - t0[k];
+    }
+    // Texel fetches (scalar gathers) and sRGB decode.
+    alignas(64) float a[3][kBatch], bb[3][kBatch], cc[3][kBatch], dd[3][kBatch];
+    const float* decode = srgb.decode.data();
+    for (int k = 0; k < kBatch; ++k) {
+      const TextureAtlas::Entry& e = atlas.entries[mat[k]];
+      const int xi = static_cast<int>(std::clamp(s0[k], -16777216.0f, 16777216.0f)) + e.wrap_u;
+      const int yi = static_cast<int>(std::clamp(t0[k], -16777216.0f, 16777216.0f)) + e.wrap_v;
+      const int x0 = e.mask_u >= 0 ? (xi & e.mask_u) : xi % e.width;
+      const int y0 = e.mask_v >= 0 ? (yi & e.mask_v) : yi % e.height;
+      const int x1 = x0 + 1 == e.width ? 0 : x0 + 1;
+      const int y1 = y0 + 1 == e.height ? 0 : y0 + 1;
+      const std::uint8_t* base = atlas.rgba.data() + static_cast<std::size_t>(e.offset) * 4;
+      const std::uint8_t* c00 = base + (static_cast<std::size_t>(y0) * e.width + x0) * 4;
+      const std::uint8_t* c10 = base + (static_cast<std::size_t>(y0) * e.width + x1) * 4;
+      const std::uint8_t* c01 = base + (static_cast<std::size_t>(y1) * e.width + x0) * 4;
+      const std::uint8_t* c11 = base + (static_cast<std::size_t>(y1) * e.width + x1) * 4;
+      for (int c = 0; c < 3; ++c) {
+        a[c][k] = decode[c00[c]];
+        bb[c][k] = decode[c10[c]];
+        cc[c][k] = decode[c01[c]];
+        dd[c][k] = decode[c11[c]];
+      }
+    }
+    // Bilinear blend and light.
+    for (int c = 0; c < 3; ++c) {
+      for (int k = 0; k < kBatch; ++k) {
+        const float top = a[c][k] + (bb[c][k] - a[c][k]) * fs[k];
+        const float bottom = cc[c][k] + (dd[c][k] - cc[c][k]) * fs[k];
+        lin[c][k] = (top + (bottom - top) * ft[k]) * light[k];
+      }
+    }
   }
 
   // One tile of the full render (bare = depth only, no shading).
@@ -181,34 +268,34 @@ struct EmbreeRenderer::Impl {
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     const int ss = options.supersampling;
-    const int width = std::max(1, static_cast<int>(query));
+    const int width = std::min(kBatch, std::max(1, static_cast<int>(query)));
     Batch b;
+    alignas(64) float lin[3][kBatch];
     for (int row = y0; row < y1; ++row) {
       float* depth = out.depth.ptr<float>(row);
       std::uint16_t* labels = bare ? nullptr : out.labels.ptr<std::uint16_t>(row);
       std::uint8_t* bgr = bare ? nullptr : out.rgb.ptr<std::uint8_t>(row);
-      for (int col = x0; col < x1; col += std::min(width, 16)) {
-        b.n = std::min(std::min(width, 16), x1 - col);
-        for (int k = 0; k < b.n; ++k) {
-          b.u[k] = static_cast<float>(col + k) + 0.5f;
+      for (int col = x0; col < x1; col += width) {
+        b.n = std::min(width, x1 - col);
+        for (int k = 0; k < kBatch; ++k) {
+          b.u[k] = static_cast<float>(col + (k < b.n ? k : 0)) + 0.5f;
           b.v[k] = static_cast<float>(row) + 0.5f;
         }
         Trace(f, &ctx, b);
-        for (int k = 0; k < b.n; ++k) {
-          const Hit& h = b.hit[k];
-          depth[col + k] = h.prim == kNoHit ? kNoDepth : h.t;
-          if (bare) continue;
-          labels[col + k] = h.prim == kNoHit ? kLabelNothing : tri_shading[h.prim].label;
-          if (ss == 1) {
-            std::uint8_t* px = bgr + 3 * (col + k);
-            if (h.prim == kNoHit) {
-              px[0] = px[1] = px[2] = 0;
-            } else {
-              const Eigen::Vector3f lin = Shade(f, b, k);
-              px[0] = srgb.Encode(lin.z());
-              px[1] = srgb.Encode(lin.y());
-              px[2] = srgb.Encode(lin.x());
-            }
+        for (int k = 0; k < b.n; ++k) depth[col + k] = b.prim[k] == kNoHit ? kNoDepth : b.t[k];
+        if (bare) continue;
+        for (int k = 0; k < b.n; ++k) labels[col + k] = b.prim[k] == kNoHit ? kLabelNothing : tri_shading[b.prim[k]].label;
+        if (ss != 1) continue;
+        for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
+        ShadeBatch(f, b, lin);
+        std::uint8_t* px = bgr + 3 * col;
+        for (int k = 0; k < b.n; ++k, px += 3) {
+          if (b.prim[k] == kNoHit) {
+            px[0] = px[1] = px[2] = 0;
+          } else {
+            px[0] = srgb.Encode(lin[2][k]);
+            px[1] = srgb.Encode(lin[1][k]);
+            px[2] = srgb.Encode(lin[0][k]);
           }
         }
       }
@@ -220,37 +307,38 @@ struct EmbreeRenderer::Impl {
     for (int row = y0; row < y1; ++row) {
       std::uint8_t* bgr = out.rgb.ptr<std::uint8_t>(row);
       for (int col = x0; col < x1; ++col) {
-        Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+        float sum[3] = {0.0f, 0.0f, 0.0f};
         for (int a = 0; a < ss; ++a) {
           b.n = ss;
-          for (int k = 0; k < ss; ++k) {
-            b.u[k] = static_cast<float>(col) + (static_cast<float>(k) + 0.5f) / static_cast<float>(ss);
+          for (int k = 0; k < kBatch; ++k) {
+            const int kk = k < ss ? k : 0;
+            b.u[k] = static_cast<float>(col) + (static_cast<float>(kk) + 0.5f) / static_cast<float>(ss);
             b.v[k] = static_cast<float>(row) + (static_cast<float>(a) + 0.5f) / static_cast<float>(ss);
           }
           Trace(f, &ctx, b);
+          for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
+          ShadeBatch(f, b, lin);
           for (int k = 0; k < ss; ++k)
-            if (b.hit[k].prim != kNoHit) sum += Shade(f, b, k);
+            if (b.prim[k] != kNoHit)
+              for (int c = 0; c < 3; ++c) sum[c] += lin[c][k];
         }
-        const Eigen::Vector3f lin = sum * inv;
         std::uint8_t* px = bgr + 3 * col;
-        px[0] = srgb.Encode(lin.z());
-        px[1] = srgb.Encode(lin.y());
-        px[2] = srgb.Encode(lin.x());
+        px[0] = srgb.Encode(sum[2] * inv);
+        px[1] = srgb.Encode(sum[1] * inv);
+        px[2] = srgb.Encode(sum[0] * inv);
       }
     }
   }
 
   void RenderAll(const PinholeIntrinsics& K, const Isometry3& T_world_camera, bool bare, RenderedImage& out) const {
     const RayFrame f(K, T_world_camera);
-    const int tiles_x = (K.width + kTile - 1) / kTile;
-    const int tiles_y = (K.height + kTile - 1) / kTile;
-    const int tiles = tiles_x * tiles_y;
+    // Tiles are bands of whole rows, so two threads never write into the
+    // same cache line except where one band's last row meets the next's.
+    const int tiles = (K.height + kBandRows - 1) / kBandRows;
     std::atomic<int> next{0};  // hands out tiles; each pixel's value does not depend on who renders it
     auto work = [&] {
-      for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1)) {
-        const int tx = t % tiles_x, ty = t / tiles_x;
-        RenderTile(f, tx * kTile, ty * kTile, std::min(K.width, (tx + 1) * kTile), std::min(K.height, (ty + 1) * kTile), bare, out);
-      }
+      for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1))
+        RenderTile(f, 0, t * kBandRows, K.width, std::min(K.height, (t + 1) * kBandRows), bare, out);
     };
     int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::min(threads, tiles);

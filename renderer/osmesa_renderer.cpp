@@ -142,7 +142,7 @@ struct OsmesaRenderer::Impl {
   std::vector<std::uint8_t> dummy_buffer;
   bool reversed_z = false;
   std::string gl_version;
-  GLuint vao = 0, vbo = 0, atlas_buffer = 0, atlas_texture = 0;
+  GLuint vao = 0, vbo = 0, atlas_buffer = 0, atlas_texture = 0, bucket_buffer = 0, bucket_texture = 0;
   GLsizei vertex_count = 0;
   Program main_program, linear_program;
   Target main_target, linear_target;
@@ -190,6 +190,8 @@ struct OsmesaRenderer::Impl {
     if (linear_program.id) glDeleteProgram(linear_program.id);
     if (atlas_texture) glDeleteTextures(1, &atlas_texture);
     if (atlas_buffer) glDeleteBuffers(1, &atlas_buffer);
+    if (bucket_texture) glDeleteTextures(1, &bucket_texture);
+    if (bucket_buffer) glDeleteBuffers(1, &bucket_buffer);
     if (vbo) glDeleteBuffers(1, &vbo);
     if (vao) glDeleteVertexArrays(1, &vao);
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
@@ -206,12 +208,13 @@ struct OsmesaRenderer::Impl {
     p.depth = glGetUniformLocation(p.id, "u_depth");
     p.camera_world = glGetUniformLocation(p.id, "u_camera_world");
     glUniform1i(glGetUniformLocation(p.id, "u_atlas"), 0);
-    glUniform1fv(glGetUniformLocation(p.id, "u_decode"), 256, srgb.decode.data());
+    glUniform1i(glGetUniformLocation(p.id, "u_buckets"), 1);
     glUniform1fv(glGetUniformLocation(p.id, "u_thresholds"), 255, srgb.thresholds.data());
     std::vector<GLint> layout, wrap;
     std::vector<GLfloat> scale;
     for (const auto& e : atlas.entries) {
-      layout.insert(layout.end(), {static_cast<GLint>(e.offset), e.width, e.height, 0});
+      const bool pow2 = e.mask_u >= 0 && e.mask_v >= 0;
+      layout.insert(layout.end(), {static_cast<GLint>(e.offset), e.width, e.height, pow2 ? e.mask_u : -1});
       wrap.insert(wrap.end(), {e.wrap_u, e.wrap_v});
       scale.insert(scale.end(), {e.texels_per_u, e.texels_per_v});
     }
@@ -280,13 +283,26 @@ struct OsmesaRenderer::Impl {
     glVertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, material)));
     CheckGl("vertex setup");
 
+    // The atlas decoded to linear once here (the decode table's values, so
+    // the shader's texel fetch returns what the C++ table lookup returns).
+    std::vector<float> linear_atlas(atlas.rgba.size());
+    for (std::size_t i = 0; i < atlas.rgba.size(); ++i) linear_atlas[i] = srgb.decode[atlas.rgba[i]];
     glGenBuffers(1, &atlas_buffer);
     glBindBuffer(GL_TEXTURE_BUFFER, atlas_buffer);
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(atlas.rgba.size()), atlas.rgba.data(), GL_STATIC_DRAW);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(linear_atlas.size() * sizeof(float)), linear_atlas.data(), GL_STATIC_DRAW);
     glGenTextures(1, &atlas_texture);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, atlas_texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA8UI, atlas_buffer);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, atlas_buffer);
+    // The sRGB encode's bucket table (SrgbTables::Encode).
+    glGenBuffers(1, &bucket_buffer);
+    glBindBuffer(GL_TEXTURE_BUFFER, bucket_buffer);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(srgb.bucket_code.size()), srgb.bucket_code.data(), GL_STATIC_DRAW);
+    glGenTextures(1, &bucket_texture);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_BUFFER, bucket_texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R8UI, bucket_buffer);
+    glActiveTexture(GL_TEXTURE0);
     CheckGl("texture buffer setup");
 
     const int materials = static_cast<int>(w.materials.size());

@@ -50,7 +50,7 @@ void main() {
 }
 
 std::string FragmentShaderSource(int materials, bool linear_rgb) {
-  std::string s = "#version 330 core\n#define NUM_MATERIALS " + std::to_string(materials) + "\n";
+  std::string s = "#version 330 core\n#define NUM_MATERIALS " + std::to_string(materials) + "\n#define BUCKET_SHIFT " + std::to_string(SrgbTables::kBucketShift) + "u\n";
   s += "const float kAmbient = " + Literal(kAmbient) + ";\n";
   s += "const float kLampGain = " + Literal(kLampGain) + ";\n";
   s += "const float kInvLampRange2 = " + Literal(1.0f / (kLampRange * kLampRange)) + ";\n";
@@ -63,10 +63,10 @@ in float v_z;
 flat in uint v_label;
 flat in uint v_material;
 uniform vec3 u_camera_world;
-uniform usamplerBuffer u_atlas;        // every texture, RGBA8UI texels
-uniform float u_decode[256];           // sRGB code -> linear
+uniform samplerBuffer u_atlas;         // every texture, texels already decoded to linear (RGBA32F, the decode table's values)
+uniform usamplerBuffer u_buckets;      // SrgbTables::bucket_code (R8UI)
 uniform float u_thresholds[255];       // linear value where code k becomes k + 1
-uniform ivec4 u_mat_layout[NUM_MATERIALS];  // offset, width, height, 0
+uniform ivec4 u_mat_layout[NUM_MATERIALS];  // offset, width, height, width - 1 for a power-of-two width and height, else -1
 uniform ivec2 u_mat_wrap[NUM_MATERIALS];    // multiples of width, height >= 2^24
 uniform vec2 u_mat_scale[NUM_MATERIALS];    // texels per metre in u, v
 )";
@@ -77,8 +77,7 @@ uniform vec2 u_mat_scale[NUM_MATERIALS];    // texels per metre in u, v
   }
   s += R"(
 vec3 Texel(int base, int width, int x, int y) {
-  uvec4 t = texelFetch(u_atlas, base + y * width + x);
-  return vec3(u_decode[t.r], u_decode[t.g], u_decode[t.b]);
+  return texelFetch(u_atlas, base + y * width + x).rgb;
 }
 
 // Mirrors SampleAlbedo in renderer/shading.cpp.
@@ -90,8 +89,11 @@ vec3 SampleAlbedo(int m, float u, float v) {
   float t0 = floor(t);
   float fs = s - s0;
   float ft = t - t0;
-  int x0 = (int(clamp(s0, -16777216.0, 16777216.0)) + u_mat_wrap[m].x) % lay.y;
-  int y0 = (int(clamp(t0, -16777216.0, 16777216.0)) + u_mat_wrap[m].y) % lay.z;
+  int xi = int(clamp(s0, -16777216.0, 16777216.0)) + u_mat_wrap[m].x;
+  int yi = int(clamp(t0, -16777216.0, 16777216.0)) + u_mat_wrap[m].y;
+  // xi, yi >= 0, so a mask equals % for power-of-two sizes.
+  int x0 = lay.w >= 0 ? (xi & lay.w) : xi % lay.y;
+  int y0 = lay.w >= 0 ? (yi & (lay.z - 1)) : yi % lay.z;
   int x1 = x0 + 1 == lay.y ? 0 : x0 + 1;
   int y1 = y0 + 1 == lay.z ? 0 : y0 + 1;
   vec3 a = Texel(lay.x, lay.y, x0, y0);
@@ -117,12 +119,13 @@ vec3 ShadeLinear(vec3 albedo, vec3 p, vec3 n, vec3 c) {
   return albedo * light;
 }
 
+// Mirrors SrgbTables::Encode (equal to the binary search over the
+// thresholds for every float).
 uint Encode(float x) {
-  int idx = 0;
-  for (int step = 128; step > 0; step >>= 1) {
-    if (u_thresholds[idx + step - 1] < x) idx += step;
-  }
-  return uint(idx);
+  if (!(x > 0.0)) return 0u;
+  if (x >= 1.0) return 255u;
+  uint lo = texelFetch(u_buckets, int(floatBitsToUint(x) >> BUCKET_SHIFT)).r;
+  return lo == 255u ? lo : lo + (u_thresholds[lo] < x ? 1u : 0u);
 }
 
 void main() {

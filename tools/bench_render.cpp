@@ -107,7 +107,7 @@ int BenchRender(const BenchArgs& args) {
       {EmbreeQuery::kSingle, "rtcIntersect1"}, {EmbreeQuery::kPacket4, "rtcIntersect4"}, {EmbreeQuery::kPacket8, "rtcIntersect8"},
       {EmbreeQuery::kPacket16, "rtcIntersect16"}};
   std::printf("%-8s %-15s %12s %12s %8s\n", "threads", "embree query", "render fps", "ceiling fps", "ratio");
-  std::vector<double> embree_default_fps;
+  std::vector<double> embree_default_fps, ceiling_default_fps;
   for (int t : thread_counts) {
     for (const auto& [query, name] : queries) {
       EmbreeRenderer r(world, {.threads = t}, query);
@@ -115,7 +115,10 @@ int BenchRender(const BenchArgs& args) {
       const double ceiling = Fps(blocks, frames, poses, [&](const Isometry3& T) { r.CastPrimaryRays(K, T); });
       std::printf("%-8d %-15s %12.1f %12.1f %8.3f%s\n", t, name, render, ceiling, render / ceiling,
                   query == EmbreeQuery::kPacket16 ? "   (the default)" : "");
-      if (query == EmbreeQuery::kPacket16) embree_default_fps.push_back(render);
+      if (query == EmbreeQuery::kPacket16) {
+        embree_default_fps.push_back(render);
+        ceiling_default_fps.push_back(ceiling);
+      }
       results.push_back({{"backend", "embree"}, {"threads", t}, {"query", name}, {"render_fps", render}, {"ceiling_fps", ceiling},
                          {"ratio", render / ceiling}});
     }
@@ -125,7 +128,28 @@ int BenchRender(const BenchArgs& args) {
     std::printf("%-8d %12.1f %12.1f %12.3f\n", thread_counts[i], osmesa_fps[i], embree_default_fps[i], osmesa_fps[i] / embree_default_fps[i]);
     results.push_back({{"backend", "osmesa"}, {"threads", thread_counts[i]}, {"render_fps", osmesa_fps[i]}});
   }
-  std::printf("\nscaling 1 -> 2 threads: embree %.2fx, osmesa %.2fx\n", embree_default_fps[1] / embree_default_fps[0], osmesa_fps[1] / osmesa_fps[0]);
+  // The summary: the default query (rtcIntersect16) against its ceiling,
+  // OSMesa against Embree, and each one's scaling over thread counts.
+  std::printf("\nsummary (embree = rtcIntersect16, the default; same world, poses, frames and thread counts for both backends)\n");
+  std::printf("%-26s", "");
+  for (int t : thread_counts) std::printf(" %9d thr", t);
+  std::printf("   scaling 1 -> %d threads\n", thread_counts.back());
+  const auto row = [&](const char* what, const std::vector<double>& v, bool scaling) {
+    std::printf("%-26s", what);
+    for (double x : v) std::printf(" %13.3f", x);
+    if (scaling) std::printf("   %.2fx", v.back() / v.front());
+    std::printf("\n");
+  };
+  std::vector<double> ratio, osmesa_vs_embree;
+  for (std::size_t i = 0; i < thread_counts.size(); ++i) {
+    ratio.push_back(embree_default_fps[i] / ceiling_default_fps[i]);
+    osmesa_vs_embree.push_back(osmesa_fps[i] / embree_default_fps[i]);
+  }
+  row("embree render fps", embree_default_fps, true);
+  row("embree ceiling fps", ceiling_default_fps, true);
+  row("render / ceiling (>= 0.6)", ratio, false);
+  row("osmesa fps", osmesa_fps, true);
+  row("osmesa / embree (>= 1)", osmesa_vs_embree, false);
   if (!args.json_out.empty())
     WriteJsonFile(args.json_out, {{"benchmark", "render"}, {"width", K.width}, {"height", K.height}, {"gl", gl_version}, {"results", results}});
   return 0;
