@@ -128,6 +128,7 @@ class Extractor {
   Aos Run() {
     AnchorGateways();
     RemoveSimilar();
+    RemoveCrossing();
     KeepVisible();
     ExitingGateways();
     AssignPaths();
@@ -314,6 +315,33 @@ class Extractor {
     Compact(dead);
   }
 
+  // Gateways bound regions of free space, so two that cross cannot both be
+  // boundaries: the longer one is a ray along a corridor or a slanted cut
+  // through a junction (it would hide the mouth it crosses). Greedily by
+  // length (determined first), a gateway is kept when it properly crosses
+  // no gateway already kept.
+  void RemoveCrossing() {
+    const double tol = o_.corner_tolerance;
+    const double nominal = o_.robot_width;
+    order_.clear();
+    for (std::size_t i = 0; i < cands_.size(); ++i) order_.push_back(static_cast<int>(i));
+    auto key = [&](int i) { return cands_[i].has_p2 ? cands_[i].length : std::numeric_limits<double>::infinity(); };
+    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return key(a) < key(b); });
+    std::vector<char> dead(cands_.size(), 0);
+    for (std::size_t k = 0; k < order_.size(); ++k) {
+      const Cand& a = cands_[order_[k]];
+      for (std::size_t m = 0; m < k; ++m) {
+        if (dead[order_[m]]) continue;
+        const Cand& b = cands_[order_[m]];
+        if (ProperlyCrosses(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal), tol)) {
+          dead[order_[k]] = 1;
+          break;
+        }
+      }
+    }
+    Compact(dead);
+  }
+
   // A gateway belongs to the robot's region when the sight line to its centre
   // crosses no wall and no other gateway.
   void KeepVisible() {
@@ -428,6 +456,43 @@ class Extractor {
       if (o_.exit_scan_step > 0 && !HoldsSample(gap_start, gap_end)) continue;
       MakeExiting(intervals_[m.last], intervals_[next.first], gap_start, gap_end);
     }
+    RemoveSimilarExiting();
+  }
+
+  // The field's circle cuts elements, so one way can leave more than one
+  // unexplained arc: beside a kept gateway that crosses the circle, or on
+  // both sides of an end wall's chord. An exiting gateway too similar (as in
+  // RemoveSimilar) to a kept anchored gateway or to an earlier exiting one
+  // is that way found again, and is dropped.
+  void RemoveSimilarExiting() {
+    const double cos_sim = std::cos(o_.similar_gateway_angle);
+    const double nominal = o_.robot_width;
+    auto similar = [&](const Cand& a, const Cand& b) {
+      return a.psi_v.dot(b.psi_v) >= cos_sim &&
+             SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
+    };
+    // Straight ahead of the exiting gateway, a kept gateway of similar
+    // direction met before any wall: the arc only leads up to that mouth
+    // (the part of the robot's region between the circle and a mouth whose
+    // far end lies outside the field), so it is that way again.
+    auto leads_to_gateway = [&](const Cand& e) {
+      const Vec2 from = e.Centre(nominal);
+      double wall = std::numeric_limits<double>::infinity();
+      for (const Seg& s : segs_)
+        if (auto t = RayHit(from, e.psi_v, s.a, s.b, o_.corner_tolerance); t && *t < wall) wall = *t;
+      for (const Cand& c : cands_)
+        if (c.psi_v.dot(e.psi_v) >= cos_sim)
+          if (auto t = RayHit(from, e.psi_v, c.p1, c.FarEnd(nominal), o_.corner_tolerance); t && *t < wall) return true;
+      return false;
+    };
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < exiting_.size(); ++i) {
+      bool dup = leads_to_gateway(exiting_[i]);
+      for (const Cand& c : cands_) dup = dup || similar(exiting_[i], c);
+      for (std::size_t j = 0; j < out && !dup; ++j) dup = similar(exiting_[i], exiting_[j]);
+      if (!dup) exiting_[out++] = exiting_[i];
+    }
+    exiting_.resize(out);
   }
 
   // True when a ray of the sampled scan (every exit_scan_step from the
@@ -467,6 +532,14 @@ class Extractor {
       }
       c.psi_v = Perp(d);
       if ((c.Centre(o_.robot_width) - r_).dot(c.psi_v) < 0) c.psi_v = -c.psi_v;
+      // Like an anchored one, the gateway must bound the robot's region: the
+      // robot sees its centre without crossing a wall (with partial
+      // knowledge a wall ending inside the field can stand between them).
+      if (!SeesPoint(c.Centre(o_.robot_width))) continue;
+      // A way out leads somewhere: a wall closer than the robot's width
+      // beyond the gateway (an end wall just past the field's circle) makes
+      // it the mouth of a pocket, not an exit.
+      if (PocketBeyond(c)) continue;
       // Of the two sides, the gateway that stays nearer the field (its far
       // end nearer the robot) is the way out.
       const double reach = c.has_p2 ? (c.p2 - r_).norm() : std::numeric_limits<double>::infinity();
@@ -476,6 +549,27 @@ class Extractor {
       }
     }
     if (best) exiting_.push_back(*best);
+  }
+
+  bool SeesPoint(const Vec2& q) const {
+    for (const Seg& s : segs_)
+      if (ProperlyCrosses(r_, q, s.a, s.b, o_.corner_tolerance)) return false;
+    return true;
+  }
+
+  // True when a wall closes the space beyond gateway c within robot_width
+  // along its travel direction, from its centre and both of its ends.
+  bool PocketBeyond(const Cand& c) const {
+    if (!c.has_p2) return false;
+    const Vec2 dir = c.psi_v;
+    const Vec2 inset = o_.corner_tolerance * 10 * c.g;
+    for (const Vec2& from : {Vec2(0.5 * (c.p1 + c.p2)), Vec2(c.p1 + inset), Vec2(c.p2 - inset)}) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const Seg& s : segs_)
+        if (auto t = RayHit(from, dir, s.a, s.b, o_.corner_tolerance); t && *t < best) best = *t;
+      if (!(best < o_.robot_width)) return false;
+    }
+    return true;
   }
 
   // Nearest hit (t > tol) of the ray on any wall segment or anchored gateway;
@@ -600,6 +694,7 @@ class Extractor {
   std::vector<Cand> exiting_;
   std::vector<Interval> intervals_;
   std::vector<Vec2> box_;
+  std::vector<int> order_;
 };
 
 }  // namespace

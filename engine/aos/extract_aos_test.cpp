@@ -324,3 +324,48 @@ TEST(AosExtract, InvalidOptionsAreInputErrors) {
 
 }  // namespace
 }  // namespace hallway
+
+namespace hallway {
+namespace {
+
+// A knowledge Psm from a T-world sequence (t3, frame 299): the robot is in
+// the main corridor, 4 m from a seen dead end (end wall 0 with dihedral
+// corners, just inside the field's circle), the stem's opening (walls 2, 4)
+// behind it outside the field. The end wall's chord split the arc ahead in
+// two, which gave two exiting gateways into the 0.2 m pocket before the end
+// wall (plus their unnavigable opposites and a third one): 6 opportunities
+// on 3 paths with the same psi. Expected: the end of a path, one exiting
+// way back towards the junction and one unnavigable into the end wall.
+Psm SequenceT3Frame299() {
+  using E = Endpoint;
+  const auto D = EndpointType::kDihedral, O = EndpointType::kOccluding, I = EndpointType::kIndefinite;
+  Psm psm;
+  psm.walls.push_back(MakeWall(0, {{E{{8.352165179433163, -3.28508590086482}, D}, E{{7.000573659183891, -5.616263971977928}, D}}}));
+  psm.walls.push_back(MakeWall(1, {{E{{7.0005736591838925, -5.61626397197793}, D}, E{{0.23218225781300883, -1.6920247483939197}, O}},
+                                   {E{{-2.149280975936268, -0.3112784414487738}, O}, E{{-5.014862268083194, 1.3501542148739512}, I}}}));
+  psm.walls.push_back(MakeWall(2, {{E{{0.23218225781300927, -1.6920247483939193}, O}, E{{-1.734040856811637, -3.7466612677516764}, I}}}));
+  psm.walls.push_back(MakeWall(4, {{E{{-3.666818287774289, -1.8970535028845792}, I}, E{{-2.1492809759362674, -0.31127844144877326}, O}}}));
+  psm.walls.push_back(MakeWall(6, {{E{{-3.6632707478339324, 3.681332285987066}, I}, E{{8.352165179433165, -3.2850859008648214}, D}}}));
+  return psm;
+}
+
+TEST(AosExtract, SeenDeadEndAtTheFieldsEdgeIsTheEndOfAPath) {
+  const Psm psm = SequenceT3Frame299();
+  const Pose2 robot{4.23, -2.45, 2.62};
+  const Aos aos = ExtractAos(psm, robot);
+  ASSERT_EQ(aos.opportunities.size(), 2u);
+  EXPECT_EQ(aos.paths, 1);
+  EXPECT_TRUE(aos.AtPlace());
+  const double along = std::atan2(-5.616263971977928 + 3.28508590086482, 7.000573659183891 - 8.352165179433163);  // wall 0's direction
+  const double to_end = WrapAngle(along + kPi / 2);  // perpendicular to the end wall, away from the robot
+  // CCW: the unnavigable one into the end wall (psi about -0.53), then the way back (about 2.62).
+  EXPECT_EQ(aos.opportunities[0].type, OT::kUnnavigable);
+  EXPECT_NEAR(std::remainder(aos.opportunities[0].gateway.psi - to_end, 2 * kPi), 0.0, 1e-6);
+  EXPECT_EQ(aos.opportunities[1].type, OT::kExiting);
+  EXPECT_NEAR(std::remainder(aos.opportunities[1].gateway.psi - to_end - kPi, 2 * kPi), 0.0, 1e-6);
+  EXPECT_EQ(aos.opportunities[0].path, aos.opportunities[1].path);
+  EXPECT_TRUE(ExpectAosInvariants(psm, robot, aos));
+}
+
+}  // namespace
+}  // namespace hallway

@@ -62,11 +62,6 @@ std::vector<ExpectedStar> ExpectedStars(const LayoutGraph& graph, const AosOptio
   return out;
 }
 
-// The kinds where the properties below hold at scale. Skew Y junctions
-// and networks still fail in about 1 case in 100 (a mouth hidden behind a
-// slanted gateway): their variants are DISABLED_ and run with
-// --gtest_also_run_disabled_tests (docs/aos.md, "Known failures").
-const std::vector<std::string> kSettledKinds = {"corridor", "L", "T", "plus", "deadend"};
 // Regions: a skew T's region holds a thin triangle between the cut along the
 // straight wall's opening and the stem's cross-section where the star
 // differs (the two are merged only when seen from the same side), so T is
@@ -86,11 +81,11 @@ void CheckSignatures(const Case& c) {
   }
 }
 
-// Four worlds per case: 400 worlds in the default run of 100 cases.
-RC_GTEST_PROP(AosProperty, SignatureAtJunctionsDeadEndsAndCorridorsMatchesTheGraph, ()) {
-  for (int k = 0; k < 4; ++k) CheckSignatures(AnyWorld(kSettledKinds));
+// Every layout kind (corridor, L, T, plus, Y, deadend, network); four
+// worlds per case: 400 worlds in the default run of 100 cases.
+RC_GTEST_PROP(AosProperty, SignatureMatchesTheGraphInEveryKind, ()) {
+  for (int k = 0; k < 4; ++k) CheckSignatures(AnyWorld());
 }
-RC_GTEST_PROP(AosProperty, DISABLED_SignatureMatchesTheGraphInEveryKind, ()) { CheckSignatures(AnyWorld()); }
 
 // Same types, pairing and psi (psi rotated by dtheta, or negated and
 // rotated when mirrored) after sorting counter-clockwise.

@@ -83,6 +83,16 @@ bool ExpectAosInvariants(const Psm& psm, const Pose2& robot, const Aos& aos, con
     }
   }
 
+  // No opportunity found twice: two of one type on different paths with
+  // travel directions within 3 degrees are one way counted twice (e.g. two
+  // exiting gateways into the same corridor, each with its own unnavigable
+  // opposite).
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    for (std::size_t j = i + 1; j < ops.size(); ++j)
+      if (ops[i].type == ops[j].type && ops[i].path != ops[j].path &&
+          std::abs(std::remainder(ops[i].gateway.psi - ops[j].gateway.psi, 2 * std::numbers::pi)) < 0.05)
+        fail(Describe(ops[i], i) + " and " + Describe(ops[j], j) + ": the same type and direction on different paths (found twice)");
+
   // Geometry and types.
   for (std::size_t i = 0; i < ops.size(); ++i) {
     const Opportunity& o = ops[i];

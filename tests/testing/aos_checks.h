@@ -17,7 +17,9 @@ namespace hallway::testing {
 //    one may share psi with an unpaired one), psi in (-pi, pi];
 //  - path ids 0 .. paths-1, each path one or two opportunities, two on one
 //    path in opposite directions with travel directions more than 90 degrees
-//    apart; an unnavigable one has a navigable partner exactly opposite;
+//    apart; an unnavigable one has a navigable partner exactly opposite
+//    (so at most one unnavigable per path); no two opportunities of one
+//    type on different paths with psi within 3 degrees (one way found twice);
 //  - psi of a navigable one points away from the robot (an unnavigable
 //    one's gateway only marks the obstacle); every gateway lies in free space (it
 //    crosses no wall, and the robot sees it without crossing one);
