@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 
 #include "engine/model/model_json.h"
 #include "sim/sequence_writer.h"
@@ -25,23 +24,6 @@ struct DemoArgs {
   int max_frames = 300;
 };
 
-std::string WorldSummary(const World& world) {
-  std::map<NodeKind, int> kinds;
-  for (const GraphNode& n : world.spec.graph.nodes) kinds[n.kind]++;
-  std::string junctions;
-  for (const auto& [kind, count] : kinds) junctions += std::string(junctions.empty() ? "" : " ") + ToString(kind) + "=" + std::to_string(count);
-  int by_type[3] = {0, 0, 0};
-  for (const Wall& w : world.truth.walls)
-    for (const WallSegment& s : w.segments) {
-      by_type[static_cast<int>(s.first.type)]++;
-      by_type[static_cast<int>(s.second.type)]++;
-    }
-  char line[512];
-  std::snprintf(line, sizeof line, "junctions[%s] walls=%zu segments=%zu endpoints: dihedral=%d occluding=%d indefinite=%d triangles=%zu",
-                junctions.c_str(), world.truth.walls.size(), world.truth.SegmentCount(), by_type[0], by_type[1], by_type[2],
-                world.mesh.triangles.size());
-  return line;
-}
 
 int RunDemo(const DemoArgs& args) {
   const std::filesystem::path out = args.out;
@@ -58,7 +40,7 @@ int RunDemo(const DemoArgs& args) {
     WriteJsonFile(dir / "world.json", ToJson(spec));
     WritePsmFile(dir / "psm.json", world.truth);
     ExportWorldMesh(world, dir / "world.glb", MeshFormat::kGlb);
-    std::printf("world    %-12s %s (%.1f ms)\n", name.c_str(), WorldSummary(world).c_str(), ms);
+    std::printf("world    %-12s %s triangles=%zu (%.1f ms)\n", name.c_str(), SummaryLine(world).c_str(), world.mesh.triangles.size(), ms);
     if (!args.no_sequences)
       std::printf("sequence %-12s %s\n", name.c_str(), WriteShortSequence(world, dir / "sequence", args.max_frames).c_str());
     std::fflush(stdout);

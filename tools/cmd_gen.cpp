@@ -27,28 +27,6 @@ struct GenArgs {
   std::string format = "glb";
 };
 
-std::string Summary(const World& world) {
-  std::map<std::string, int> kinds;
-  int junctions = 0;
-  for (const GraphNode& n : world.spec.graph.nodes) {
-    kinds[ToString(n.kind)]++;
-    if (n.kind != NodeKind::kDeadEnd) ++junctions;
-  }
-  std::string by_kind;
-  for (const auto& [kind, count] : kinds) by_kind += (by_kind.empty() ? "" : " ") + kind + "=" + std::to_string(count);
-  int by_type[3] = {0, 0, 0};
-  for (const Wall& w : world.truth.walls)
-    for (const WallSegment& s : w.segments) {
-      by_type[static_cast<int>(s.first.type)]++;
-      by_type[static_cast<int>(s.second.type)]++;
-    }
-  char line[512];
-  std::snprintf(line, sizeof line,
-                "%s seed %llu: junctions=%d (%s) walls=%zu segments=%zu endpoints: dihedral=%d occluding=%d indefinite=%d",
-                world.spec.layout.c_str(), static_cast<unsigned long long>(world.spec.seed), junctions, by_kind.c_str(),
-                world.truth.walls.size(), world.truth.SegmentCount(), by_type[0], by_type[1], by_type[2]);
-  return line;
-}
 
 int RunGen(const GenArgs& args) {
   const bool from_layout = !args.layout.empty();
@@ -73,7 +51,7 @@ int RunGen(const GenArgs& args) {
   WriteJsonFile(out / "world.json", ToJson(world.spec));
   WritePsmFile(out / "psm.json", world.truth);
   ExportWorldMesh(world, out / (std::string("world.") + FileExtension(*format)), *format);
-  std::printf("%s\n", Summary(world).c_str());
+  std::printf("%s\n", SummaryLine(world).c_str());
   return kExitOk;
 }
 

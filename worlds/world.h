@@ -88,4 +88,8 @@ struct World {
 const char* ToString(NodeKind kind);
 std::optional<NodeKind> NodeKindFromString(std::string_view name);
 
+// One line for people: "T seed 3: junctions=1 (T=1 deadend=3) walls=7
+// segments=8 endpoints: dihedral=12 occluding=4 indefinite=0".
+std::string SummaryLine(const World& world);
+
 }  // namespace hallway
