@@ -350,7 +350,10 @@ class Extractor {
     std::vector<char> dead(cands_.size(), 0);
     for (std::size_t i = 0; i < cands_.size(); ++i) {
       const Vec2 c = cands_[i].Centre(nominal);
-      bool hidden = false;
+      // Seen edge-on (the robot on the gateway's line, past its end) it
+      // bounds no region of the robot's: the sight line only grazes the
+      // corner it hangs on.
+      bool hidden = std::abs(Cross(cands_[i].g, r_ - cands_[i].p1)) < 10 * tol;
       for (const Seg& s : segs_)
         if (ProperlyCrosses(r_, c, s.a, s.b, tol)) {
           hidden = true;
