@@ -1,6 +1,7 @@
 #include "renderer/embree_renderer.h"
 
 #include <embree3/rtcore.h>
+#include <emmintrin.h>
 
 #include <algorithm>
 #include <atomic>
@@ -197,37 +198,53 @@ struct EmbreeRenderer::Impl {
       tpu[k] = atlas.entries[s.material].texels_per_u;
       tpv[k] = atlas.entries[s.material].texels_per_v;
     }
-    // Geometry and lighting (everything but the albedo).
+    // Geometry and lighting (everything but the albedo), four lanes at a
+    // time in SSE2: the scalar code's IEEE operations in its order (sqrt and
+    // division are correctly rounded in both, max(0, x) is (0 < x) & x).
     alignas(64) float light[kBatch], fs[kBatch], ft[kBatch], s0[kBatch], t0[kBatch];
-    const float inv_range2 = 1.0f / (render_detail::kLampRange * render_detail::kLampRange);
-    for (int k = 0; k < kBatch; ++k) {
-      const float hu = b.bu[k], hv = b.bv[k];
-      const float w0 = 1.0f - hu - hv;
-      float n[3];
-      for (int c = 0; c < 3; ++c) n[c] = w0 * vn[0][c][k] + hu * vn[1][c][k] + hv * vn[2][c][k];
-      const float inv_n = 1.0f / std::sqrt(n[0] * n[0] + (n[1] * n[1] + n[2] * n[2]));
-      for (int c = 0; c < 3; ++c) n[c] *= inv_n;
-      const float u = w0 * vuv[0][0][k] + hu * vuv[1][0][k] + hv * vuv[2][0][k];
-      const float v = w0 * vuv[0][1][k] + hu * vuv[1][1][k] + hv * vuv[2][1][k];
-      // ShadeLinear
-      const float lx = f.org[0] - (f.org[0] + b.t[k] * b.dir[0][k]);
-      const float ly = f.org[1] - (f.org[1] + b.t[k] * b.dir[1][k]);
-      const float lz = f.org[2] - (f.org[2] + b.t[k] * b.dir[2][k]);
-      const float d2 = lx * lx + ly * ly + lz * lz;
-      const float inv_d = 1.0f / std::sqrt(d2);
-      const float dot_l = (n[0] * lx + n[1] * ly + n[2] * lz) * inv_d;
-      const float cos_l = 0.0f < dot_l ? dot_l : 0.0f;
-      const float lamp = render_detail::kLampGain * cos_l / (1.0f + d2 * inv_range2);
-      const float nz = 0.0f < n[2] ? n[2] : 0.0f;
-      const float overhead = render_detail::kOverheadGain * nz;
-      light[k] = render_detail::kAmbient + lamp + overhead;
+    const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), half = _mm_set1_ps(0.5f);
+    const __m128 inv_range2 = _mm_set1_ps(1.0f / (render_detail::kLampRange * render_detail::kLampRange));
+    const __m128 lamp_gain = _mm_set1_ps(render_detail::kLampGain), overhead_gain = _mm_set1_ps(render_detail::kOverheadGain);
+    const __m128 ambient = _mm_set1_ps(render_detail::kAmbient);
+    const __m128 org[3] = {_mm_set1_ps(f.org[0]), _mm_set1_ps(f.org[1]), _mm_set1_ps(f.org[2])};
+    const auto floor4 = [&](__m128 x) {  // FloorExact
+      const __m128 small = _mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm_set1_ps(8388608.0f));
+      const __m128 xs = _mm_and_ps(small, x);
+      const __m128 t = _mm_cvtepi32_ps(_mm_cvttps_epi32(xs));
+      const __m128 r = _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, xs), one));
+      return _mm_or_ps(_mm_and_ps(small, r), _mm_andnot_ps(small, x));
+    };
+    const auto interp = [](__m128 w0, __m128 hu, __m128 hv, const float* a0, const float* a1, const float* a2) {
+      return _mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, _mm_load_ps(a0)), _mm_mul_ps(hu, _mm_load_ps(a1))), _mm_mul_ps(hv, _mm_load_ps(a2)));
+    };
+    for (int k = 0; k < kBatch; k += 4) {
+      const __m128 hu = _mm_load_ps(b.bu + k), hv = _mm_load_ps(b.bv + k);
+      const __m128 w0 = _mm_sub_ps(_mm_sub_ps(one, hu), hv);
+      __m128 n[3];
+      for (int c = 0; c < 3; ++c) n[c] = interp(w0, hu, hv, vn[0][c] + k, vn[1][c] + k, vn[2][c] + k);
+      const __m128 inv_n = _mm_div_ps(one, _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(n[0], n[0]), _mm_add_ps(_mm_mul_ps(n[1], n[1]), _mm_mul_ps(n[2], n[2])))));
+      for (int c = 0; c < 3; ++c) n[c] = _mm_mul_ps(n[c], inv_n);
+      const __m128 u = interp(w0, hu, hv, vuv[0][0] + k, vuv[1][0] + k, vuv[2][0] + k);
+      const __m128 v = interp(w0, hu, hv, vuv[0][1] + k, vuv[1][1] + k, vuv[2][1] + k);
+      // ShadeLinear: l = c_world - p_world, p_world = org + t dir.
+      const __m128 t = _mm_load_ps(b.t + k);
+      __m128 l[3];
+      for (int c = 0; c < 3; ++c) l[c] = _mm_sub_ps(org[c], _mm_add_ps(org[c], _mm_mul_ps(t, _mm_load_ps(b.dir[c] + k))));
+      const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(l[0], l[0]), _mm_mul_ps(l[1], l[1])), _mm_mul_ps(l[2], l[2]));
+      const __m128 inv_d = _mm_div_ps(one, _mm_sqrt_ps(d2));
+      const __m128 dot_l = _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(n[0], l[0]), _mm_mul_ps(n[1], l[1])), _mm_mul_ps(n[2], l[2])), inv_d);
+      const __m128 cos_l = _mm_and_ps(_mm_cmplt_ps(zero, dot_l), dot_l);
+      const __m128 lamp = _mm_div_ps(_mm_mul_ps(lamp_gain, cos_l), _mm_add_ps(one, _mm_mul_ps(d2, inv_range2)));
+      const __m128 overhead = _mm_mul_ps(overhead_gain, _mm_and_ps(_mm_cmplt_ps(zero, n[2]), n[2]));
+      _mm_store_ps(light + k, _mm_add_ps(_mm_add_ps(ambient, lamp), overhead));
       // SampleAlbedo, the float part.
-      const float s = u * tpu[k] - 0.5f;
-      const float t = v * tpv[k] - 0.5f;
-      s0[k] = FloorSelect(s);
-      t0[k] = FloorSelect(t);
-      fs[k] = s - s0[k];
-      ft[k] = t - t0[k];
+      const __m128 s = _mm_sub_ps(_mm_mul_ps(u, _mm_load_ps(tpu + k)), half);
+      const __m128 tt = _mm_sub_ps(_mm_mul_ps(v, _mm_load_ps(tpv + k)), half);
+      const __m128 fs0 = floor4(s), ft0 = floor4(tt);
+      _mm_store_ps(s0 + k, fs0);
+      _mm_store_ps(t0 + k, ft0);
+      _mm_store_ps(fs + k, _mm_sub_ps(s, fs0));
+      _mm_store_ps(ft + k, _mm_sub_ps(tt, ft0));
     }
     // Texel fetches (scalar gathers) and sRGB decode.
     alignas(64) float a[3][kBatch], bb[3][kBatch], cc[3][kBatch], dd[3][kBatch];
@@ -268,15 +285,14 @@ struct EmbreeRenderer::Impl {
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     const int ss = options.supersampling;
-    const int width = std::min(kBatch, std::max(1, static_cast<int>(query)));
     Batch b;
     alignas(64) float lin[3][kBatch];
     for (int row = y0; row < y1; ++row) {
       float* depth = out.depth.ptr<float>(row);
       std::uint16_t* labels = bare ? nullptr : out.labels.ptr<std::uint16_t>(row);
       std::uint8_t* bgr = bare ? nullptr : out.rgb.ptr<std::uint8_t>(row);
-      for (int col = x0; col < x1; col += width) {
-        b.n = std::min(width, x1 - col);
+      for (int col = x0; col < x1; col += kBatch) {
+        b.n = std::min(kBatch, x1 - col);
         for (int k = 0; k < kBatch; ++k) {
           b.u[k] = static_cast<float>(col + (k < b.n ? k : 0)) + 0.5f;
           b.v[k] = static_cast<float>(row) + 0.5f;
