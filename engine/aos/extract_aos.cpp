@@ -381,9 +381,11 @@ class Extractor {
     Vec2 q_start, q_end;          // clipped ends at the start and end angles
     bool start_on_circle, end_on_circle;
     Vec2 u;                       // the element's direction
+    Vec2 a, b;                    // the element's unclipped ends
+    bool wall;                    // a wall segment (not a gateway)
   };
 
-  void AddInterval(const Vec2& a, const Vec2& b) {
+  void AddInterval(const Vec2& a, const Vec2& b, bool wall) {
     const double R = o_.field_radius;
     const Vec2 d = b - a;
     const double dd = d.squaredNorm();
@@ -407,16 +409,16 @@ class Extractor {
     if (start < 0) start += kTwoPi;
     double width = std::atan2(Cross(q0 - r_, q1 - r_), (q0 - r_).dot(q1 - r_));
     if (width < 0) width = 0;
-    intervals_.push_back({start, width, q0, q1, c0, c1, d / std::sqrt(dd)});
+    intervals_.push_back({start, width, q0, q1, c0, c1, d / std::sqrt(dd), a, b, wall});
   }
 
   void ExitingGateways() {
     intervals_.clear();
     intervals_.reserve(segs_.size() + cands_.size());
-    for (const Seg& s : segs_) AddInterval(s.a, s.b);
+    for (const Seg& s : segs_) AddInterval(s.a, s.b, true);
     const double nominal = o_.max_gateway_length;
     const std::size_t anchored = cands_.size();
-    for (std::size_t i = 0; i < anchored; ++i) AddInterval(cands_[i].p1, cands_[i].has_p2 ? cands_[i].p2 : Vec2(cands_[i].p1 + nominal * cands_[i].g));
+    for (std::size_t i = 0; i < anchored; ++i) AddInterval(cands_[i].p1, cands_[i].has_p2 ? cands_[i].p2 : Vec2(cands_[i].p1 + nominal * cands_[i].g), false);
     if (intervals_.empty()) return;
     std::sort(intervals_.begin(), intervals_.end(), [](const Interval& x, const Interval& y) { return x.start < y.start; });
     // Merge on the circle: sweep from the first start, twice round for the wrap.
@@ -510,6 +512,14 @@ class Extractor {
   void MakeExiting(const Interval& cw, const Interval& ccw, double gap_start, double gap_end) {
     (void)gap_start;
     (void)gap_end;
+    // Two walls that bound the arc and meet at a corner beyond the circle
+    // close it: the arc looks into that corner, not out of the field.
+    if (cw.wall && ccw.wall) {
+      const double tol = o_.corner_tolerance;
+      for (const Vec2& p : {cw.a, cw.b})
+        for (const Vec2& q : {ccw.a, ccw.b})
+          if ((p - q).norm() < tol) return;
+    }
     std::optional<Cand> best;
     double best_reach = 0;
     // The CW side is the end of `cw`, the CCW side the start of `ccw`.
