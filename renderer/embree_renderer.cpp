@@ -4,6 +4,7 @@
 #include <emmintrin.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -110,6 +111,7 @@ struct EmbreeRenderer::Impl {
   std::vector<TriangleShading> tri_shading;
   TextureAtlas atlas;
   SrgbTables srgb;
+  std::array<float, 256> thresholds_inf;  // srgb.thresholds, then +inf
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
 
@@ -279,6 +281,29 @@ struct EmbreeRenderer::Impl {
     }
   }
 
+  // SrgbTables::Encode without branches, split in two: the bucket of every
+  // value in SSE2 (bucket 0 for x <= 0 and NaN, the last bucket, code 255,
+  // for x >= 1), then one table lookup and one threshold comparison, with
+  // thresholds[255] = +inf. Equal to Encode for every float: for 0 < x < 1
+  // it is Encode; x <= 0 or NaN gives 0 + (thresholds[0] < x) = 0; x >= 1
+  // gives 255 + 0.
+  void EncodeBuckets(const float lin[3][kBatch], std::int32_t bucket[3][kBatch]) const {
+    const __m128i last = _mm_set1_epi32(static_cast<std::int32_t>(srgb.bucket_code.size() - 1));
+    for (int c = 0; c < 3; ++c) {
+      for (int k = 0; k < kBatch; k += 4) {
+        const __m128 x = _mm_load_ps(lin[c] + k);
+        const __m128i bits = _mm_and_si128(_mm_castps_si128(_mm_cmpgt_ps(x, _mm_setzero_ps())), _mm_castps_si128(x));
+        const __m128i idx = _mm_srli_epi32(bits, render_detail::SrgbTables::kBucketShift);
+        const __m128i over = _mm_cmpgt_epi32(idx, last);
+        _mm_store_si128(reinterpret_cast<__m128i*>(bucket[c] + k), _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, idx)));
+      }
+    }
+  }
+  std::uint8_t EncodeFromBucket(float x, std::int32_t bucket) const {
+    const std::uint8_t lo = srgb.bucket_code[static_cast<std::size_t>(bucket)];
+    return static_cast<std::uint8_t>(lo + (thresholds_inf[lo] < x ? 1 : 0));
+  }
+
   // One tile of the full render (bare = depth only, no shading).
   void RenderTile(const RayFrame& f, int x0, int y0, int x1, int y1, bool bare, RenderedImage& out) const {
     RTCIntersectContext ctx;
@@ -304,14 +329,16 @@ struct EmbreeRenderer::Impl {
         if (ss != 1) continue;
         for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
         ShadeBatch(f, b, lin);
+        alignas(64) std::int32_t bucket[3][kBatch];
+        EncodeBuckets(lin, bucket);
         std::uint8_t* px = bgr + 3 * col;
         for (int k = 0; k < b.n; ++k, px += 3) {
           if (b.prim[k] == kNoHit) {
             px[0] = px[1] = px[2] = 0;
           } else {
-            px[0] = srgb.Encode(lin[2][k]);
-            px[1] = srgb.Encode(lin[1][k]);
-            px[2] = srgb.Encode(lin[0][k]);
+            px[0] = EncodeFromBucket(lin[2][k], bucket[2][k]);
+            px[1] = EncodeFromBucket(lin[1][k], bucket[1][k]);
+            px[2] = EncodeFromBucket(lin[0][k], bucket[0][k]);
           }
         }
       }
@@ -374,6 +401,8 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
   impl_->world.spec = world.spec;
   impl_->world.free_space = world.free_space;
   impl_->atlas = TextureAtlas::Build(world.materials);
+  std::copy(impl_->srgb.thresholds.begin(), impl_->srgb.thresholds.end(), impl_->thresholds_inf.begin());
+  impl_->thresholds_inf[255] = std::numeric_limits<float>::infinity();
   for (std::size_t t = 0; t < world.mesh.triangles.size(); ++t) {
     TriangleShading s;
     for (int i = 0; i < 3; ++i) {
