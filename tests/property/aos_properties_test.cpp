@@ -151,6 +151,16 @@ void CheckRegions(const Case& c) {
       const double phi = *rc::gen::inRange(-3141, 3141) * 1e-3;
       const Vec2 p = centre + r * UnitVector(phi);
       const Pose2 at{p.x(), p.y(), phi};
+      // The region as the robot's field of interest sees it: every mouth
+      // corner inside the field (with the margin the expected star at the
+      // centre uses); farther, the mouth is rightly an exiting opportunity.
+      bool all_in_field = true;
+      for (const auto& a : arms)
+        for (double side : {-1.0, 1.0}) {
+          const Vec2 q = g.nodes[i].p + a.mouth * a.u + side * a.h * Perp(a.u);
+          all_in_field = all_in_field && (q - p).norm() <= o.field_radius - aos_testing::kFieldMargin;
+        }
+      if (!all_in_field) continue;
       const Aos aos = ExtractAos(c.world.truth, at, o);
       const std::string why = CompareStar(aos, *expected);
       if (!why.empty()) RC_FAIL("inside the region: " + why + "\n" + Replay(at));

@@ -87,11 +87,24 @@ bool ExpectAosInvariants(const Psm& psm, const Pose2& robot, const Aos& aos, con
   // travel directions within 3 degrees are one way counted twice (e.g. two
   // exiting gateways into the same corridor, each with its own unnavigable
   // opposite).
+  // Parallel gateways at least a robot's width apart are distinct ways
+  // (two side branches of one corridor), so "twice" also needs the two
+  // gateways within options.robot_width of each other.
+  auto gateway_distance = [](const Gateway& a, const Gateway& b) {
+    const Segment2 sa{a.p1, a.p2.value_or(a.p1)}, sb{b.p1, b.p2.value_or(b.p1)};
+    return std::min({DistanceToSegment(sa.a, sb), DistanceToSegment(sa.b, sb), DistanceToSegment(sb.a, sa), DistanceToSegment(sb.b, sa)});
+  };
   for (std::size_t i = 0; i < ops.size(); ++i)
     for (std::size_t j = i + 1; j < ops.size(); ++j)
       if (ops[i].type == ops[j].type && ops[i].path != ops[j].path &&
-          std::abs(std::remainder(ops[i].gateway.psi - ops[j].gateway.psi, 2 * std::numbers::pi)) < 0.05)
-        fail(Describe(ops[i], i) + " and " + Describe(ops[j], j) + ": the same type and direction on different paths (found twice)");
+          std::abs(std::remainder(ops[i].gateway.psi - ops[j].gateway.psi, 2 * std::numbers::pi)) < 0.05 &&
+          gateway_distance(ops[i].gateway, ops[j].gateway) < options.robot_width)
+      {
+        std::string all;
+        for (std::size_t k = 0; k < ops.size(); ++k) all += "\n  " + Describe(ops[k], k) + " path " + std::to_string(ops[k].path);
+        fail(Describe(ops[i], i) + " and " + Describe(ops[j], j) + ": the same type and direction on different paths (found twice); robot " +
+             std::to_string(r.x()) + "," + std::to_string(r.y()) + all);
+      }
 
   // Geometry and types.
   for (std::size_t i = 0; i < ops.size(); ++i) {

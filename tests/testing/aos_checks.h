@@ -19,7 +19,9 @@ namespace hallway::testing {
 //    path in opposite directions with travel directions more than 90 degrees
 //    apart; an unnavigable one has a navigable partner exactly opposite
 //    (so at most one unnavigable per path); no two opportunities of one
-//    type on different paths with psi within 3 degrees (one way found twice);
+//    type on different paths with psi within 3 degrees and gateways closer
+//    than options.robot_width (one way found twice; parallel gateways
+//    farther apart can be distinct side branches);
 //  - psi of a navigable one points away from the robot (an unnavigable
 //    one's gateway only marks the obstacle); every gateway lies in free space (it
 //    crosses no wall, and the robot sees it without crossing one);
