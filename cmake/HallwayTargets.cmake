@@ -2,8 +2,8 @@
 #
 # hallway_module(NAME DIR LIBS ...) builds hallway::NAME from every .cpp under
 # DIR except *_test.cpp, *_slowtest.cpp and *_bench.cpp; then
-#   *_test.cpp      -> hallway_NAME_tests      (CTest label "unit;NAME")
-#   *_slowtest.cpp  -> hallway_NAME_slowtests  (CTest label "slow;NAME", not in the default run)
+#   *_test.cpp      -> hallway_NAME_tests      (CTest label "unit-NAME")
+#   *_slowtest.cpp  -> hallway_NAME_slowtests  (CTest label "slow-NAME", not in the default run)
 #   *_bench.cpp     -> hallway_NAME_bench      (Google Benchmark)
 # Tests run with a fixed RapidCheck seed (RC_PARAMS=seed=20261213) so the
 # default run is deterministic; override RC_PARAMS by hand to explore.
@@ -37,8 +37,11 @@ function(hallway_add_tests name kind label)
   target_link_libraries(${exe} PRIVATE ${T_LIBS} hallway::flags GTest::gtest GTest::gtest_main
     rapidcheck rapidcheck_gtest)
   target_compile_definitions(${exe} PRIVATE HALLWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # One label per test ("unit-engine", "slow-sim", ...): ctest -L takes a
+  # regex, so -L unit selects every unit test and -L 'unit-(engine|sim)' a
+  # module's. (gtest_discover_tests does not forward list-valued properties.)
   gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 120
-    PROPERTIES LABELS "${label};${name}" ENVIRONMENT "HALLWAY_SOURCE_DIR=${PROJECT_SOURCE_DIR};RC_PARAMS=seed=20261213")
+    PROPERTIES LABELS "${label}-${name}" ENVIRONMENT "RC_PARAMS=seed=20261213")
 endfunction()
 
 function(hallway_module name dir)

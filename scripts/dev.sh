@@ -67,8 +67,8 @@ configure_and_build() {  # dir, extra cmake args..., then targets after --
 }
 
 run_default_tests() {
-  log "default test run (label unit)"
-  ctest --test-dir "$build_dir" -L unit --output-on-failure -j "$jobs" --timeout 600
+  log "default test run (labels unit-*)"
+  ctest --test-dir "$build_dir" -L '^unit-' --output-on-failure -j "$jobs" --timeout 600
 }
 
 run_sanitized_tests() {
@@ -82,7 +82,7 @@ run_sanitized_tests() {
   LSAN_OPTIONS="suppressions=$here/scripts/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   HALLWAY_SANITIZED=1 \
-    ctest --test-dir "$asan_dir" -L '^(engine|worlds|sim)$' --output-on-failure -j "$jobs" --timeout 900
+    ctest --test-dir "$asan_dir" -L '^unit-(engine|worlds|sim)$' --output-on-failure -j "$jobs" --timeout 900
 }
 
 cmd="${1:-}"
@@ -101,7 +101,7 @@ case "$cmd" in
   slow)
     install_packages
     configure_and_build "$build_dir"
-    ctest --test-dir "$build_dir" -L slow --output-on-failure -j "$jobs" --timeout 1800
+    ctest --test-dir "$build_dir" -L '^slow-' --output-on-failure -j "$jobs" --timeout 1800
     ;;
   build)
     install_packages

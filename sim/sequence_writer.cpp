@@ -210,8 +210,8 @@ std::string SequenceSummary::OneLine() const {
   std::string types;
   for (const auto& [type, n] : counts) types += (types.empty() ? "" : ", ") + std::to_string(n) + " " + ToString(type);
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d frames at %g fps, route %s, %d/%d walls observed, final truth AOS: %zu opportunities (%s), %s",
-                frames, fps, route.c_str(), observed_walls, truth_walls, final_aos.opportunities.size(), types.c_str(),
+  std::snprintf(buf, sizeof buf, "%d frames (%g Hz, %.1f s of wall clock), route %s, %d/%d walls observed, final truth AOS: %zu opportunities (%s), %s",
+                frames, fps, seconds_total, route.c_str(), observed_walls, truth_walls, final_aos.opportunities.size(), types.c_str(),
                 final_aos.AtPlace() ? "at a place" : "on a path");
   return buf;
 }

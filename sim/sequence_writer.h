@@ -47,7 +47,7 @@ struct SequenceRequest {
 // What a written sequence holds, and where the time went.
 struct SequenceSummary {
   int frames = 0;
-  double fps = 0.0;
+  double fps = 0.0;       // the sequence's frame rate (Hz), not the writing speed
   std::string route;      // the node ids driven through
   int observed_walls = 0; // truth walls seen at the last frame
   int truth_walls = 0;
@@ -57,7 +57,7 @@ struct SequenceSummary {
   double seconds_truth = 0.0;   // visibility, knowledge, AOS, region (main thread)
   double seconds_encode = 0.0;  // image encoding and file writes (writer thread)
   double seconds_wait = 0.0;    // main thread blocked on a full queue
-  // e.g. "120 frames at 10 fps, route 0,1,2, 7/9 walls observed, final truth AOS: 3 opportunities (observed, observed, observed) at a place"
+  // e.g. "120 frames (10 Hz, 3.1 s of wall clock), route 0,1,2, 7/9 walls observed, final truth AOS: 3 opportunities (observed, observed, observed) at a place"
   std::string OneLine() const;
 };
 
