@@ -253,17 +253,7 @@ struct EmbreeRenderer::Impl {
     const float* decode = srgb.decode.data();
     for (int k = 0; k < kBatch; ++k) {
       const TextureAtlas::Entry& e = atlas.entries[mat[k]];
-      const int xi = static_cast<int>(std::clamp(s0[k], -16777216.0f, 16777216.0f)) + e.wrap_u;
-      const int yi = static_cast<int>(std::clamp(t0[k], -16777216.0f, 16777216.0f)) + e.wrap_v;
-      const int x0 = e.mask_u >= 0 ? (xi & e.mask_u) : xi % e.width;
-      const int y0 = e.mask_v >= 0 ? (yi & e.mask_v) : yi % e.height;
-      const int x1 = x0 + 1 == e.width ? 0 : x0 + 1;
-      const int y1 = y0 + 1 == e.height ? 0 : y0 + 1;
-      const std::uint8_t* base = atlas.rgba.data() + static_cast<std::size_t>(e.offset) * 4;
-      const std::uint8_t* c00 = base + (static_cast<std::size_t>(y0) * e.width + x0) * 4;
-      const std::uint8_t* c10 = base + (static_cast<std::size_t>(y0) * e.width + x1) * 4;
-      const std::uint8_t* c01 = base + (static_cast<std::size_t>(y1) * e.width + x0) * 4;
-      const std::uint8_t* c11 = base + (static_cast<std::size_t>(y1) * e.width + x1) * 4;
+      const auto [c00, c10, c01, c11] = FetchBilinearTexels(atlas, e, s0[k], t0[k]);
       for (int c = 0; c < 3; ++c) {
         a[c][k] = decode[c00[c]];
         bb[c][k] = decode[c10[c]];

@@ -98,16 +98,17 @@ inline float FloorExact(float x) {
   return t > x ? t - 1.0f : t;
 }
 
-// Linear albedo of material `m` at surface coordinates uv.
-inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables& srgb, int m, float u, float v) {
-  const TextureAtlas::Entry& e = atlas.entries[m];
-  // Texel coordinates with texel centres at integers.
-  const float s = u * e.texels_per_u - 0.5f;
-  const float t = v * e.texels_per_v - 0.5f;
-  const float s0 = FloorExact(s);
-  const float t0 = FloorExact(t);
-  const float fs = s - s0;
-  const float ft = t - t0;
+// The four texels of a bilinear lookup whose lower corner is texel
+// (s0, t0) (already floored), repeat-wrapped, as pointers to RGBA8 texels:
+// c00 at (x0, y0), c10 at (x1, y0), c01 at (x0, y1), c11 at (x1, y1).
+struct BilinearTexels {
+  const std::uint8_t* c00;
+  const std::uint8_t* c10;
+  const std::uint8_t* c01;
+  const std::uint8_t* c11;
+};
+
+inline BilinearTexels FetchBilinearTexels(const TextureAtlas& atlas, const TextureAtlas::Entry& e, float s0, float t0) {
   // Repeat wrapping: |s0|, |t0| <= 2^24 after clamping, so adding a
   // positive multiple of the size >= 2^24 makes the remainder well defined.
   const int xi = static_cast<int>(std::clamp(s0, -16777216.0f, 16777216.0f)) + e.wrap_u;
@@ -118,10 +119,21 @@ inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables&
   const int x1 = x0 + 1 == e.width ? 0 : x0 + 1;
   const int y1 = y0 + 1 == e.height ? 0 : y0 + 1;
   const std::uint8_t* base = atlas.rgba.data() + static_cast<std::size_t>(e.offset) * 4;
-  const std::uint8_t* c00 = base + (static_cast<std::size_t>(y0) * e.width + x0) * 4;
-  const std::uint8_t* c10 = base + (static_cast<std::size_t>(y0) * e.width + x1) * 4;
-  const std::uint8_t* c01 = base + (static_cast<std::size_t>(y1) * e.width + x0) * 4;
-  const std::uint8_t* c11 = base + (static_cast<std::size_t>(y1) * e.width + x1) * 4;
+  return {base + (static_cast<std::size_t>(y0) * e.width + x0) * 4, base + (static_cast<std::size_t>(y0) * e.width + x1) * 4,
+          base + (static_cast<std::size_t>(y1) * e.width + x0) * 4, base + (static_cast<std::size_t>(y1) * e.width + x1) * 4};
+}
+
+// Linear albedo of material `m` at surface coordinates uv.
+inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables& srgb, int m, float u, float v) {
+  const TextureAtlas::Entry& e = atlas.entries[m];
+  // Texel coordinates with texel centres at integers.
+  const float s = u * e.texels_per_u - 0.5f;
+  const float t = v * e.texels_per_v - 0.5f;
+  const float s0 = FloorExact(s);
+  const float t0 = FloorExact(t);
+  const float fs = s - s0;
+  const float ft = t - t0;
+  const auto [c00, c10, c01, c11] = FetchBilinearTexels(atlas, e, s0, t0);
   Eigen::Vector3f out;
   for (int c = 0; c < 3; ++c) {
     const float a = srgb.decode[c00[c]];
