@@ -7,6 +7,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <thread>
@@ -52,12 +53,15 @@ struct RayFrame {
   }
 };
 
-// What shading needs of one triangle, gathered in one place.
-struct TriangleShading {
-  float n[3][3];
-  float uv[3][2];
+// What shading needs of one triangle, in one cache line. The values sit in
+// three 4-lane rows so that four triangles' rows load as four SSE vectors
+// and one 4 x 4 transpose turns them into per-lane vectors (structure of
+// arrays) without scalar gathers. Row q2 holds integers as float bits.
+struct alignas(64) TriangleShading {
+  float q0[4];  // normal x, y, z; texel coordinate s at corner 0
+  float q1[4];  // s at corners 1, 2; texel coordinate t at corners 0, 1
+  float q2[4];  // t at corner 2; the material's atlas offset, stride, and masks (width - 1) | (height - 1) << 16
   std::uint16_t label;
-  std::uint16_t material;
 };
 
 constexpr int kBatch = 16;
@@ -92,16 +96,6 @@ struct Batch {
   }
 };
 
-// floor(x) as render_detail::FloorExact, written without branches so the
-// loop around it vectorises.
-inline float FloorSelect(float x) {
-  const bool small = std::abs(x) < 8388608.0f;
-  const float xs = small ? x : 0.0f;
-  const float t = static_cast<float>(static_cast<int>(xs));
-  const float r = t > xs ? t - 1.0f : t;
-  return small ? r : x;
-}
-
 }  // namespace
 
 struct EmbreeRenderer::Impl {
@@ -111,7 +105,6 @@ struct EmbreeRenderer::Impl {
   std::vector<TriangleShading> tri_shading;
   TextureAtlas atlas;
   SrgbTables srgb;
-  std::array<float, 256> thresholds_inf;  // srgb.thresholds, then +inf
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
 
@@ -179,32 +172,21 @@ struct EmbreeRenderer::Impl {
     }
   }
 
-  // Linear radiance of every point of batch b (all kBatch entries; entries
-  // that hit nothing get some value the caller ignores): barycentric
-  // interpolation of the vertex normals and uvs, then renderer/shading.h's
-  // SampleAlbedo and ShadeLinear, operation for operation (Eigen's Vector3f
-  // dot product is n0^2 + (n1^2 + n2^2)), one stage at a time across the
-  // batch so that the arithmetic vectorises.
-  void ShadeBatch(const RayFrame& f, const Batch& b, float lin[3][kBatch]) const {
-    alignas(64) float vn[3][3][kBatch];   // vertex i, component c
-    alignas(64) float vuv[3][2][kBatch];
-    alignas(64) float tpu[kBatch], tpv[kBatch];
-    int mat[kBatch];
-    for (int k = 0; k < kBatch; ++k) {
-      const TriangleShading& s = tri_shading[b.prim[k] == kNoHit ? 0u : b.prim[k]];
-      for (int i = 0; i < 3; ++i) {
-        for (int c = 0; c < 3; ++c) vn[i][c][k] = s.n[i][c];
-        for (int c = 0; c < 2; ++c) vuv[i][c][k] = s.uv[i][c];
-      }
-      mat[k] = s.material;
-      tpu[k] = atlas.entries[s.material].texels_per_u;
-      tpv[k] = atlas.entries[s.material].texels_per_v;
-    }
-    // Geometry and lighting (everything but the albedo), four lanes at a
-    // time in SSE2: the scalar code's IEEE operations in its order (sqrt and
-    // division are correctly rounded in both, max(0, x) is (0 < x) & x).
-    alignas(64) float light[kBatch], fs[kBatch], ft[kBatch], s0[kBatch], t0[kBatch];
-    const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), half = _mm_set1_ps(0.5f);
+  // Per-pixel geometry and lighting of batch b, four lanes at a time in
+  // SSE2: the texel coordinates interpolated from the triangle corners
+  // (barycentric), floored, and the light factor of ShadeLinear. The same
+  // IEEE operations in the same order as the scalar formulas of
+  // renderer/shading.h (sqrt and division are correctly rounded in both,
+  // max(0, x) is (0 < x) & x), so the bytes equal those of scalar code.
+  struct Lit {
+    alignas(64) float light[kBatch];
+    alignas(64) std::int32_t footprint[kBatch];  // FootprintIndex
+    alignas(64) std::int32_t stride[kBatch];     // the material's TextureAtlas::Entry::stride
+    alignas(64) float fs[kBatch];  // s - floor(s), t - floor(t)
+    alignas(64) float ft[kBatch];
+  };
+  void LightBatch(const RayFrame& f, const Batch& b, Lit& lit) const {
+    const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
     const __m128 inv_range2 = _mm_set1_ps(1.0f / (render_detail::kLampRange * render_detail::kLampRange));
     const __m128 lamp_gain = _mm_set1_ps(render_detail::kLampGain), overhead_gain = _mm_set1_ps(render_detail::kOverheadGain);
     const __m128 ambient = _mm_set1_ps(render_detail::kAmbient);
@@ -216,82 +198,108 @@ struct EmbreeRenderer::Impl {
       const __m128 r = _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, xs), one));
       return _mm_or_ps(_mm_and_ps(small, r), _mm_andnot_ps(small, x));
     };
-    const auto interp = [](__m128 w0, __m128 hu, __m128 hv, const float* a0, const float* a1, const float* a2) {
-      return _mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, _mm_load_ps(a0)), _mm_mul_ps(hu, _mm_load_ps(a1))), _mm_mul_ps(hv, _mm_load_ps(a2)));
+    const auto to_int4 = [](__m128 x) {  // static_cast<int>(std::clamp(x, -2^24, 2^24))
+      return _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-16777216.0f)), _mm_set1_ps(16777216.0f)));
+    };
+    const auto mul4 = [](__m128i x, __m128i y) {  // x * y of non-negative ints < 2^16 (SSE2 has no 32-bit mullo)
+      const __m128i even = _mm_mul_epu32(x, y);
+      const __m128i odd = _mm_mul_epu32(_mm_srli_epi64(x, 32), _mm_srli_epi64(y, 32));
+      return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, _MM_SHUFFLE(0, 0, 2, 0)), _mm_shuffle_epi32(odd, _MM_SHUFFLE(0, 0, 2, 0)));
     };
     for (int k = 0; k < kBatch; k += 4) {
+      const TriangleShading* tri[4];
+      for (int i = 0; i < 4; ++i) tri[i] = &tri_shading[b.prim[k + i] == kNoHit ? 0u : b.prim[k + i]];
+      __m128 nx = _mm_load_ps(tri[0]->q0), ny = _mm_load_ps(tri[1]->q0), nz = _mm_load_ps(tri[2]->q0), sc0 = _mm_load_ps(tri[3]->q0);
+      _MM_TRANSPOSE4_PS(nx, ny, nz, sc0);
+      __m128 sc1 = _mm_load_ps(tri[0]->q1), sc2 = _mm_load_ps(tri[1]->q1), tc0 = _mm_load_ps(tri[2]->q1), tc1 = _mm_load_ps(tri[3]->q1);
+      _MM_TRANSPOSE4_PS(sc1, sc2, tc0, tc1);
+      __m128 tc2 = _mm_load_ps(tri[0]->q2), offset = _mm_load_ps(tri[1]->q2), stride = _mm_load_ps(tri[2]->q2), masks = _mm_load_ps(tri[3]->q2);
+      _MM_TRANSPOSE4_PS(tc2, offset, stride, masks);
+      // Barycentric interpolation, (w0 a0 + u a1) + v a2.
       const __m128 hu = _mm_load_ps(b.bu + k), hv = _mm_load_ps(b.bv + k);
       const __m128 w0 = _mm_sub_ps(_mm_sub_ps(one, hu), hv);
-      __m128 n[3];
-      for (int c = 0; c < 3; ++c) n[c] = interp(w0, hu, hv, vn[0][c] + k, vn[1][c] + k, vn[2][c] + k);
-      const __m128 inv_n = _mm_div_ps(one, _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(n[0], n[0]), _mm_add_ps(_mm_mul_ps(n[1], n[1]), _mm_mul_ps(n[2], n[2])))));
-      for (int c = 0; c < 3; ++c) n[c] = _mm_mul_ps(n[c], inv_n);
-      const __m128 u = interp(w0, hu, hv, vuv[0][0] + k, vuv[1][0] + k, vuv[2][0] + k);
-      const __m128 v = interp(w0, hu, hv, vuv[0][1] + k, vuv[1][1] + k, vuv[2][1] + k);
+      const __m128 s = _mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, sc0), _mm_mul_ps(hu, sc1)), _mm_mul_ps(hv, sc2));
+      const __m128 t = _mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, tc0), _mm_mul_ps(hu, tc1)), _mm_mul_ps(hv, tc2));
       // ShadeLinear: l = c_world - p_world, p_world = org + t dir.
-      const __m128 t = _mm_load_ps(b.t + k);
+      const __m128 dist = _mm_load_ps(b.t + k);
       __m128 l[3];
-      for (int c = 0; c < 3; ++c) l[c] = _mm_sub_ps(org[c], _mm_add_ps(org[c], _mm_mul_ps(t, _mm_load_ps(b.dir[c] + k))));
+      for (int c = 0; c < 3; ++c) l[c] = _mm_sub_ps(org[c], _mm_add_ps(org[c], _mm_mul_ps(dist, _mm_load_ps(b.dir[c] + k))));
       const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(l[0], l[0]), _mm_mul_ps(l[1], l[1])), _mm_mul_ps(l[2], l[2]));
-      const __m128 inv_d = _mm_div_ps(one, _mm_sqrt_ps(d2));
-      const __m128 dot_l = _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(n[0], l[0]), _mm_mul_ps(n[1], l[1])), _mm_mul_ps(n[2], l[2])), inv_d);
-      const __m128 cos_l = _mm_and_ps(_mm_cmplt_ps(zero, dot_l), dot_l);
-      const __m128 lamp = _mm_div_ps(_mm_mul_ps(lamp_gain, cos_l), _mm_add_ps(one, _mm_mul_ps(d2, inv_range2)));
-      const __m128 overhead = _mm_mul_ps(overhead_gain, _mm_and_ps(_mm_cmplt_ps(zero, n[2]), n[2]));
-      _mm_store_ps(light + k, _mm_add_ps(_mm_add_ps(ambient, lamp), overhead));
-      // SampleAlbedo, the float part.
-      const __m128 s = _mm_sub_ps(_mm_mul_ps(u, _mm_load_ps(tpu + k)), half);
-      const __m128 tt = _mm_sub_ps(_mm_mul_ps(v, _mm_load_ps(tpv + k)), half);
-      const __m128 fs0 = floor4(s), ft0 = floor4(tt);
-      _mm_store_ps(s0 + k, fs0);
-      _mm_store_ps(t0 + k, ft0);
-      _mm_store_ps(fs + k, _mm_sub_ps(s, fs0));
-      _mm_store_ps(ft + k, _mm_sub_ps(tt, ft0));
-    }
-    // Texel fetches (scalar gathers) and sRGB decode.
-    alignas(64) float a[3][kBatch], bb[3][kBatch], cc[3][kBatch], dd[3][kBatch];
-    const float* decode = srgb.decode.data();
-    for (int k = 0; k < kBatch; ++k) {
-      const TextureAtlas::Entry& e = atlas.entries[mat[k]];
-      const auto [c00, c10, c01, c11] = FetchBilinearTexels(atlas, e, s0[k], t0[k]);
-      for (int c = 0; c < 3; ++c) {
-        a[c][k] = decode[c00[c]];
-        bb[c][k] = decode[c10[c]];
-        cc[c][k] = decode[c01[c]];
-        dd[c][k] = decode[c11[c]];
-      }
-    }
-    // Bilinear blend and light.
-    for (int c = 0; c < 3; ++c) {
-      for (int k = 0; k < kBatch; ++k) {
-        const float top = a[c][k] + (bb[c][k] - a[c][k]) * fs[k];
-        const float bottom = cc[c][k] + (dd[c][k] - cc[c][k]) * fs[k];
-        lin[c][k] = (top + (bottom - top) * ft[k]) * light[k];
-      }
+      const __m128 n_dot_l = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, l[0]), _mm_mul_ps(ny, l[1])), _mm_mul_ps(nz, l[2]));
+      const __m128 cos_part = _mm_and_ps(_mm_cmplt_ps(zero, n_dot_l), n_dot_l);
+      const __m128 lamp = _mm_div_ps(_mm_mul_ps(lamp_gain, cos_part), _mm_mul_ps(_mm_sqrt_ps(d2), _mm_add_ps(one, _mm_mul_ps(d2, inv_range2))));
+      const __m128 overhead = _mm_mul_ps(overhead_gain, _mm_and_ps(_mm_cmplt_ps(zero, nz), nz));
+      _mm_store_ps(lit.light + k, _mm_add_ps(_mm_add_ps(ambient, lamp), overhead));
+      // SampleAlbedo's float part and FootprintIndex.
+      const __m128 s0 = floor4(s), t0 = floor4(t);
+      _mm_store_ps(lit.fs + k, _mm_sub_ps(s, s0));
+      _mm_store_ps(lit.ft + k, _mm_sub_ps(t, t0));
+      const __m128i m = _mm_castps_si128(masks);
+      const __m128i x0 = _mm_and_si128(to_int4(s0), _mm_and_si128(m, _mm_set1_epi32(0xFFFF)));
+      const __m128i y0 = _mm_and_si128(to_int4(t0), _mm_srli_epi32(m, 16));
+      const __m128i index = _mm_add_epi32(_mm_add_epi32(_mm_castps_si128(offset), mul4(y0, _mm_castps_si128(stride))), x0);
+      _mm_store_si128(reinterpret_cast<__m128i*>(lit.footprint + k), index);
+      _mm_store_si128(reinterpret_cast<__m128i*>(lit.stride + k), _mm_castps_si128(stride));
     }
   }
 
-  // SrgbTables::Encode without branches, split in two: the bucket of every
-  // value in SSE2 (bucket 0 for x <= 0 and NaN, the last bucket, code 255,
-  // for x >= 1), then one table lookup and one threshold comparison, with
-  // thresholds[255] = +inf. Equal to Encode for every float: for 0 < x < 1
-  // it is Encode; x <= 0 or NaN gives 0 + (thresholds[0] < x) = 0; x >= 1
-  // gives 255 + 0.
-  void EncodeBuckets(const float lin[3][kBatch], std::int32_t bucket[3][kBatch]) const {
-    const __m128i last = _mm_set1_epi32(static_cast<std::int32_t>(srgb.bucket_code.size() - 1));
-    for (int c = 0; c < 3; ++c) {
-      for (int k = 0; k < kBatch; k += 4) {
-        const __m128 x = _mm_load_ps(lin[c] + k);
-        const __m128i bits = _mm_and_si128(_mm_castps_si128(_mm_cmpgt_ps(x, _mm_setzero_ps())), _mm_castps_si128(x));
-        const __m128i idx = _mm_srli_epi32(bits, render_detail::SrgbTables::kBucketShift);
-        const __m128i over = _mm_cmpgt_epi32(idx, last);
-        _mm_store_si128(reinterpret_cast<__m128i*>(bucket[c] + k), _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, idx)));
+  // Linear radiance (r, g, b, 0) of every point of batch b, one pixel per
+  // SSE vector: the four texels of the bilinear footprint are one load
+  // each from the pre-decoded atlas, blended with the channels as lanes
+  // (SampleAlbedo's operations, per channel), times the light. Points that
+  // hit nothing get 0, which encodes to black.
+  void ShadeBatch(const RayFrame& f, const Batch& b, float lin[kBatch][4]) const {
+    Lit lit;
+    LightBatch(f, b, lit);
+    // Every footprint is known before the first texel is read: asking for
+    // all 32 rows' cache lines now lets their misses overlap (the atlas is
+    // far larger than the caches).
+    for (int k = 0; k < kBatch; ++k) {
+      const float* c00 = atlas.linear.data() + 4 * static_cast<std::size_t>(lit.footprint[k]);
+      _mm_prefetch(reinterpret_cast<const char*>(c00), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(c00 + 4 * static_cast<std::size_t>(lit.stride[k])), _MM_HINT_T0);
+    }
+    for (int k = 0; k < kBatch; ++k) {
+      if (b.prim[k] == kNoHit) {
+        _mm_store_ps(lin[k], _mm_setzero_ps());
+        continue;
       }
+      const float* c00 = atlas.linear.data() + 4 * static_cast<std::size_t>(lit.footprint[k]);
+      const float* c01 = c00 + 4 * static_cast<std::size_t>(lit.stride[k]);
+      const __m128 a = _mm_loadu_ps(c00), bb = _mm_loadu_ps(c00 + 4), c = _mm_loadu_ps(c01), d = _mm_loadu_ps(c01 + 4);
+      const __m128 fs = _mm_set1_ps(lit.fs[k]), ft = _mm_set1_ps(lit.ft[k]);
+      const __m128 top = _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(bb, a), fs));
+      const __m128 bottom = _mm_add_ps(c, _mm_mul_ps(_mm_sub_ps(d, c), fs));
+      const __m128 albedo = _mm_add_ps(top, _mm_mul_ps(_mm_sub_ps(bottom, top), ft));
+      _mm_store_ps(lin[k], _mm_mul_ps(albedo, _mm_set1_ps(lit.light[k])));
     }
   }
-  std::uint8_t EncodeFromBucket(float x, std::int32_t bucket) const {
-    const std::uint8_t lo = srgb.bucket_code[static_cast<std::size_t>(bucket)];
-    return static_cast<std::uint8_t>(lo + (thresholds_inf[lo] < x ? 1 : 0));
+
+  // SrgbTables::Encode of r, g, b without branches, written as BGR: the
+  // bucket of each channel in SSE2 (bucket 0 for x <= 0 and NaN, the last
+  // bucket, code 255, for x >= 1), one table lookup each, and the bucket
+  // comparison in SSE2. Equal to Encode for every float: for 0 < x < 1 it
+  // is Encode; x <= 0 or NaN has bits 0 in bucket 0 (code 0, no threshold);
+  // x >= 1 gets code 255, whose bucket has no threshold.
+  // Writes 4 bytes at bgr: the fourth is garbage the next pixel (or the
+  // caller) overwrites, so a whole word is stored at once.
+  void EncodePixel(__m128 x, std::uint8_t* bgr) const {
+    const __m128i last = _mm_set1_epi32(static_cast<std::int32_t>(srgb.buckets.size() - 1));
+    const __m128i bits = _mm_and_si128(_mm_castps_si128(_mm_cmpgt_ps(x, _mm_setzero_ps())), _mm_castps_si128(x));
+    const __m128i idx = _mm_srli_epi32(bits, render_detail::SrgbTables::kBucketShift);
+    const __m128i over = _mm_cmpgt_epi32(idx, last);
+    alignas(16) std::int32_t bucket[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(bucket), _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, idx)));
+    const std::uint32_t* table = srgb.buckets.data();
+    // Lanes b, g, r, 0, so that the packed bytes come out in BGR order.
+    const __m128i e = _mm_setr_epi32(static_cast<std::int32_t>(table[bucket[2]]), static_cast<std::int32_t>(table[bucket[1]]),
+                                     static_cast<std::int32_t>(table[bucket[0]]), 0);
+    const __m128i low = _mm_shuffle_epi32(_mm_and_si128(bits, _mm_set1_epi32(render_detail::SrgbTables::kLowMask)), _MM_SHUFFLE(3, 0, 1, 2));
+    const __m128i above = _mm_cmpgt_epi32(low, _mm_and_si128(e, _mm_set1_epi32(0xFFFF)));
+    const __m128i code = _mm_sub_epi32(_mm_srli_epi32(e, 16), above);  // above is -1 where the value is above the threshold
+    const __m128i packed = _mm_packus_epi16(_mm_packs_epi32(code, code), _mm_setzero_si128());
+    const std::uint32_t word = static_cast<std::uint32_t>(_mm_cvtsi128_si32(packed));
+    std::memcpy(bgr, &word, 4);  // little endian: b, g, r, 0
   }
 
   // One tile of the full render (bare = depth only, no shading).
@@ -301,7 +309,7 @@ struct EmbreeRenderer::Impl {
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     const int ss = options.supersampling;
     Batch b;
-    alignas(64) float lin[3][kBatch];
+    alignas(64) float lin[kBatch][4];
     for (int row = y0; row < y1; ++row) {
       float* depth = out.depth.ptr<float>(row);
       std::uint16_t* labels = bare ? nullptr : out.labels.ptr<std::uint16_t>(row);
@@ -319,28 +327,19 @@ struct EmbreeRenderer::Impl {
         if (ss != 1) continue;
         for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
         ShadeBatch(f, b, lin);
-        alignas(64) std::int32_t bucket[3][kBatch];
-        EncodeBuckets(lin, bucket);
-        std::uint8_t* px = bgr + 3 * col;
-        for (int k = 0; k < b.n; ++k, px += 3) {
-          if (b.prim[k] == kNoHit) {
-            px[0] = px[1] = px[2] = 0;
-          } else {
-            px[0] = EncodeFromBucket(lin[2][k], bucket[2][k]);
-            px[1] = EncodeFromBucket(lin[1][k], bucket[1][k]);
-            px[2] = EncodeFromBucket(lin[0][k], bucket[0][k]);
-          }
-        }
+        std::uint8_t codes[3 * kBatch + 1];  // + 1: EncodePixel writes a fourth byte
+        for (int k = 0; k < b.n; ++k) EncodePixel(_mm_load_ps(lin[k]), codes + 3 * k);
+        std::memcpy(bgr + 3 * col, codes, 3 * static_cast<std::size_t>(b.n));
       }
     }
     if (bare || ss == 1) return;
     // Supersampled rgb: ss x ss rays per pixel on a regular grid, summed in
     // a fixed order in linear space, then encoded.
-    const float inv = 1.0f / static_cast<float>(ss * ss);
+    const __m128 inv = _mm_set1_ps(1.0f / static_cast<float>(ss * ss));
     for (int row = y0; row < y1; ++row) {
       std::uint8_t* bgr = out.rgb.ptr<std::uint8_t>(row);
       for (int col = x0; col < x1; ++col) {
-        float sum[3] = {0.0f, 0.0f, 0.0f};
+        __m128 sum = _mm_setzero_ps();
         for (int a = 0; a < ss; ++a) {
           b.n = ss;
           for (int k = 0; k < kBatch; ++k) {
@@ -351,14 +350,11 @@ struct EmbreeRenderer::Impl {
           Trace(f, &ctx, b);
           for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
           ShadeBatch(f, b, lin);
-          for (int k = 0; k < ss; ++k)
-            if (b.prim[k] != kNoHit)
-              for (int c = 0; c < 3; ++c) sum[c] += lin[c][k];
+          for (int k = 0; k < ss; ++k) sum = _mm_add_ps(sum, _mm_load_ps(lin[k]));
         }
-        std::uint8_t* px = bgr + 3 * col;
-        px[0] = srgb.Encode(sum[2] * inv);
-        px[1] = srgb.Encode(sum[1] * inv);
-        px[2] = srgb.Encode(sum[0] * inv);
+        std::uint8_t codes[4];
+        EncodePixel(_mm_mul_ps(sum, inv), codes);
+        std::memcpy(bgr + 3 * col, codes, 3);
       }
     }
   }
@@ -390,18 +386,19 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
   impl_->query = query;
   impl_->world.spec = world.spec;
   impl_->world.free_space = world.free_space;
-  impl_->atlas = TextureAtlas::Build(world.materials);
-  std::copy(impl_->srgb.thresholds.begin(), impl_->srgb.thresholds.end(), impl_->thresholds_inf.begin());
-  impl_->thresholds_inf[255] = std::numeric_limits<float>::infinity();
-  for (std::size_t t = 0; t < world.mesh.triangles.size(); ++t) {
-    TriangleShading s;
+  impl_->atlas = TextureAtlas::Build(world.materials, impl_->srgb);
+  const Mesh& mesh = world.mesh;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3f n = render_detail::TriangleNormal(mesh, t);
+    const TextureAtlas::Entry& e = impl_->atlas.entries[mesh.materials[t]];
+    Eigen::Vector2f st[3];
     for (int i = 0; i < 3; ++i) {
-      const std::uint32_t v = world.mesh.triangles[t][i];
-      for (int c = 0; c < 3; ++c) s.n[i][c] = world.mesh.normals[v][c];
-      for (int c = 0; c < 2; ++c) s.uv[i][c] = world.mesh.uvs[v][c];
+      const Eigen::Vector2f& uv = mesh.uvs[mesh.triangles[t][i]];
+      st[i] = render_detail::TexelCoords(e, uv.x(), uv.y());
     }
-    s.label = world.mesh.labels[t];
-    s.material = world.mesh.materials[t];
+    const std::uint32_t ints[3] = {e.offset, static_cast<std::uint32_t>(e.stride), static_cast<std::uint32_t>((e.width - 1) | (e.height - 1) << 16)};
+    TriangleShading s{{n.x(), n.y(), n.z(), st[0].x()}, {st[1].x(), st[2].x(), st[0].y(), st[1].y()}, {st[2].y(), 0, 0, 0}, mesh.labels[t]};
+    std::memcpy(s.q2 + 1, ints, sizeof ints);
     impl_->tri_shading.push_back(s);
   }
 

@@ -38,8 +38,8 @@ constexpr float kClassicFar = 1000.0f;
 
 struct GlVertex {
   float p[3];
-  float n[3];
-  float uv[2];
+  float n[3];   // the triangle's normal (TriangleNormal) at all three corners
+  float st[2];  // texel coordinates (TexelCoords)
   std::uint32_t label;
   std::uint32_t material;
 };
@@ -209,18 +209,9 @@ struct OsmesaRenderer::Impl {
     p.camera_world = glGetUniformLocation(p.id, "u_camera_world");
     glUniform1i(glGetUniformLocation(p.id, "u_atlas"), 0);
     glUniform1i(glGetUniformLocation(p.id, "u_buckets"), 1);
-    glUniform1fv(glGetUniformLocation(p.id, "u_thresholds"), 255, srgb.thresholds.data());
-    std::vector<GLint> layout, wrap;
-    std::vector<GLfloat> scale;
-    for (const auto& e : atlas.entries) {
-      const bool pow2 = e.mask_u >= 0 && e.mask_v >= 0;
-      layout.insert(layout.end(), {static_cast<GLint>(e.offset), e.width, e.height, pow2 ? e.mask_u : -1});
-      wrap.insert(wrap.end(), {e.wrap_u, e.wrap_v});
-      scale.insert(scale.end(), {e.texels_per_u, e.texels_per_v});
-    }
+    std::vector<GLint> layout;
+    for (const auto& e : atlas.entries) layout.insert(layout.end(), {static_cast<GLint>(e.offset), e.width - 1, e.height - 1, e.stride});
     glUniform4iv(glGetUniformLocation(p.id, "u_mat_layout"), materials, layout.data());
-    glUniform2iv(glGetUniformLocation(p.id, "u_mat_wrap"), materials, wrap.data());
-    glUniform2fv(glGetUniformLocation(p.id, "u_mat_scale"), materials, scale.data());
     CheckGl("program setup");
     return p;
   }
@@ -245,20 +236,23 @@ struct OsmesaRenderer::Impl {
       reversed_z = glGetError() == GL_NO_ERROR;
     }
 
-    const TextureAtlas atlas = TextureAtlas::Build(w.materials);
-    // Unindexed vertices: labels and materials are per triangle.
+    const TextureAtlas atlas = TextureAtlas::Build(w.materials, srgb);
+    // Unindexed vertices: labels, materials and normals are per triangle.
     const Mesh& m = w.mesh;
     std::vector<GlVertex> verts;
     verts.reserve(m.triangles.size() * 3);
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const Eigen::Vector3f n = render_detail::TriangleNormal(m, t);
+      const TextureAtlas::Entry& e = atlas.entries[m.materials[t]];
       for (std::uint32_t i : m.triangles[t]) {
         GlVertex v;
         for (int c = 0; c < 3; ++c) {
           v.p[c] = m.positions[i][c];
-          v.n[c] = m.normals[i][c];
+          v.n[c] = n[c];
         }
-        v.uv[0] = m.uvs[i].x();
-        v.uv[1] = m.uvs[i].y();
+        const Eigen::Vector2f st = render_detail::TexelCoords(e, m.uvs[i].x(), m.uvs[i].y());
+        v.st[0] = st.x();
+        v.st[1] = st.y();
         v.label = m.labels[t];
         v.material = m.materials[t];
         verts.push_back(v);
@@ -276,20 +270,18 @@ struct OsmesaRenderer::Impl {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(GlVertex), off(offsetof(GlVertex, n)));
     glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(GlVertex), off(offsetof(GlVertex, uv)));
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(GlVertex), off(offsetof(GlVertex, st)));
     glEnableVertexAttribArray(3);
     glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, label)));
     glEnableVertexAttribArray(4);
     glVertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, material)));
     CheckGl("vertex setup");
 
-    // The atlas decoded to linear once here (the decode table's values, so
+    // The atlas, already decoded to linear (the decode table's values, so
     // the shader's texel fetch returns what the C++ table lookup returns).
-    std::vector<float> linear_atlas(atlas.rgba.size());
-    for (std::size_t i = 0; i < atlas.rgba.size(); ++i) linear_atlas[i] = srgb.decode[atlas.rgba[i]];
     glGenBuffers(1, &atlas_buffer);
     glBindBuffer(GL_TEXTURE_BUFFER, atlas_buffer);
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(linear_atlas.size() * sizeof(float)), linear_atlas.data(), GL_STATIC_DRAW);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(atlas.linear.size() * sizeof(float)), atlas.linear.data(), GL_STATIC_DRAW);
     glGenTextures(1, &atlas_texture);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, atlas_texture);
@@ -297,11 +289,11 @@ struct OsmesaRenderer::Impl {
     // The sRGB encode's bucket table (SrgbTables::Encode).
     glGenBuffers(1, &bucket_buffer);
     glBindBuffer(GL_TEXTURE_BUFFER, bucket_buffer);
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(srgb.bucket_code.size()), srgb.bucket_code.data(), GL_STATIC_DRAW);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(srgb.buckets.size() * sizeof(std::uint32_t)), srgb.buckets.data(), GL_STATIC_DRAW);
     glGenTextures(1, &bucket_texture);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_BUFFER, bucket_texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_R8UI, bucket_buffer);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, bucket_buffer);
     glActiveTexture(GL_TEXTURE0);
     CheckGl("texture buffer setup");
 

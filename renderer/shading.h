@@ -4,11 +4,15 @@
 // float, in the order written, so that the two agree to rounding.
 //
 //   albedo   bilinear sample of the material's baked sRGB8 texture, decoded
-//            to linear through a 256-entry table, texel centres at
-//            (i + 0.5) / size, repeat wrapping; uv are metres on the surface
-//            and one texture covers Material::tile_size_m.
+//            to linear through a 256-entry table (once, when the atlas is
+//            built), texel centres at (i + 0.5) / size, repeat wrapping; uv
+//            are metres on the surface and one texture covers
+//            Material::tile_size_m. Texel coordinates are computed at the
+//            triangle corners (TexelCoords) and interpolated.
+//   normal   one per triangle (TriangleNormal), not interpolated.
 //   light    linear = albedo * (ambient + lamp + overhead), where
-//              lamp     = kLampGain * max(0, n . l) / (1 + |L|^2 / kLampRange^2)
+//              lamp     = kLampGain * max(0, n . L) / (|L| (1 + |L|^2 / kLampRange^2))
+//                         (n . l for the unit vector l = L / |L|, in one division)
 //                         a point light at the camera centre (a head lamp:
 //                         walls at different angles to the view, corners and
 //                         end walls get different brightness);
@@ -17,7 +21,7 @@
 //                         light: it reaches the ground but not the vertical
 //                         walls, so every ground-wall boundary is an edge.
 //   encode   sRGB 8-bit code = number of the 255 code thresholds below the
-//            linear value (a binary search, exact in both backends).
+//            linear value (exact in both backends: SrgbTables::Encode).
 
 #include <algorithm>
 #include <array>
@@ -54,40 +58,50 @@ struct SrgbTables {
   }
   // The same function, faster: the float's top bits pick a bucket that
   // holds at most one threshold (buckets are 2^-8 wide relative, thresholds
-  // at least 0.8% apart), so one comparison finishes it. Equal to
-  // EncodeBySearch for every float (checked exhaustively in a test).
+  // at least 0.8% apart), and one table entry holds both the bucket's code
+  // and where in the bucket its threshold lies, so one lookup and one
+  // integer comparison finish it (positive floats order as their bits).
+  // Equal to EncodeBySearch for every float (checked in a test).
   std::uint8_t Encode(float linear) const {
     if (!(linear > 0.0f)) return 0;
     if (linear >= 1.0f) return 255;
     std::uint32_t bits;
     std::memcpy(&bits, &linear, sizeof bits);
-    const std::uint8_t lo = bucket_code[bits >> kBucketShift];
-    return lo == 255 ? lo : static_cast<std::uint8_t>(lo + (thresholds[lo] < linear ? 1 : 0));
+    const std::uint32_t e = buckets[bits >> kBucketShift];
+    return static_cast<std::uint8_t>((e >> 16) + ((bits & kLowMask) > (e & 0xFFFFu) ? 1 : 0));
   }
 
   static constexpr int kBucketShift = 15;
-  // Code of the smallest float of each bucket of [0, 1).
-  std::vector<std::uint8_t> bucket_code;
+  static constexpr std::uint32_t kLowMask = (1u << kBucketShift) - 1;
+  // One entry per bucket of [0, 1] (a float's bits >> kBucketShift): the
+  // code of the bucket's smallest float << 16 | the low kBucketShift bits of
+  // the threshold inside the bucket (kLowMask when it holds none: no float
+  // of the bucket is above that).
+  std::vector<std::uint32_t> buckets;
 };
 
-// All material textures of a world packed one after the other (RGBA8, alpha
-// unused) with each material's place in the pack.
+// All material textures of a world packed one after the other, already
+// decoded to linear through SrgbTables::decode (RGBA32F, alpha 0): both
+// backends read these very floats (the Embree backend with one SSE load per
+// texel, GL from an RGBA32F texture buffer), so no decode happens per pixel.
+// Each texture is stored with one extra column and one extra row, copies of
+// its column 0 and row 0: the 2 x 2 footprint of a bilinear lookup at the
+// wrapped texel (x0, y0) is then always (x0, y0), (x0 + 1, y0), (x0, y0 + 1),
+// (x0 + 1, y0 + 1) of the padded texture, with no wrap for the second texel.
 struct TextureAtlas {
   struct Entry {
-    std::uint32_t offset = 0;  // first texel
-    std::int32_t width = 0;
-    std::int32_t height = 0;
+    std::uint32_t offset = 0;  // first texel (of the padded texture)
+    std::int32_t width = 0;    // texels, a power of two
+    std::int32_t height = 0;   // texels, a power of two
+    std::int32_t stride = 0;   // width + 1: texels per padded row
     float texels_per_u = 1.0f;  // width / tile_size_m[0]
     float texels_per_v = 1.0f;  // height / tile_size_m[1]
-    std::int32_t wrap_u = 0;    // a multiple of width >= 2^24 (for repeat wrapping)
-    std::int32_t wrap_v = 0;    // a multiple of height >= 2^24
-    std::int32_t mask_u = -1;   // width - 1 for a power-of-two width, else -1
-    std::int32_t mask_v = -1;   // height - 1 for a power-of-two height, else -1
   };
-  std::vector<Entry> entries;           // one per World::materials
-  std::vector<std::uint8_t> rgba;       // 4 bytes per texel
-  // Throws InputError for an empty texture or a non-positive tile size.
-  static TextureAtlas Build(const std::vector<Material>& materials);
+  std::vector<Entry> entries;  // one per World::materials
+  std::vector<float> linear;   // 4 floats per texel: r, g, b, 0
+  // Throws InputError for an empty texture, a size that is not a power of
+  // two, or a non-positive tile size.
+  static TextureAtlas Build(const std::vector<Material>& materials, const SrgbTables& srgb);
 };
 
 // floor(x), exactly, without a libm call on baseline x86-64 (floats of
@@ -98,54 +112,53 @@ inline float FloorExact(float x) {
   return t > x ? t - 1.0f : t;
 }
 
-// The four texels of a bilinear lookup whose lower corner is texel
-// (s0, t0) (already floored), repeat-wrapped, as pointers to RGBA8 texels:
-// c00 at (x0, y0), c10 at (x1, y0), c01 at (x0, y1), c11 at (x1, y1).
-struct BilinearTexels {
-  const std::uint8_t* c00;
-  const std::uint8_t* c10;
-  const std::uint8_t* c01;
-  const std::uint8_t* c11;
-};
-
-inline BilinearTexels FetchBilinearTexels(const TextureAtlas& atlas, const TextureAtlas::Entry& e, float s0, float t0) {
-  // Repeat wrapping: |s0|, |t0| <= 2^24 after clamping, so adding a
-  // positive multiple of the size >= 2^24 makes the remainder well defined.
-  const int xi = static_cast<int>(std::clamp(s0, -16777216.0f, 16777216.0f)) + e.wrap_u;
-  const int yi = static_cast<int>(std::clamp(t0, -16777216.0f, 16777216.0f)) + e.wrap_v;
-  // Non-negative here, so a mask equals % for power-of-two sizes.
-  const int x0 = e.mask_u >= 0 ? (xi & e.mask_u) : xi % e.width;
-  const int y0 = e.mask_v >= 0 ? (yi & e.mask_v) : yi % e.height;
-  const int x1 = x0 + 1 == e.width ? 0 : x0 + 1;
-  const int y1 = y0 + 1 == e.height ? 0 : y0 + 1;
-  const std::uint8_t* base = atlas.rgba.data() + static_cast<std::size_t>(e.offset) * 4;
-  return {base + (static_cast<std::size_t>(y0) * e.width + x0) * 4, base + (static_cast<std::size_t>(y0) * e.width + x1) * 4,
-          base + (static_cast<std::size_t>(y1) * e.width + x0) * 4, base + (static_cast<std::size_t>(y1) * e.width + x1) * 4};
+// Texel coordinates (s, t) of surface point (u, v) metres on material e,
+// texel centres at integers: what both backends interpolate over a triangle
+// (computed once per triangle corner, so no pixel pays for the scaling).
+inline Eigen::Vector2f TexelCoords(const TextureAtlas::Entry& e, float u, float v) {
+  return {u * e.texels_per_u - 0.5f, v * e.texels_per_v - 0.5f};
 }
 
-// Linear albedo of material `m` at surface coordinates uv.
-inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, const SrgbTables& srgb, int m, float u, float v) {
+// Index in TextureAtlas::linear (in texels) of the lower corner of the
+// bilinear footprint whose texel is (s0, t0) (already floored), repeat-
+// wrapped; the other three are +1, +stride and +stride + 1.
+inline std::size_t FootprintIndex(const TextureAtlas::Entry& e, float s0, float t0) {
+  // Clamped to +-2^24 so the conversion is defined; for a power-of-two size
+  // the mask of a two's complement int is the non-negative remainder, also
+  // for negative coordinates (repeat wrapping).
+  const int xi = static_cast<int>(std::clamp(s0, -16777216.0f, 16777216.0f));
+  const int yi = static_cast<int>(std::clamp(t0, -16777216.0f, 16777216.0f));
+  const int x0 = xi & (e.width - 1);
+  const int y0 = yi & (e.height - 1);
+  return e.offset + static_cast<std::size_t>(y0) * e.stride + x0;
+}
+
+// Linear albedo of material `m` at texel coordinates (s, t) (TexelCoords,
+// interpolated): bilinear between texel centres, repeat wrapping.
+inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, int m, float s, float t) {
   const TextureAtlas::Entry& e = atlas.entries[m];
-  // Texel coordinates with texel centres at integers.
-  const float s = u * e.texels_per_u - 0.5f;
-  const float t = v * e.texels_per_v - 0.5f;
   const float s0 = FloorExact(s);
   const float t0 = FloorExact(t);
   const float fs = s - s0;
   const float ft = t - t0;
-  const auto [c00, c10, c01, c11] = FetchBilinearTexels(atlas, e, s0, t0);
+  const float* c00 = atlas.linear.data() + 4 * FootprintIndex(e, s0, t0);
+  const float* c10 = c00 + 4;
+  const float* c01 = c00 + 4 * e.stride;
+  const float* c11 = c01 + 4;
   Eigen::Vector3f out;
   for (int c = 0; c < 3; ++c) {
-    const float a = srgb.decode[c00[c]];
-    const float b = srgb.decode[c10[c]];
-    const float cc = srgb.decode[c01[c]];
-    const float d = srgb.decode[c11[c]];
-    const float top = a + (b - a) * fs;
-    const float bottom = cc + (d - cc) * fs;
+    const float top = c00[c] + (c10[c] - c00[c]) * fs;
+    const float bottom = c01[c] + (c11[c] - c01[c]) * fs;
     out[c] = top + (bottom - top) * ft;
   }
   return out;
 }
+
+// The shading normal of triangle t: the normalised sum of its vertex
+// normals (in double). The world meshes have one normal per face, so this
+// is that normal; the same for every pixel of the triangle in both backends
+// (no per-pixel interpolation or normalisation).
+Eigen::Vector3f TriangleNormal(const Mesh& mesh, std::size_t t);
 
 // Linear radiance of a surface point with unit normal n_world, seen by a
 // camera (and lit by its lamp) at c_world.
@@ -155,9 +168,9 @@ inline Eigen::Vector3f ShadeLinear(const Eigen::Vector3f& albedo, const Eigen::V
   const float ly = c_world.y() - p_world.y();
   const float lz = c_world.z() - p_world.z();
   const float d2 = lx * lx + ly * ly + lz * lz;
-  const float inv_d = 1.0f / std::sqrt(d2);
-  const float cos_l = std::max(0.0f, (n_world.x() * lx + n_world.y() * ly + n_world.z() * lz) * inv_d);
-  const float lamp = kLampGain * cos_l / (1.0f + d2 * (1.0f / (kLampRange * kLampRange)));
+  // n . l / |L| folded into the one division: kLampGain max(0, n . L) / (|L| (1 + |L|^2 / R^2)).
+  const float n_dot_l = n_world.x() * lx + n_world.y() * ly + n_world.z() * lz;
+  const float lamp = kLampGain * std::max(0.0f, n_dot_l) / (std::sqrt(d2) * (1.0f + d2 * (1.0f / (kLampRange * kLampRange))));
   const float overhead = kOverheadGain * std::max(0.0f, n_world.z());
   const float light = kAmbient + lamp + overhead;
   return albedo * light;

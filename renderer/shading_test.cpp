@@ -49,17 +49,21 @@ TEST(RendererShading, SamplingHitsTexelCentresAndRepeats) {
   World w = render_testing::BoxCorridor();
   Material& m = w.materials[0];
   m.tile_size_m = {2.0f, 1.0f};  // 64 texels over 2 m in u, over 1 m in v
-  const TextureAtlas atlas = TextureAtlas::Build(w.materials);
   const SrgbTables srgb;
+  const TextureAtlas atlas = TextureAtlas::Build(w.materials, srgb);
+  const auto sample = [&](float u, float v) {
+    const Eigen::Vector2f st = TexelCoords(atlas.entries[0], u, v);
+    return SampleAlbedo(atlas, 0, st.x(), st.y());
+  };
   const auto texel = [&](int x, int y, int c) { return srgb.decode[m.albedo.rgb[(static_cast<std::size_t>(y) * 64 + x) * 3 + c]]; };
   // The centre of texel (5, 7) is at u = (5 + 0.5) / 32, v = (7 + 0.5) / 64.
-  const Eigen::Vector3f a = SampleAlbedo(atlas, srgb, 0, 5.5f / 32.0f, 7.5f / 64.0f);
+  const Eigen::Vector3f a = sample(5.5f / 32.0f, 7.5f / 64.0f);
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(a[c], texel(5, 7, c));
   // Halfway between texels 63 and 0 (the wrap) is the mean of the two.
-  const Eigen::Vector3f b = SampleAlbedo(atlas, srgb, 0, 0.0f, 7.5f / 64.0f);
+  const Eigen::Vector3f b = sample(0.0f, 7.5f / 64.0f);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], 0.5f * (texel(63, 7, c) + texel(0, 7, c)), 1e-6);
   // Whole tiles away, including negative coordinates, gives the same value.
-  const Eigen::Vector3f d = SampleAlbedo(atlas, srgb, 0, 5.5f / 32.0f - 6.0f, 7.5f / 64.0f + 3.0f);
+  const Eigen::Vector3f d = sample(5.5f / 32.0f - 6.0f, 7.5f / 64.0f + 3.0f);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(d[c], a[c], 1e-5);
 }
 
