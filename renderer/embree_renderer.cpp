@@ -275,15 +275,13 @@ struct EmbreeRenderer::Impl {
     }
   }
 
-  // SrgbTables::Encode of r, g, b without branches, written as BGR: the
-  // bucket of each channel in SSE2 (bucket 0 for x <= 0 and NaN, the last
-  // bucket, code 255, for x >= 1), one table lookup each, and the bucket
-  // comparison in SSE2. Equal to Encode for every float: for 0 < x < 1 it
-  // is Encode; x <= 0 or NaN has bits 0 in bucket 0 (code 0, no threshold);
-  // x >= 1 gets code 255, whose bucket has no threshold.
-  // Writes 4 bytes at bgr: the fourth is garbage the next pixel (or the
-  // caller) overwrites, so a whole word is stored at once.
-  void EncodePixel(__m128 x, std::uint8_t* bgr) const {
+  // SrgbTables::Encode of four values without branches: the bucket of
+  // each in SSE2 (bucket 0 for x <= 0 and NaN, the last bucket, code 255,
+  // for x >= 1), one table lookup each, and the in-bucket comparison in
+  // SSE2. Equal to Encode for every float: for 0 < x < 1 it is Encode;
+  // x <= 0 or NaN has bits 0 in bucket 0 (code 0, no threshold); x >= 1
+  // gets code 255, whose bucket has no threshold.
+  __m128i EncodeLanes(__m128 x) const {
     const __m128i last = _mm_set1_epi32(static_cast<std::int32_t>(srgb.buckets.size() - 1));
     const __m128i bits = _mm_and_si128(_mm_castps_si128(_mm_cmpgt_ps(x, _mm_setzero_ps())), _mm_castps_si128(x));
     const __m128i idx = _mm_srli_epi32(bits, render_detail::SrgbTables::kBucketShift);
@@ -291,15 +289,30 @@ struct EmbreeRenderer::Impl {
     alignas(16) std::int32_t bucket[4];
     _mm_store_si128(reinterpret_cast<__m128i*>(bucket), _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, idx)));
     const std::uint32_t* table = srgb.buckets.data();
-    // Lanes b, g, r, 0, so that the packed bytes come out in BGR order.
-    const __m128i e = _mm_setr_epi32(static_cast<std::int32_t>(table[bucket[2]]), static_cast<std::int32_t>(table[bucket[1]]),
-                                     static_cast<std::int32_t>(table[bucket[0]]), 0);
-    const __m128i low = _mm_shuffle_epi32(_mm_and_si128(bits, _mm_set1_epi32(render_detail::SrgbTables::kLowMask)), _MM_SHUFFLE(3, 0, 1, 2));
+    const __m128i e = _mm_setr_epi32(static_cast<std::int32_t>(table[bucket[0]]), static_cast<std::int32_t>(table[bucket[1]]),
+                                     static_cast<std::int32_t>(table[bucket[2]]), static_cast<std::int32_t>(table[bucket[3]]));
+    const __m128i low = _mm_and_si128(bits, _mm_set1_epi32(static_cast<std::int32_t>(render_detail::SrgbTables::kLowMask)));
     const __m128i above = _mm_cmpgt_epi32(low, _mm_and_si128(e, _mm_set1_epi32(0xFFFF)));
-    const __m128i code = _mm_sub_epi32(_mm_srli_epi32(e, 16), above);  // above is -1 where the value is above the threshold
-    const __m128i packed = _mm_packus_epi16(_mm_packs_epi32(code, code), _mm_setzero_si128());
-    const std::uint32_t word = static_cast<std::uint32_t>(_mm_cvtsi128_si32(packed));
-    std::memcpy(bgr, &word, 4);  // little endian: b, g, r, 0
+    return _mm_sub_epi32(_mm_srli_epi32(e, 16), above);  // above is -1 where the value is above the threshold
+  }
+
+  // The BGR bytes of the kBatch radiances lin (r, g, b, unused) into
+  // bgr[0, 3 kBatch + 4) (the last 4 bytes are scratch). Four pixels' twelve
+  // channels are shuffled into three full vectors in BGR order, so no lane
+  // of the encode is wasted and the packed codes are the bytes as stored.
+  void EncodeBatch(const float lin[kBatch][4], std::uint8_t* bgr) const {
+    for (int k = 0; k < kBatch; k += 4, bgr += 12) {
+      __m128 q[4];
+      for (int i = 0; i < 4; ++i) q[i] = _mm_shuffle_ps(_mm_load_ps(lin[k + i]), _mm_load_ps(lin[k + i]), _MM_SHUFFLE(3, 0, 1, 2));  // b g r -
+      const __m128 t0 = _mm_shuffle_ps(q[0], q[1], _MM_SHUFFLE(0, 0, 0, 2));  // r0 - b1 -
+      const __m128 v0 = _mm_shuffle_ps(q[0], t0, _MM_SHUFFLE(2, 0, 1, 0));    // b0 g0 r0 b1
+      const __m128 v1 = _mm_shuffle_ps(q[1], q[2], _MM_SHUFFLE(1, 0, 2, 1));  // g1 r1 b2 g2
+      const __m128 t2 = _mm_shuffle_ps(q[2], q[3], _MM_SHUFFLE(0, 0, 2, 2));  // r2 - b3 -
+      const __m128 v2 = _mm_shuffle_ps(t2, q[3], _MM_SHUFFLE(2, 1, 2, 0));    // r2 b3 g3 r3
+      const __m128i c01 = _mm_packs_epi32(EncodeLanes(v0), EncodeLanes(v1));
+      const __m128i c2 = _mm_packs_epi32(EncodeLanes(v2), _mm_setzero_si128());
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bgr), _mm_packus_epi16(c01, c2));
+    }
   }
 
   // One tile of the full render (bare = depth only, no shading).
@@ -327,8 +340,8 @@ struct EmbreeRenderer::Impl {
         if (ss != 1) continue;
         for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
         ShadeBatch(f, b, lin);
-        std::uint8_t codes[3 * kBatch + 1];  // + 1: EncodePixel writes a fourth byte
-        for (int k = 0; k < b.n; ++k) EncodePixel(_mm_load_ps(lin[k]), codes + 3 * k);
+        std::uint8_t codes[3 * kBatch + 4];
+        EncodeBatch(lin, codes);
         std::memcpy(bgr + 3 * col, codes, 3 * static_cast<std::size_t>(b.n));
       }
     }
@@ -352,9 +365,11 @@ struct EmbreeRenderer::Impl {
           ShadeBatch(f, b, lin);
           for (int k = 0; k < ss; ++k) sum = _mm_add_ps(sum, _mm_load_ps(lin[k]));
         }
-        std::uint8_t codes[4];
-        EncodePixel(_mm_mul_ps(sum, inv), codes);
-        std::memcpy(bgr + 3 * col, codes, 3);
+        const __m128i code = EncodeLanes(_mm_mul_ps(sum, inv));
+        alignas(16) std::int32_t c[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(c), code);
+        std::uint8_t* px = bgr + 3 * col;
+        for (int i = 0; i < 3; ++i) px[i] = static_cast<std::uint8_t>(c[2 - i]);
       }
     }
   }

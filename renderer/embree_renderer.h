@@ -2,9 +2,10 @@
 // The Embree 3 ray-casting backend (the reference). The scene (one triangle
 // geometry holding the whole world mesh) is built once in the constructor;
 // Render casts one primary ray per pixel centre (plus supersampling rays for
-// rgb), tiles of 16 x 16 pixels handed to a fixed number of threads. Every
-// pixel is a pure function of the inputs, so the bytes do not depend on the
-// thread count.
+// rgb) in packets along image rows, bands of 4 whole rows handed to a fixed
+// number of threads, and shades each packet's hits together in SSE2
+// (renderer/shading.h's model; see docs/renderer.md). Every pixel is a pure
+// function of the inputs, so the bytes do not depend on the thread count.
 
 #include <memory>
 

@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
@@ -14,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -142,8 +144,11 @@ struct OsmesaRenderer::Impl {
   std::vector<std::uint8_t> dummy_buffer;
   bool reversed_z = false;
   std::string gl_version;
-  GLuint vao = 0, vbo = 0, atlas_buffer = 0, atlas_texture = 0, bucket_buffer = 0, bucket_texture = 0;
+  GLuint vao = 0, vbo = 0, ibo = 0, atlas_buffer = 0, atlas_texture = 0, bucket_buffer = 0, bucket_texture = 0;
   GLsizei vertex_count = 0;
+  std::vector<Eigen::Vector3f> centroids;  // per triangle, for the front-to-back order
+  std::vector<std::pair<float, GLuint>> order;
+  std::vector<GLuint> indices;
   Program main_program, linear_program;
   Target main_target, linear_target;
 
@@ -193,6 +198,7 @@ struct OsmesaRenderer::Impl {
     if (bucket_texture) glDeleteTextures(1, &bucket_texture);
     if (bucket_buffer) glDeleteBuffers(1, &bucket_buffer);
     if (vbo) glDeleteBuffers(1, &vbo);
+    if (ibo) glDeleteBuffers(1, &ibo);
     if (vao) glDeleteVertexArrays(1, &vao);
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx);
@@ -259,6 +265,7 @@ struct OsmesaRenderer::Impl {
       }
     }
     vertex_count = static_cast<GLsizei>(verts.size());
+    for (const auto& tri : m.triangles) centroids.push_back((m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) / 3.0f);
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
     glGenBuffers(1, &vbo);
@@ -275,6 +282,9 @@ struct OsmesaRenderer::Impl {
     glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, label)));
     glEnableVertexAttribArray(4);
     glVertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, material)));
+    glGenBuffers(1, &ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);  // part of the vertex array's state
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertex_count * sizeof(GLuint)), nullptr, GL_STREAM_DRAW);
     CheckGl("vertex setup");
 
     // The atlas, already decoded to linear (the decode table's values, so
@@ -326,8 +336,24 @@ struct OsmesaRenderer::Impl {
     const float depth_clear = reversed_z ? 0.0f : 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &depth_clear);
     glBindVertexArray(vao);
-    glDrawArrays(GL_TRIANGLES, 0, vertex_count);
+    DrawFrontToBack(c.cast<float>());
     CheckGl("draw");
+  }
+
+  // Draws the triangles nearest first (by centroid distance, ties by index,
+  // so the order is a function of the pose). The depth test then rejects
+  // most hidden fragments before llvmpipe runs the shader for them (it
+  // skips a block whose fragments all fail), so about one shader runs per
+  // pixel instead of one per covering triangle. The visible surface does
+  // not depend on the order: there are no coplanar triangles.
+  void DrawFrontToBack(const Eigen::Vector3f& camera) {
+    order.clear();
+    for (std::size_t t = 0; t < centroids.size(); ++t) order.emplace_back((centroids[t] - camera).squaredNorm(), static_cast<GLuint>(t));
+    std::sort(order.begin(), order.end());
+    indices.clear();
+    for (const auto& [d2, t] : order) indices.insert(indices.end(), {3 * t, 3 * t + 1, 3 * t + 2});
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
   }
 
   RenderedImage RenderOnGlThread(const PinholeIntrinsics& K, const Isometry3& T_world_camera) {

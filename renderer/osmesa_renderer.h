@@ -4,7 +4,9 @@
 // work runs on one worker thread owned by the renderer (OSMesa contexts are
 // per thread), so Render may be called from any thread.
 //
-// Each Render draws the world mesh once into a framebuffer object with three
+// Each Render draws the world mesh once, nearest triangles first (so the
+// depth test spares the shader most hidden fragments), into a framebuffer
+// object with three
 // colour attachments (RGBA8UI sRGB codes, R16UI labels, R32F z-depth written
 // by the fragment shader from the interpolated camera-space z) and a 32-bit
 // float depth buffer (reversed z with an infinite far plane when

@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -48,7 +49,7 @@ struct SrgbTables {
   SrgbTables();
 
   // The sRGB code of a linear value: the number of thresholds below it
-  // (a binary search; the GLSL mirror runs exactly this loop).
+  // (a binary search: the definition, which tests hold Encode to).
   std::uint8_t EncodeBySearch(float linear) const {
     int idx = 0;
     for (int step = 128; step > 0; step >>= 1) {
@@ -88,6 +89,22 @@ struct SrgbTables {
 // its column 0 and row 0: the 2 x 2 footprint of a bilinear lookup at the
 // wrapped texel (x0, y0) is then always (x0, y0), (x0 + 1, y0), (x0, y0 + 1),
 // (x0 + 1, y0 + 1) of the padded texture, with no wrap for the second texel.
+// Memory in 2 MB-aligned blocks the kernel is asked to back with huge
+// pages (transparent huge pages in madvise mode): the texel fetches of a
+// frame land all over a 20 MB atlas, and with 4 kB pages most of them would
+// also miss the TLB.
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n);
+  void deallocate(T* p, std::size_t) { std::free(p); }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+
 struct TextureAtlas {
   struct Entry {
     std::uint32_t offset = 0;  // first texel (of the padded texture)
@@ -98,7 +115,7 @@ struct TextureAtlas {
     float texels_per_v = 1.0f;  // height / tile_size_m[1]
   };
   std::vector<Entry> entries;  // one per World::materials
-  std::vector<float> linear;   // 4 floats per texel: r, g, b, 0
+  std::vector<float, HugePageAllocator<float>> linear;  // 4 floats per texel: r, g, b, 0
   // Throws InputError for an empty texture, a size that is not a power of
   // two, or a non-positive tile size.
   static TextureAtlas Build(const std::vector<Material>& materials, const SrgbTables& srgb);

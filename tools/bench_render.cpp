@@ -2,17 +2,22 @@
 // (SampleSpec("T", 1)), in one run:
 //  - Embree rgb + depth + labels frames per second, and the fps of the bare
 //    Embree primary-ray loop over the same scene with no shading (the
-//    ceiling), and their ratio (target >= 0.6), for each query kind
+//    ceiling), timed in alternating blocks, and their ratio (target >= 0.6),
+//    for each query kind
 //    (rtcIntersect1, packets of 4, 8, 16), on 1 and 2 threads;
 //  - OSMesa fps on 1 and 2 llvmpipe threads (target: at least Embree's).
 // llvmpipe fixes its thread count once per process, so each OSMesa figure
-// comes from a child process forked before this process starts any thread.
+// comes from a child process forked before this process starts any thread;
+// its blocks alternate with those of Embree's default query on as many
+// threads, and the render's with the ceiling's, so the ratios compare
+// figures taken over the same stretch of time on the shared machine.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,60 +32,109 @@
 namespace hallway::tools {
 namespace {
 
-// Frames per second: the median of `blocks` timed blocks of `frames` frames
-// each (after one warm-up frame), cycling through the poses.
+// The fps of block `b` of `frames` frames of render, cycling through the
+// poses from pose b * frames (so every render sees the same poses in its
+// block b).
 template <typename F>
-double Fps(int blocks, int frames, const std::vector<Isometry3>& poses, F&& render) {
-  render(poses[0]);
-  std::vector<double> fps;
-  std::size_t k = 0;
-  for (int b = 0; b < blocks; ++b) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < frames; ++i) render(poses[k++ % poses.size()]);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fps.push_back(frames / s);
-  }
-  std::sort(fps.begin(), fps.end());
-  return fps[fps.size() / 2];
+double TimeBlock(int b, int frames, const std::vector<Isometry3>& poses, F&& render) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) render(poses[static_cast<std::size_t>(b * frames + i) % poses.size()]);
+  return frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// OSMesa fps with `threads` llvmpipe threads, measured in a forked child
-// (returns -1 on failure).
-double OsmesaFpsInChild(const World& world, const PinholeIntrinsics& K, const std::vector<Isometry3>& poses, int threads, int blocks, int frames,
-                        std::string* gl_version) {
-  int fd[2];
-  if (pipe(fd) != 0) return -1;
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    close(fd[0]);
-    double fps = -1;
-    std::string version;
+// Frames per second of each of `runners` (runner(b) times block b and
+// returns its fps): the median of `blocks` blocks. The runners' blocks
+// alternate (block 0 of each, then block 1 of each, ...), so a change in the
+// load of the shared machine between blocks hits every runner alike and
+// their ratios stay fair.
+template <typename... F>
+std::vector<double> MedianFps(int blocks, F&&... runners) {
+  std::vector<std::vector<double>> fps(sizeof...(runners));
+  for (int b = 0; b < blocks; ++b) {
+    std::size_t which = 0;
+    ((fps[which++].push_back(runners(b))), ...);
+  }
+  std::vector<double> medians;
+  for (auto& v : fps) {
+    std::sort(v.begin(), v.end());
+    medians.push_back(v[v.size() / 2]);
+  }
+  return medians;
+}
+
+// An OSMesa renderer with `threads` llvmpipe threads in a forked child
+// (llvmpipe fixes its thread count once per process), timing one block per
+// request, so its blocks can alternate with the Embree blocks of this
+// process. Fork it before this process starts any thread.
+class OsmesaChild {
+ public:
+  OsmesaChild(const World& world, const PinholeIntrinsics& K, const std::vector<Isometry3>& poses, int threads, int frames) {
+    int to_child[2], from_child[2];
+    if (pipe(to_child) != 0 || pipe(from_child) != 0) return;
+    pid_ = fork();
+    if (pid_ < 0) return;
+    if (pid_ == 0) {
+      close(to_child[1]);
+      close(from_child[0]);
+      Serve(world, K, poses, threads, frames, to_child[0], from_child[1]);
+      _exit(0);
+    }
+    close(to_child[0]);
+    close(from_child[1]);
+    to_ = to_child[1];
+    from_ = fdopen(from_child[0], "r");
+    gl_version_ = ReadLine();
+  }
+  ~OsmesaChild() {
+    // Block -1: the child exits (an end of input alone would not do: later
+    // children hold copies of this pipe).
+    if (to_ >= 0 && write(to_, "-1\n", 3) == 3) close(to_);
+    if (from_) fclose(from_);
+    if (pid_ > 0) waitpid(pid_, nullptr, 0);
+  }
+  OsmesaChild(const OsmesaChild&) = delete;
+  OsmesaChild& operator=(const OsmesaChild&) = delete;
+
+  const std::string& GlVersion() const { return gl_version_; }
+  // The fps of block b (-1 on failure).
+  double Block(int b) {
+    const std::string request = std::to_string(b) + "\n";
+    if (to_ < 0 || write(to_, request.data(), request.size()) != static_cast<ssize_t>(request.size())) return -1;
+    const std::string reply = ReadLine();
+    return reply.empty() ? -1 : std::stod(reply);
+  }
+
+ private:
+  static void Serve(const World& world, const PinholeIntrinsics& K, const std::vector<Isometry3>& poses, int threads, int frames, int in, int out) {
+    FILE* requests = fdopen(in, "r");
+    const auto reply = [&](const std::string& line) {
+      const std::string msg = line + "\n";
+      const ssize_t written = write(out, msg.data(), msg.size());
+      (void)written;
+    };
     try {
       OsmesaRenderer r(world, {.threads = threads});
-      version = r.GlVersion();
-      fps = Fps(blocks, frames, poses, [&](const Isometry3& T) { r.Render(K, T); });
+      reply(r.GlVersion());
+      r.Render(K, poses[0]);  // warm-up
+      for (int b; std::fscanf(requests, "%d", &b) == 1 && b >= 0;) reply(std::to_string(TimeBlock(b, frames, poses, [&](const Isometry3& T) { r.Render(K, T); })));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench render: osmesa child: %s\n", e.what());
+      reply("");
     }
-    const std::string msg = std::to_string(fps) + "\n" + version;
-    const ssize_t written = write(fd[1], msg.data(), msg.size());
-    (void)written;
-    close(fd[1]);
-    _exit(0);
   }
-  close(fd[1]);
-  std::string msg;
-  char buf[512];
-  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) msg.append(buf, static_cast<std::size_t>(n));
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const auto nl = msg.find('\n');
-  if (nl == std::string::npos) return -1;
-  if (gl_version) *gl_version = msg.substr(nl + 1);
-  return std::stod(msg.substr(0, nl));
-}
+  std::string ReadLine() {
+    char buf[512];
+    if (!from_ || !std::fgets(buf, sizeof buf, from_)) return "";
+    std::string line = buf;
+    if (!line.empty() && line.back() == '\n') line.pop_back();
+    return line;
+  }
+
+  pid_t pid_ = -1;
+  int to_ = -1;
+  FILE* from_ = nullptr;
+  std::string gl_version_;
+};
 
 }  // namespace
 
@@ -96,31 +150,39 @@ int BenchRender(const BenchArgs& args) {
 
   std::printf("bench render: %d x %d, world T seed 1 (%zu triangles, %zu materials), %zu poses, fps = median of %d blocks of %d frames\n", K.width,
               K.height, world.mesh.triangles.size(), world.materials.size(), poses.size(), blocks, frames);
-  // OSMesa first: the children must be forked before this process has threads.
-  std::vector<double> osmesa_fps;
-  std::string gl_version;
-  for (int t : thread_counts) osmesa_fps.push_back(OsmesaFpsInChild(world, K, poses, t, blocks, frames, &gl_version));
-  std::printf("osmesa context: %s\n\n", gl_version.c_str());
+  // The OSMesa children first: they must be forked before this process has threads.
+  std::vector<std::unique_ptr<OsmesaChild>> osmesa;
+  for (int t : thread_counts) osmesa.push_back(std::make_unique<OsmesaChild>(world, K, poses, t, frames));
+  std::printf("osmesa context: %s\n\n", osmesa.front()->GlVersion().c_str());
 
   Json results = Json::array();
   const std::vector<std::pair<EmbreeQuery, const char*>> queries = {
       {EmbreeQuery::kSingle, "rtcIntersect1"}, {EmbreeQuery::kPacket4, "rtcIntersect4"}, {EmbreeQuery::kPacket8, "rtcIntersect8"},
       {EmbreeQuery::kPacket16, "rtcIntersect16"}};
   std::printf("%-8s %-15s %12s %12s %8s\n", "threads", "embree query", "render fps", "ceiling fps", "ratio");
-  std::vector<double> embree_default_fps, ceiling_default_fps;
-  for (int t : thread_counts) {
+  std::vector<double> embree_default_fps, ceiling_default_fps, osmesa_fps;
+  for (std::size_t ti = 0; ti < thread_counts.size(); ++ti) {
+    const int t = thread_counts[ti];
     for (const auto& [query, name] : queries) {
       EmbreeRenderer r(world, {.threads = t}, query);
-      const double render = Fps(blocks, frames, poses, [&](const Isometry3& T) { r.Render(K, T); });
-      const double ceiling = Fps(blocks, frames, poses, [&](const Isometry3& T) { r.CastPrimaryRays(K, T); });
-      std::printf("%-8d %-15s %12.1f %12.1f %8.3f%s\n", t, name, render, ceiling, render / ceiling,
-                  query == EmbreeQuery::kPacket16 ? "   (the default)" : "");
+      const auto render = [&](const Isometry3& T) { r.Render(K, T); };
+      const auto ceiling = [&](const Isometry3& T) { r.CastPrimaryRays(K, T); };
+      render(poses[0]);  // warm-up
+      ceiling(poses[0]);
+      const auto render_block = [&](int b) { return TimeBlock(b, frames, poses, render); };
+      const auto ceiling_block = [&](int b) { return TimeBlock(b, frames, poses, ceiling); };
+      // The default query's blocks alternate with OSMesa's on as many threads.
+      const std::vector<double> fps = query == EmbreeQuery::kPacket16
+                                          ? MedianFps(blocks, render_block, ceiling_block, [&](int b) { return osmesa[ti]->Block(b); })
+                                          : MedianFps(blocks, render_block, ceiling_block);
+      std::printf("%-8d %-15s %12.1f %12.1f %8.3f%s\n", t, name, fps[0], fps[1], fps[0] / fps[1], query == EmbreeQuery::kPacket16 ? "   (the default)" : "");
       if (query == EmbreeQuery::kPacket16) {
-        embree_default_fps.push_back(render);
-        ceiling_default_fps.push_back(ceiling);
+        embree_default_fps.push_back(fps[0]);
+        ceiling_default_fps.push_back(fps[1]);
+        osmesa_fps.push_back(fps[2]);
       }
-      results.push_back({{"backend", "embree"}, {"threads", t}, {"query", name}, {"render_fps", render}, {"ceiling_fps", ceiling},
-                         {"ratio", render / ceiling}});
+      results.push_back({{"backend", "embree"}, {"threads", t}, {"query", name}, {"render_fps", fps[0]}, {"ceiling_fps", fps[1]},
+                         {"ratio", fps[0] / fps[1]}});
     }
   }
   std::printf("\n%-8s %12s %12s %12s\n", "threads", "osmesa fps", "embree fps", "osmesa/embree");
@@ -151,7 +213,7 @@ int BenchRender(const BenchArgs& args) {
   row("osmesa fps", osmesa_fps, true);
   row("osmesa / embree (>= 1)", osmesa_vs_embree, false);
   if (!args.json_out.empty())
-    WriteJsonFile(args.json_out, {{"benchmark", "render"}, {"width", K.width}, {"height", K.height}, {"gl", gl_version}, {"results", results}});
+    WriteJsonFile(args.json_out, {{"benchmark", "render"}, {"width", K.width}, {"height", K.height}, {"gl", osmesa.front()->GlVersion()}, {"results", results}});
   return 0;
 }
 
