@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -102,6 +103,8 @@ struct EmbreeRenderer::Impl {
   RenderOptions options;
   EmbreeQuery query;
   World world;  // free space and spec, for the camera checks
+  // Triangle t at t + 1; entry 0 stands for "nothing hit" (label 0, valid
+  // texel data), so kNoHit + 1, which wraps to 0, needs no branch.
   std::vector<TriangleShading> tri_shading;
   TextureAtlas atlas;
   SrgbTables srgb;
@@ -180,17 +183,20 @@ struct EmbreeRenderer::Impl {
   // max(0, x) is (0 < x) & x), so the bytes equal those of scalar code.
   struct Lit {
     alignas(64) float light[kBatch];
-    alignas(64) std::int32_t footprint[kBatch];  // FootprintIndex
-    alignas(64) std::int32_t stride[kBatch];     // the material's TextureAtlas::Entry::stride
+    // Byte offsets (unsigned, so they widen to pointers for free): the
+    // footprint's first texel (FootprintIndex) in TextureAtlas::linear, and
+    // its second row from its first (the material's stride).
+    alignas(64) std::uint32_t footprint[kBatch];
+    alignas(64) std::uint32_t row[kBatch];
     alignas(64) float fs[kBatch];  // s - floor(s), t - floor(t)
     alignas(64) float ft[kBatch];
   };
-  void LightBatch(const RayFrame& f, const Batch& b, Lit& lit) const {
+  void LightBatch(const Batch& b, Lit& lit) const {
     const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
     const __m128 inv_range2 = _mm_set1_ps(1.0f / (render_detail::kLampRange * render_detail::kLampRange));
     const __m128 lamp_gain = _mm_set1_ps(render_detail::kLampGain), overhead_gain = _mm_set1_ps(render_detail::kOverheadGain);
     const __m128 ambient = _mm_set1_ps(render_detail::kAmbient);
-    const __m128 org[3] = {_mm_set1_ps(f.org[0]), _mm_set1_ps(f.org[1]), _mm_set1_ps(f.org[2])};
+    const __m128 sign = _mm_set1_ps(-0.0f);
     const auto floor4 = [&](__m128 x) {  // FloorExact
       const __m128 small = _mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm_set1_ps(8388608.0f));
       const __m128 xs = _mm_and_ps(small, x);
@@ -201,14 +207,9 @@ struct EmbreeRenderer::Impl {
     const auto to_int4 = [](__m128 x) {  // static_cast<int>(std::clamp(x, -2^24, 2^24))
       return _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-16777216.0f)), _mm_set1_ps(16777216.0f)));
     };
-    const auto mul4 = [](__m128i x, __m128i y) {  // x * y of non-negative ints < 2^16 (SSE2 has no 32-bit mullo)
-      const __m128i even = _mm_mul_epu32(x, y);
-      const __m128i odd = _mm_mul_epu32(_mm_srli_epi64(x, 32), _mm_srli_epi64(y, 32));
-      return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, _MM_SHUFFLE(0, 0, 2, 0)), _mm_shuffle_epi32(odd, _MM_SHUFFLE(0, 0, 2, 0)));
-    };
     for (int k = 0; k < kBatch; k += 4) {
       const TriangleShading* tri[4];
-      for (int i = 0; i < 4; ++i) tri[i] = &tri_shading[b.prim[k + i] == kNoHit ? 0u : b.prim[k + i]];
+      for (int i = 0; i < 4; ++i) tri[i] = &tri_shading[b.prim[k + i] + 1u];
       __m128 nx = _mm_load_ps(tri[0]->q0), ny = _mm_load_ps(tri[1]->q0), nz = _mm_load_ps(tri[2]->q0), sc0 = _mm_load_ps(tri[3]->q0);
       _MM_TRANSPOSE4_PS(nx, ny, nz, sc0);
       __m128 sc1 = _mm_load_ps(tri[0]->q1), sc2 = _mm_load_ps(tri[1]->q1), tc0 = _mm_load_ps(tri[2]->q1), tc1 = _mm_load_ps(tri[3]->q1);
@@ -220,10 +221,11 @@ struct EmbreeRenderer::Impl {
       const __m128 w0 = _mm_sub_ps(_mm_sub_ps(one, hu), hv);
       const __m128 s = _mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, sc0), _mm_mul_ps(hu, sc1)), _mm_mul_ps(hv, sc2));
       const __m128 t = _mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, tc0), _mm_mul_ps(hu, tc1)), _mm_mul_ps(hv, tc2));
-      // ShadeLinear: l = c_world - p_world, p_world = org + t dir.
+      // ShadeLinear's L = c_world - p_world with p_world = org + t dir is
+      // -t dir: computed as that, without the round trip through p_world.
       const __m128 dist = _mm_load_ps(b.t + k);
       __m128 l[3];
-      for (int c = 0; c < 3; ++c) l[c] = _mm_sub_ps(org[c], _mm_add_ps(org[c], _mm_mul_ps(dist, _mm_load_ps(b.dir[c] + k))));
+      for (int c = 0; c < 3; ++c) l[c] = _mm_xor_ps(sign, _mm_mul_ps(dist, _mm_load_ps(b.dir[c] + k)));
       const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(l[0], l[0]), _mm_mul_ps(l[1], l[1])), _mm_mul_ps(l[2], l[2]));
       const __m128 n_dot_l = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, l[0]), _mm_mul_ps(ny, l[1])), _mm_mul_ps(nz, l[2]));
       const __m128 cos_part = _mm_and_ps(_mm_cmplt_ps(zero, n_dot_l), n_dot_l);
@@ -237,9 +239,14 @@ struct EmbreeRenderer::Impl {
       const __m128i m = _mm_castps_si128(masks);
       const __m128i x0 = _mm_and_si128(to_int4(s0), _mm_and_si128(m, _mm_set1_epi32(0xFFFF)));
       const __m128i y0 = _mm_and_si128(to_int4(t0), _mm_srli_epi32(m, 16));
-      const __m128i index = _mm_add_epi32(_mm_add_epi32(_mm_castps_si128(offset), mul4(y0, _mm_castps_si128(stride))), x0);
-      _mm_store_si128(reinterpret_cast<__m128i*>(lit.footprint + k), index);
-      _mm_store_si128(reinterpret_cast<__m128i*>(lit.stride + k), _mm_castps_si128(stride));
+      // y0 * stride in one pmaddwd (SSE2 has no 32-bit multiply): y0 < 2^14
+      // and stride <= 2^14 + 1 fill the low 16 bits of their lanes, so the
+      // 16-bit products summed pairwise are the exact 32-bit products.
+      const __m128i row = _mm_madd_epi16(y0, _mm_castps_si128(stride));
+      const __m128i index = _mm_add_epi32(_mm_add_epi32(_mm_castps_si128(offset), row), x0);
+      constexpr int kTexelShift = 4;  // 16 bytes a texel
+      _mm_store_si128(reinterpret_cast<__m128i*>(lit.footprint + k), _mm_slli_epi32(index, kTexelShift));
+      _mm_store_si128(reinterpret_cast<__m128i*>(lit.row + k), _mm_slli_epi32(_mm_castps_si128(stride), kTexelShift));
     }
   }
 
@@ -248,24 +255,25 @@ struct EmbreeRenderer::Impl {
   // each from the pre-decoded atlas, blended with the channels as lanes
   // (SampleAlbedo's operations, per channel), times the light. Points that
   // hit nothing get 0, which encodes to black.
-  void ShadeBatch(const RayFrame& f, const Batch& b, float lin[kBatch][4]) const {
+  void ShadeBatch(const Batch& b, float lin[kBatch][4]) const {
     Lit lit;
-    LightBatch(f, b, lit);
+    LightBatch(b, lit);
+    const char* texels = reinterpret_cast<const char*>(atlas.linear.data());
     // Every footprint is known before the first texel is read: asking for
     // all 32 rows' cache lines now lets their misses overlap (the atlas is
     // far larger than the caches).
     for (int k = 0; k < kBatch; ++k) {
-      const float* c00 = atlas.linear.data() + 4 * static_cast<std::size_t>(lit.footprint[k]);
-      _mm_prefetch(reinterpret_cast<const char*>(c00), _MM_HINT_T0);
-      _mm_prefetch(reinterpret_cast<const char*>(c00 + 4 * static_cast<std::size_t>(lit.stride[k])), _MM_HINT_T0);
+      const char* c00 = texels + lit.footprint[k];
+      _mm_prefetch(c00, _MM_HINT_T0);
+      _mm_prefetch(c00 + lit.row[k], _MM_HINT_T0);
     }
     for (int k = 0; k < kBatch; ++k) {
       if (b.prim[k] == kNoHit) {
         _mm_store_ps(lin[k], _mm_setzero_ps());
         continue;
       }
-      const float* c00 = atlas.linear.data() + 4 * static_cast<std::size_t>(lit.footprint[k]);
-      const float* c01 = c00 + 4 * static_cast<std::size_t>(lit.stride[k]);
+      const float* c00 = reinterpret_cast<const float*>(texels + lit.footprint[k]);
+      const float* c01 = reinterpret_cast<const float*>(texels + lit.footprint[k] + lit.row[k]);
       const __m128 a = _mm_loadu_ps(c00), bb = _mm_loadu_ps(c00 + 4), c = _mm_loadu_ps(c01), d = _mm_loadu_ps(c01 + 4);
       const __m128 fs = _mm_set1_ps(lit.fs[k]), ft = _mm_set1_ps(lit.ft[k]);
       const __m128 top = _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(bb, a), fs));
@@ -275,44 +283,55 @@ struct EmbreeRenderer::Impl {
     }
   }
 
-  // SrgbTables::Encode of four values without branches: the bucket of
-  // each in SSE2 (bucket 0 for x <= 0 and NaN, the last bucket, code 255,
-  // for x >= 1), one table lookup each, and the in-bucket comparison in
-  // SSE2. Equal to Encode for every float: for 0 < x < 1 it is Encode;
-  // x <= 0 or NaN has bits 0 in bucket 0 (code 0, no threshold); x >= 1
-  // gets code 255, whose bucket has no threshold.
-  __m128i EncodeLanes(__m128 x) const {
-    const __m128i last = _mm_set1_epi32(static_cast<std::int32_t>(srgb.buckets.size() - 1));
-    const __m128i bits = _mm_and_si128(_mm_castps_si128(_mm_cmpgt_ps(x, _mm_setzero_ps())), _mm_castps_si128(x));
-    const __m128i idx = _mm_srli_epi32(bits, render_detail::SrgbTables::kBucketShift);
-    const __m128i over = _mm_cmpgt_epi32(idx, last);
-    alignas(16) std::int32_t bucket[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(bucket), _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, idx)));
+  // SrgbTables::Encode of the eight values of a and b without branches,
+  // as 16-bit codes in that order: the bucket of each in SSE2 (bits 0, so
+  // bucket 0, for x <= 0 and NaN), saturated to 16 signed bits (the table
+  // has 2^15 buckets, code 255 from 1.0 on), then per value one 16-bit
+  // extract and two 16-bit inserts straight from the table entry (its low
+  // half, the in-bucket threshold, and its high half, the code), and the
+  // in-bucket comparison in SSE2 (both sides < 2^15, so signed 16-bit
+  // compares are exact). Equal to Encode for every float: for 0 < x < 1 it
+  // is Encode; x <= 0 or NaN is bucket 0 (code 0, no threshold); x >= 1 is
+  // a bucket of code 255 with no threshold.
+  __m128i Encode8(__m128 a, __m128 b) const {
+    const auto bits = [](__m128 x) { return _mm_and_si128(_mm_castps_si128(_mm_cmpgt_ps(x, _mm_setzero_ps())), _mm_castps_si128(x)); };
+    const __m128i bits_a = bits(a), bits_b = bits(b);
+    constexpr int kShift = render_detail::SrgbTables::kBucketShift;
+    const __m128i bucket = _mm_packs_epi32(_mm_srli_epi32(bits_a, kShift), _mm_srli_epi32(bits_b, kShift));
+    const __m128i mask = _mm_set1_epi32(static_cast<std::int32_t>(render_detail::SrgbTables::kLowMask));
+    const __m128i low = _mm_packs_epi32(_mm_and_si128(bits_a, mask), _mm_and_si128(bits_b, mask));
     const std::uint32_t* table = srgb.buckets.data();
-    const __m128i e = _mm_setr_epi32(static_cast<std::int32_t>(table[bucket[0]]), static_cast<std::int32_t>(table[bucket[1]]),
-                                     static_cast<std::int32_t>(table[bucket[2]]), static_cast<std::int32_t>(table[bucket[3]]));
-    const __m128i low = _mm_and_si128(bits, _mm_set1_epi32(static_cast<std::int32_t>(render_detail::SrgbTables::kLowMask)));
-    const __m128i above = _mm_cmpgt_epi32(low, _mm_and_si128(e, _mm_set1_epi32(0xFFFF)));
-    return _mm_sub_epi32(_mm_srli_epi32(e, 16), above);  // above is -1 where the value is above the threshold
+    __m128i split = _mm_setzero_si128(), code = _mm_setzero_si128();
+    [&]<int... k>(std::integer_sequence<int, k...>) {
+      // Little endian: an entry's low half is at its address, its high half 2 bytes on.
+      const auto half = [&](int lane, int h) { return reinterpret_cast<const std::uint16_t*>(table + static_cast<unsigned>(_mm_extract_epi16(bucket, lane)))[h]; };
+      ((split = _mm_insert_epi16(split, half(k, 0), k), code = _mm_insert_epi16(code, half(k, 1), k)), ...);
+    }(std::make_integer_sequence<int, 8>{});
+    return _mm_sub_epi16(code, _mm_cmpgt_epi16(low, split));  // the comparison is -1 where the value is above the threshold
   }
 
-  // The BGR bytes of the kBatch radiances lin (r, g, b, unused) into
-  // bgr[0, 3 kBatch + 4) (the last 4 bytes are scratch). Four pixels' twelve
-  // channels are shuffled into three full vectors in BGR order, so no lane
-  // of the encode is wasted and the packed codes are the bytes as stored.
+  // Pixels' radiances (r, g, b, unused) in BGR channel order, four pixels'
+  // twelve channels in three full vectors, so no lane of the encode is
+  // wasted and the packed codes are the bytes as stored.
+  static void ToBgr(const float lin[4][4], __m128 v[3]) {
+    __m128 q[4];
+    for (int i = 0; i < 4; ++i) q[i] = _mm_shuffle_ps(_mm_load_ps(lin[i]), _mm_load_ps(lin[i]), _MM_SHUFFLE(3, 0, 1, 2));  // b g r -
+    const __m128 t0 = _mm_shuffle_ps(q[0], q[1], _MM_SHUFFLE(0, 0, 0, 2));  // r0 - b1 -
+    v[0] = _mm_shuffle_ps(q[0], t0, _MM_SHUFFLE(2, 0, 1, 0));               // b0 g0 r0 b1
+    v[1] = _mm_shuffle_ps(q[1], q[2], _MM_SHUFFLE(1, 0, 2, 1));             // g1 r1 b2 g2
+    const __m128 t2 = _mm_shuffle_ps(q[2], q[3], _MM_SHUFFLE(0, 0, 2, 2));  // r2 - b3 -
+    v[2] = _mm_shuffle_ps(t2, q[3], _MM_SHUFFLE(2, 1, 2, 0));               // r2 b3 g3 r3
+  }
+
+  // The BGR bytes of the kBatch radiances lin into bgr[0, 3 kBatch): 48
+  // values, six Encode8 calls, three 16-byte stores.
   void EncodeBatch(const float lin[kBatch][4], std::uint8_t* bgr) const {
-    for (int k = 0; k < kBatch; k += 4, bgr += 12) {
-      __m128 q[4];
-      for (int i = 0; i < 4; ++i) q[i] = _mm_shuffle_ps(_mm_load_ps(lin[k + i]), _mm_load_ps(lin[k + i]), _MM_SHUFFLE(3, 0, 1, 2));  // b g r -
-      const __m128 t0 = _mm_shuffle_ps(q[0], q[1], _MM_SHUFFLE(0, 0, 0, 2));  // r0 - b1 -
-      const __m128 v0 = _mm_shuffle_ps(q[0], t0, _MM_SHUFFLE(2, 0, 1, 0));    // b0 g0 r0 b1
-      const __m128 v1 = _mm_shuffle_ps(q[1], q[2], _MM_SHUFFLE(1, 0, 2, 1));  // g1 r1 b2 g2
-      const __m128 t2 = _mm_shuffle_ps(q[2], q[3], _MM_SHUFFLE(0, 0, 2, 2));  // r2 - b3 -
-      const __m128 v2 = _mm_shuffle_ps(t2, q[3], _MM_SHUFFLE(2, 1, 2, 0));    // r2 b3 g3 r3
-      const __m128i c01 = _mm_packs_epi32(EncodeLanes(v0), EncodeLanes(v1));
-      const __m128i c2 = _mm_packs_epi32(EncodeLanes(v2), _mm_setzero_si128());
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(bgr), _mm_packus_epi16(c01, c2));
-    }
+    static_assert(kBatch == 16);
+    __m128 v[12];
+    for (int g = 0; g < 4; ++g) ToBgr(lin + 4 * g, v + 3 * g);
+    for (int q = 0; q < 3; ++q)
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bgr + 16 * q),
+                       _mm_packus_epi16(Encode8(v[4 * q], v[4 * q + 1]), Encode8(v[4 * q + 2], v[4 * q + 3])));
   }
 
   // One tile of the full render (bare = depth only, no shading).
@@ -336,11 +355,11 @@ struct EmbreeRenderer::Impl {
         Trace(f, &ctx, b);
         for (int k = 0; k < b.n; ++k) depth[col + k] = b.prim[k] == kNoHit ? kNoDepth : b.t[k];
         if (bare) continue;
-        for (int k = 0; k < b.n; ++k) labels[col + k] = b.prim[k] == kNoHit ? kLabelNothing : tri_shading[b.prim[k]].label;
+        for (int k = 0; k < b.n; ++k) labels[col + k] = tri_shading[b.prim[k] + 1u].label;
         if (ss != 1) continue;
         for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
-        ShadeBatch(f, b, lin);
-        std::uint8_t codes[3 * kBatch + 4];
+        ShadeBatch(b, lin);
+        std::uint8_t codes[3 * kBatch];
         EncodeBatch(lin, codes);
         std::memcpy(bgr + 3 * col, codes, 3 * static_cast<std::size_t>(b.n));
       }
@@ -362,14 +381,15 @@ struct EmbreeRenderer::Impl {
           }
           Trace(f, &ctx, b);
           for (int k = b.n; k < kBatch; ++k) b.prim[k] = kNoHit;
-          ShadeBatch(f, b, lin);
+          ShadeBatch(b, lin);
           for (int k = 0; k < ss; ++k) sum = _mm_add_ps(sum, _mm_load_ps(lin[k]));
         }
-        const __m128i code = EncodeLanes(_mm_mul_ps(sum, inv));
-        alignas(16) std::int32_t c[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(c), code);
+        const __m128 x = _mm_mul_ps(sum, inv);
+        const __m128i code = Encode8(_mm_shuffle_ps(x, x, _MM_SHUFFLE(3, 0, 1, 2)), _mm_setzero_ps());  // b g r -
         std::uint8_t* px = bgr + 3 * col;
-        for (int i = 0; i < 3; ++i) px[i] = static_cast<std::uint8_t>(c[2 - i]);
+        px[0] = static_cast<std::uint8_t>(_mm_extract_epi16(code, 0));
+        px[1] = static_cast<std::uint8_t>(_mm_extract_epi16(code, 1));
+        px[2] = static_cast<std::uint8_t>(_mm_extract_epi16(code, 2));
       }
     }
   }
@@ -403,6 +423,10 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
   impl_->world.free_space = world.free_space;
   impl_->atlas = TextureAtlas::Build(world.materials, impl_->srgb);
   const Mesh& mesh = world.mesh;
+  TriangleShading nothing{{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, kLabelNothing};  // footprint: texels 0 and 1 of the atlas, in bounds
+  const std::uint32_t nothing_stride = 1;
+  std::memcpy(nothing.q2 + 2, &nothing_stride, sizeof nothing_stride);
+  impl_->tri_shading.push_back(nothing);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Eigen::Vector3f n = render_detail::TriangleNormal(mesh, t);
     const TextureAtlas::Entry& e = impl_->atlas.entries[mesh.materials[t]];

@@ -30,8 +30,7 @@ double SrgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 
 SrgbTables::SrgbTables() {
   for (int k = 0; k < 256; ++k) decode[k] = static_cast<float>(SrgbToLinear(k / 255.0));
   for (int k = 0; k < 255; ++k) thresholds[k] = static_cast<float>(SrgbToLinear((k + 0.5) / 255.0));
-  const std::uint32_t one = 0x3F800000u;  // bits of 1.0f
-  buckets.resize((one >> kBucketShift) + 1);
+  buckets.resize(std::size_t{1} << 15);
   for (std::uint32_t b = 0; b < buckets.size(); ++b) {
     float lowest;
     const std::uint32_t bits = b << kBucketShift;
@@ -41,7 +40,7 @@ SrgbTables::SrgbTables() {
     const std::uint32_t last_bits = bits + kLowMask;
     float last;
     std::memcpy(&last, &last_bits, sizeof last);
-    HALLWAY_CHECK(b == buckets.size() - 1 || EncodeBySearch(last) <= code + 1) << "sRGB bucket " << b << " holds two thresholds";
+    HALLWAY_CHECK(EncodeBySearch(last) <= code + 1) << "sRGB bucket " << b << " holds two thresholds";
     buckets[b] = code << 16 | kLowMask;
   }
   for (const float x : thresholds) {

@@ -74,10 +74,11 @@ struct SrgbTables {
 
   static constexpr int kBucketShift = 15;
   static constexpr std::uint32_t kLowMask = (1u << kBucketShift) - 1;
-  // One entry per bucket of [0, 1] (a float's bits >> kBucketShift): the
+  // One entry per bucket of [0, 2) (a float's bits >> kBucketShift; 2^15
+  // buckets, so an index saturated to 16 signed bits is always one): the
   // code of the bucket's smallest float << 16 | the low kBucketShift bits of
   // the threshold inside the bucket (kLowMask when it holds none: no float
-  // of the bucket is above that).
+  // of the bucket is above that). Buckets from 1.0 on have code 255.
   std::vector<std::uint32_t> buckets;
 };
 
