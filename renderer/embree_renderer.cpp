@@ -259,14 +259,6 @@ struct EmbreeRenderer::Impl {
     Lit lit;
     LightBatch(b, lit);
     const char* texels = reinterpret_cast<const char*>(atlas.linear.data());
-    // Every footprint is known before the first texel is read: asking for
-    // all 32 rows' cache lines now lets their misses overlap (the atlas is
-    // far larger than the caches).
-    for (int k = 0; k < kBatch; ++k) {
-      const char* c00 = texels + lit.footprint[k];
-      _mm_prefetch(c00, _MM_HINT_T0);
-      _mm_prefetch(c00 + lit.row[k], _MM_HINT_T0);
-    }
     for (int k = 0; k < kBatch; ++k) {
       if (b.prim[k] == kNoHit) {
         _mm_store_ps(lin[k], _mm_setzero_ps());

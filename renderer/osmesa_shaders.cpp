@@ -51,7 +51,8 @@ void main() {
 
 std::string FragmentShaderSource(int materials, bool linear_rgb) {
   std::string s = "#version 330 core\n#define NUM_MATERIALS " + std::to_string(materials) + "\n#define BUCKET_SHIFT " + std::to_string(SrgbTables::kBucketShift) +
-                  "u\n#define LOW_MASK " + std::to_string(SrgbTables::kLowMask) + "u\n";
+                  "u\n#define LOW_MASK " + std::to_string(SrgbTables::kLowMask) + "u\n#define LAST_BUCKET " +
+                  std::to_string(SrgbTables::kBuckets - 1) + "u\n";
   s += "const float kAmbient = " + Literal(kAmbient) + ";\n";
   s += "const float kLampGain = " + Literal(kLampGain) + ";\n";
   s += "const float kInvLampRange2 = " + Literal(1.0f / (kLampRange * kLampRange)) + ";\n";
@@ -114,12 +115,12 @@ vec3 ShadeLinear(vec3 albedo, vec3 p, vec3 n, vec3 c) {
 }
 
 // Mirrors SrgbTables::Encode (equal to the binary search over the
-// thresholds for every float).
+// thresholds for every float), without branches: x <= 0 and NaN take bucket
+// 0 (code 0, no threshold), x >= 1 a bucket of code 255 with no threshold
+// (the table runs to 2.0; larger values are clamped to its last bucket).
 uint Encode(float x) {
-  if (!(x > 0.0)) return 0u;
-  if (x >= 1.0) return 255u;
-  uint bits = floatBitsToUint(x);
-  uint e = texelFetch(u_buckets, int(bits >> BUCKET_SHIFT)).r;
+  uint bits = x > 0.0 ? floatBitsToUint(x) : 0u;
+  uint e = texelFetch(u_buckets, int(min(bits >> BUCKET_SHIFT, LAST_BUCKET))).r;
   return (e >> 16u) + ((bits & LOW_MASK) > (e & 0xFFFFu) ? 1u : 0u);
 }
 

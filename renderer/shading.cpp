@@ -30,7 +30,7 @@ double SrgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 
 SrgbTables::SrgbTables() {
   for (int k = 0; k < 256; ++k) decode[k] = static_cast<float>(SrgbToLinear(k / 255.0));
   for (int k = 0; k < 255; ++k) thresholds[k] = static_cast<float>(SrgbToLinear((k + 0.5) / 255.0));
-  buckets.resize(std::size_t{1} << 15);
+  buckets.resize(kBuckets);
   for (std::uint32_t b = 0; b < buckets.size(); ++b) {
     float lowest;
     const std::uint32_t bits = b << kBucketShift;

@@ -74,6 +74,7 @@ struct SrgbTables {
 
   static constexpr int kBucketShift = 15;
   static constexpr std::uint32_t kLowMask = (1u << kBucketShift) - 1;
+  static constexpr std::uint32_t kBuckets = 1u << 15;  // [0, 2.0): bits of 2.0f >> kBucketShift
   // One entry per bucket of [0, 2) (a float's bits >> kBucketShift; 2^15
   // buckets, so an index saturated to 16 signed bits is always one): the
   // code of the bucket's smallest float << 16 | the low kBucketShift bits of
