@@ -179,8 +179,9 @@ struct EmbreeRenderer::Impl {
   // SSE2: the texel coordinates interpolated from the triangle corners
   // (barycentric), floored, and the light factor of ShadeLinear. The same
   // IEEE operations in the same order as the scalar formulas of
-  // renderer/shading.h (sqrt and division are correctly rounded in both,
-  // max(0, x) is (0 < x) & x), so the bytes equal those of scalar code.
+  // renderer/shading.h from the lamp vector L = -t dir on (sqrt and
+  // division are correctly rounded in both, max(0, x) is (0 < x) & x), so
+  // the bytes equal those of scalar code fed that L.
   struct Lit {
     alignas(64) float light[kBatch];
     // Byte offsets (unsigned, so they widen to pointers for free): the
