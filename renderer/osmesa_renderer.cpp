@@ -43,7 +43,10 @@ struct GlVertex {
   float n[3];   // the triangle's normal (TriangleNormal) at all three corners
   float st[2];  // texel coordinates (TexelCoords)
   std::uint32_t label;
-  std::uint32_t material;
+  // The material's texture in the atlas: offset, width - 1, height - 1,
+  // stride. A flat attribute rather than a uniform array indexed by the
+  // material: llvmpipe would gather the array per fragment.
+  std::int32_t texture[4];
 };
 
 using ClipControlFn = void (*)(GLenum, GLenum);
@@ -205,9 +208,9 @@ struct OsmesaRenderer::Impl {
     ctx = nullptr;
   }
 
-  Program MakeProgram(int materials, bool linear, const TextureAtlas& atlas) {
+  Program MakeProgram(bool linear) {
     Program p;
-    p.id = Link(render_detail::VertexShaderSource(), render_detail::FragmentShaderSource(materials, linear));
+    p.id = Link(render_detail::VertexShaderSource(), render_detail::FragmentShaderSource(linear));
     glUseProgram(p.id);
     p.camera_from_world = glGetUniformLocation(p.id, "u_camera_from_world");
     p.proj = glGetUniformLocation(p.id, "u_proj");
@@ -215,9 +218,6 @@ struct OsmesaRenderer::Impl {
     p.camera_world = glGetUniformLocation(p.id, "u_camera_world");
     glUniform1i(glGetUniformLocation(p.id, "u_atlas"), 0);
     glUniform1i(glGetUniformLocation(p.id, "u_buckets"), 1);
-    std::vector<GLint> layout;
-    for (const auto& e : atlas.entries) layout.insert(layout.end(), {static_cast<GLint>(e.offset), e.width - 1, e.height - 1, e.stride});
-    glUniform4iv(glGetUniformLocation(p.id, "u_mat_layout"), materials, layout.data());
     CheckGl("program setup");
     return p;
   }
@@ -243,7 +243,7 @@ struct OsmesaRenderer::Impl {
     }
 
     const TextureAtlas atlas = TextureAtlas::Build(w.materials, srgb);
-    // Unindexed vertices: labels, materials and normals are per triangle.
+    // Unindexed vertices: labels, textures and normals are per triangle.
     const Mesh& m = w.mesh;
     std::vector<GlVertex> verts;
     verts.reserve(m.triangles.size() * 3);
@@ -260,7 +260,8 @@ struct OsmesaRenderer::Impl {
         v.st[0] = st.x();
         v.st[1] = st.y();
         v.label = m.labels[t];
-        v.material = m.materials[t];
+        const std::int32_t texture[4] = {static_cast<std::int32_t>(e.offset), e.width - 1, e.height - 1, e.stride};
+        std::copy(texture, texture + 4, v.texture);
         verts.push_back(v);
       }
     }
@@ -281,7 +282,7 @@ struct OsmesaRenderer::Impl {
     glEnableVertexAttribArray(3);
     glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, label)));
     glEnableVertexAttribArray(4);
-    glVertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(GlVertex), off(offsetof(GlVertex, material)));
+    glVertexAttribIPointer(4, 4, GL_INT, sizeof(GlVertex), off(offsetof(GlVertex, texture)));
     glGenBuffers(1, &ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);  // part of the vertex array's state
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertex_count * sizeof(GLuint)), nullptr, GL_STREAM_DRAW);
@@ -307,9 +308,8 @@ struct OsmesaRenderer::Impl {
     glActiveTexture(GL_TEXTURE0);
     CheckGl("texture buffer setup");
 
-    const int materials = static_cast<int>(w.materials.size());
-    main_program = MakeProgram(materials, false, atlas);
-    linear_program = MakeProgram(materials, true, atlas);
+    main_program = MakeProgram(false);
+    linear_program = MakeProgram(true);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glDisable(GL_DITHER);

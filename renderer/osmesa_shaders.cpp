@@ -23,7 +23,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_st;
 layout(location = 3) in uint a_label;
-layout(location = 4) in uint a_material;
+layout(location = 4) in ivec4 a_texture;
 uniform mat4 u_camera_from_world;  // T_camera_world, OpenCV camera frame
 uniform vec4 u_proj;               // 2 fx / W, 2 cx / W - 1, 2 fy / H, 2 cy / H - 1
 uniform vec2 u_depth;              // (a, b): clip z = a * z + b
@@ -32,7 +32,7 @@ flat out vec3 v_n_world;
 out vec2 v_st;
 out float v_z;
 flat out uint v_label;
-flat out uint v_material;
+flat out ivec4 v_texture;
 void main() {
   vec4 pc = u_camera_from_world * vec4(a_position, 1.0);
   // Image row 0 goes to framebuffer row 0, so glReadPixels returns rows in
@@ -43,14 +43,14 @@ void main() {
   v_st = a_st;
   v_z = pc.z;
   v_label = a_label;
-  v_material = a_material;
+  v_texture = a_texture;
 }
 )";
   return s;
 }
 
-std::string FragmentShaderSource(int materials, bool linear_rgb) {
-  std::string s = "#version 330 core\n#define NUM_MATERIALS " + std::to_string(materials) + "\n#define BUCKET_SHIFT " + std::to_string(SrgbTables::kBucketShift) +
+std::string FragmentShaderSource(bool linear_rgb) {
+  std::string s = "#version 330 core\n#define BUCKET_SHIFT " + std::to_string(SrgbTables::kBucketShift) +
                   "u\n#define LOW_MASK " + std::to_string(SrgbTables::kLowMask) + "u\n#define LAST_BUCKET " +
                   std::to_string(SrgbTables::kBuckets - 1) + "u\n";
   s += "const float kAmbient = " + Literal(kAmbient) + ";\n";
@@ -63,11 +63,10 @@ flat in vec3 v_n_world;  // the triangle's unit normal
 in vec2 v_st;            // texel coordinates
 in float v_z;
 flat in uint v_label;
-flat in uint v_material;
+flat in ivec4 v_texture;  // the material's texture in the atlas: offset, width - 1, height - 1, stride (width + 1: padded rows)
 uniform vec3 u_camera_world;
 uniform samplerBuffer u_atlas;         // TextureAtlas::linear (RGBA32F, the decode table's values)
 uniform usamplerBuffer u_buckets;      // SrgbTables::buckets (R32UI)
-uniform ivec4 u_mat_layout[NUM_MATERIALS];  // offset, width - 1, height - 1, stride (width + 1: padded rows)
 )";
   if (linear_rgb) {
     s += "layout(location = 0) out vec4 o_linear;\n";
@@ -80,8 +79,7 @@ vec3 Texel(int index) {
 }
 
 // Mirrors SampleAlbedo and FootprintIndex in renderer/shading.h.
-vec3 SampleAlbedo(int m, float s, float t) {
-  ivec4 lay = u_mat_layout[m];
+vec3 SampleAlbedo(ivec4 lay, float s, float t) {
   float s0 = floor(s);
   float t0 = floor(t);
   float fs = s - s0;
@@ -125,7 +123,7 @@ uint Encode(float x) {
 }
 
 void main() {
-  vec3 albedo = SampleAlbedo(int(v_material), v_st.x, v_st.y);
+  vec3 albedo = SampleAlbedo(v_texture, v_st.x, v_st.y);
   vec3 lin = ShadeLinear(albedo, v_p_world, v_n_world, u_camera_world);
 )";
   if (linear_rgb) {

@@ -11,9 +11,9 @@ namespace hallway::render_detail {
 // reversed z or the classic mapping).
 std::string VertexShaderSource();
 
-// Shades with the world's `materials` materials. linear_rgb = false writes
+// Shades with the texture each triangle carries. linear_rgb = false writes
 // sRGB codes, labels and z-depth to attachments 0, 1, 2; true writes only
 // linear rgb (the supersampling pass).
-std::string FragmentShaderSource(int materials, bool linear_rgb);
+std::string FragmentShaderSource(bool linear_rgb);
 
 }  // namespace hallway::render_detail
