@@ -158,6 +158,62 @@ class Extractor {
         if (type != EndpointType::kDihedral) TryGateway(p, type, -e, e, s.n, /*along_line=*/true, s.wall);
       }
     }
+    FrontierGateways();
+  }
+
+  // An extension of the seed's rule. Two indefinite endpoints of different
+  // walls that face each other across free space, both walls on one side of
+  // the line between them, bound an unobserved gap: the frontier between
+  // them is a gateway (potential or beginning). The four wall-aligned
+  // directions cannot join them when the walls are neither parallel nor
+  // perpendicular (the mouth of an unseen arm between two skew arms of a Y).
+  // Where a wall-aligned gateway covers the same gap, step 2 keeps that one.
+  void FrontierGateways() {
+    struct End {
+      Vec2 p, e;  // the endpoint, and the direction along its segment away from it
+      int wall;
+    };
+    std::vector<End> ends;
+    for (const Seg& s : segs_) {
+      if (s.ta == EndpointType::kIndefinite) ends.push_back({s.a, s.u, s.wall});
+      if (s.tb == EndpointType::kIndefinite) ends.push_back({s.b, -s.u, s.wall});
+    }
+    const double r2 = o_.field_radius * o_.field_radius;
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      const End& a = ends[i];
+      const bool a_in = (a.p - r_).squaredNorm() <= r2;
+      for (std::size_t j = i + 1; j < ends.size(); ++j) {
+        const End& b = ends[j];
+        if (a.wall == b.wall) continue;  // the same wall: the opening rule of step 1
+        if (!a_in && (b.p - r_).squaredNorm() > r2) continue;
+        const Vec2 ab = b.p - a.p;
+        const double len = ab.norm();
+        if (len < o_.robot_width || len > o_.max_gateway_length) continue;
+        const Vec2 d = ab / len;
+        // Both walls strictly on one side: that side is the observed one.
+        const double side_a = Cross(d, a.e), side_b = Cross(d, b.e);
+        if (!(side_a * side_b > 0) || std::abs(side_a) < 0.05 || std::abs(side_b) < 0.05) continue;
+        if (!FreeDirection(a.p, d) || !FreeDirection(b.p, -d)) continue;
+        // Nothing in between: the first wall the ray meets is b's end.
+        const Hit hit = CastGatewayRay(a.p, d);
+        if (hit.kind != HitKind::kValid || std::abs(hit.t - len) > o_.corner_tolerance) continue;
+        Cand c;
+        // Observed on the right of p1 -> p2 (right of d is -Perp(d)).
+        const bool observed_left = side_a > 0;
+        c.p1 = observed_left ? b.p : a.p;
+        c.p2 = observed_left ? a.p : b.p;
+        c.g = observed_left ? Vec2(-d) : d;
+        c.has_p2 = true;
+        c.length = len;
+        c.full_knowledge = false;
+        c.across = false;
+        c.psi_v = Perp(c.g);
+        if ((c.Centre(o_.robot_width) - r_).dot(c.psi_v) < 0) c.psi_v = -c.psi_v;
+        const bool robot_observed = Cross(c.p2 - c.p1, r_ - c.p1) < 0;
+        c.type = robot_observed ? OpportunityType::kPotential : OpportunityType::kBeginning;
+        cands_.push_back(c);
+      }
+    }
   }
 
   // True when direction d leaves corner p into free space: it lies in a free
@@ -221,10 +277,15 @@ class Extractor {
     for (const Seg& s : segs_) {
       const Vec2 w = s.a - p;
       const Vec2 e = s.b - s.a;
-      const double den = Cross(d, e);
-      if (std::abs(den) < 1e-12 * s.len) {
-        // Parallel: only a collinear segment ahead matters (its nearer end).
-        if (std::abs(Cross(w, d)) > tol) continue;
+      // Distances of the segment's ends from the ray's line (d is a unit
+      // vector). An end within tol of the line is met there, whatever the
+      // angle: a wall nearly collinear with the ray (the mouth of an arm
+      // that continues an adjacent arm's wall) would otherwise be crossed a
+      // millimetre short of its end, and read as an oblique wall in the way.
+      const double off_a = Cross(d, w), off_b = Cross(d, s.b - p);
+      const bool on_a = std::abs(off_a) <= tol, on_b = std::abs(off_b) <= tol;
+      if (on_a && on_b) {
+        // Collinear: only a segment ahead matters (its nearer end).
         const double ta = w.dot(d), tb = (s.b - p).dot(d);
         const double lo = std::min(ta, tb), hi = std::max(ta, tb);
         if (hi <= tol) continue;  // behind, or ends at p
@@ -232,6 +293,13 @@ class Extractor {
         offer(lo, true, s.wall);
         continue;
       }
+      if (on_a || on_b) {
+        const double t_end = (on_a ? w : Vec2(s.b - p)).dot(d);
+        if (t_end > tol) offer(t_end, true, -1);
+        continue;
+      }
+      const double den = Cross(d, e);
+      if (std::abs(den) < 1e-12 * s.len) continue;  // parallel, off the line
       const double t = Cross(w, e) / den;
       if (t <= tol || t > best.t + tol) continue;
       const double u = Cross(w, d) / den;  // along the segment, 0..1
@@ -297,14 +365,7 @@ class Extractor {
         const Cand& b = cands_[j];
         if (a.psi_v.dot(b.psi_v) < cos_sim) continue;
         if (SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) > o_.similar_gateway_offset) continue;
-        // Keep the better one: determined; shorter (the cross-section, not a
-        // slanted cut); full knowledge; across its wall; found first.
-        bool keep_a = true;
-        if (a.has_p2 != b.has_p2) keep_a = a.has_p2;
-        else if (a.has_p2 && std::abs(a.length - b.length) > o_.epsilon) keep_a = a.length < b.length;
-        else if (a.full_knowledge != b.full_knowledge) keep_a = a.full_knowledge;
-        else if (a.across != b.across) keep_a = a.across;
-        if (keep_a) {
+        if (Better(a, b)) {
           dead[j] = 1;
         } else {
           dead[i] = 1;
@@ -313,6 +374,25 @@ class Extractor {
       }
     }
     Compact(dead);
+  }
+
+  // Of two gateways found for one way, the one to keep: determined; a
+  // potential frontier beyond a mouth of full knowledge (the walls are seen a
+  // little way into the arm and then end: the way leads into unobserved
+  // space, and the frontier says where); shorter (the cross-section, not a
+  // slanted cut); full knowledge; across its wall; a (found first).
+  bool Better(const Cand& a, const Cand& b) const {
+    if (a.has_p2 != b.has_p2) return a.has_p2;
+    if (a.has_p2 && a.full_knowledge != b.full_knowledge) {
+      const Cand& frontier = a.full_knowledge ? b : a;
+      const Cand& mouth = a.full_knowledge ? a : b;
+      const auto depth = [&](const Cand& c) { return (c.Centre(o_.robot_width) - r_).dot(c.psi_v); };
+      if (frontier.type == OpportunityType::kPotential && depth(frontier) > depth(mouth) + o_.corner_tolerance) return &frontier == &a;
+    }
+    if (a.has_p2 && std::abs(a.length - b.length) > o_.epsilon) return a.length < b.length;
+    if (a.full_knowledge != b.full_knowledge) return a.full_knowledge;
+    if (a.across != b.across) return a.across;
+    return true;
   }
 
   // Gateways bound regions of free space, so two that cross cannot both be

@@ -203,14 +203,23 @@ RC_GTEST_PROP(AosProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
   }
 }
 
+// The opportunity whose travel direction is nearest psi (by angle).
+const Opportunity* NearestByPsi(const Aos& aos, double psi) {
+  const Opportunity* best = nullptr;
+  for (const Opportunity& op : aos.opportunities)
+    if (!best || std::abs(std::remainder(op.gateway.psi - psi, 2 * kPi)) < std::abs(std::remainder(best->gateway.psi - psi, 2 * kPi)))
+      best = &op;
+  return best;
+}
+
 // Cutting one arm's walls away at a junction (the corners at its mouth
-// become indefinite) turns that arm's opportunity into a potential one.
-// DISABLED_: at skew junctions a slanted gateway from a remaining corner can
-// replace the potential mouth (a few cases in 100); the unit test
-// AosExtract.CutArmBecomesPotential covers the square case. The
-// other arms keep their opportunities only where their mouths do not hang on
-// those corners, so only the cut arm is checked (and the invariants).
-RC_GTEST_PROP(AosProperty, DISABLED_CuttingAnArmMakesItsOpportunityPotential, ()) {
+// become indefinite) turns that arm's opportunity into a potential one: the
+// opportunity of the cut star nearest (in psi) to the arm's observed one in
+// the complete star is potential, within 20 degrees of it (the frontier can
+// run across the arm rather than along the junction's wall at a skew mouth).
+// The neighbouring arms' mouths may hang on the corners made indefinite, so
+// only the cut arm is checked (and the invariants).
+RC_GTEST_PROP(AosProperty, CuttingAnArmMakesItsOpportunityPotential, ()) {
   const Case c = AnyWorld();
   const AosOptions o;
   const LayoutGraph& g = c.spec.graph;
@@ -220,15 +229,19 @@ RC_GTEST_PROP(AosProperty, DISABLED_CuttingAnArmMakesItsOpportunityPotential, ()
     const auto arms = aos_testing::Arms(g, i);
     const std::size_t k = *rc::gen::inRange<std::size_t>(0, arms.size());
     const auto& arm = arms[k];
-    const Psm cut = aos_testing::CutArm(c.world.truth, g.nodes[i].p, arm.u, arm.h, arm.mouth, arm.mouth + 2 * o.field_radius);
-    RC_LOG() << "cut arm " << k << " of node " << g.nodes[i].id << "\n";
     const Pose2 at{expected->at.x(), expected->at.y(), 0};
+    const Aos complete = ExtractAos(c.world.truth, at, o);
+    const Opportunity* before = NearestByPsi(complete, std::atan2(arm.u.y(), arm.u.x()));
+    RC_LOG() << "arm " << k << " at psi " << std::atan2(arm.u.y(), arm.u.x()) << "; complete star " << Signature(complete) << "\n";
+    RC_ASSERT(before != nullptr);
+    RC_ASSERT(before->type == OpportunityType::kObserved);
+    const Psm cut = aos_testing::CutArm(c.world.truth, g.nodes[i].p, arm.u, arm.h, arm.mouth, arm.mouth + 2 * o.field_radius);
+    RC_LOG() << "cut arm " << k << " of node " << g.nodes[i].id << "; the cut psm.json:\n" << DumpJson(ToJson(cut)) << "\n";
     const Aos aos = ExtractAos(cut, at, o);
-    const double psi = std::atan2(arm.u.y(), arm.u.x());
-    bool potential = false;
-    for (const Opportunity& op : aos.opportunities)
-      potential = potential || (op.type == OpportunityType::kPotential && std::abs(std::remainder(op.gateway.psi - psi, 2 * kPi)) < 1e-6);
-    if (!potential) RC_FAIL("after cutting the arm at psi " + std::to_string(psi) + ": " + Signature(aos) + "\n" + Replay(at));
+    const Opportunity* after = NearestByPsi(aos, before->gateway.psi);
+    const bool ok = after && after->type == OpportunityType::kPotential &&
+                    std::abs(std::remainder(after->gateway.psi - before->gateway.psi, 2 * kPi)) < 20 * kPi / 180;
+    if (!ok) RC_FAIL("after cutting the arm at psi " + std::to_string(before->gateway.psi) + ": " + Signature(aos) + "\n" + Replay(at));
     RC_ASSERT(testing::ExpectAosInvariants(cut, at, aos, o));
   }
 }

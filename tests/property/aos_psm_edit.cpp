@@ -27,10 +27,13 @@ Psm Remove(const Psm& psm, const Clip& clip) {
       }
       const Vec2 a = s.first.p, b = s.second.p;
       const double len = s.length();
-      removed_ends.push_back(a + cut->first * (b - a));
-      removed_ends.push_back(a + cut->second * (b - a));
-      if (cut->first * len > 1e-3) nw.segments.push_back({s.first, {a + cut->first * (b - a), EndpointType::kIndefinite}});
-      if ((1 - cut->second) * len > 1e-3) nw.segments.push_back({{a + cut->second * (b - a), EndpointType::kIndefinite}, s.second});
+      // A leftover shorter than a millimetre goes too; the end it hung on is
+      // then the one exposed.
+      const bool keep_first = cut->first * len > 1e-3, keep_second = (1 - cut->second) * len > 1e-3;
+      removed_ends.push_back(keep_first ? Vec2(a + cut->first * (b - a)) : a);
+      removed_ends.push_back(keep_second ? Vec2(a + cut->second * (b - a)) : b);
+      if (keep_first) nw.segments.push_back({s.first, {a + cut->first * (b - a), EndpointType::kIndefinite}});
+      if (keep_second) nw.segments.push_back({{a + cut->second * (b - a), EndpointType::kIndefinite}, s.second});
     }
     if (!nw.segments.empty()) out.walls.push_back(nw);
   }
