@@ -363,8 +363,10 @@ class Extractor {
         if (dead[j]) continue;
         const Cand& a = cands_[i];
         const Cand& b = cands_[j];
-        if (a.psi_v.dot(b.psi_v) < cos_sim) continue;
-        if (SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) > o_.similar_gateway_offset) continue;
+        const double cos_ab = a.psi_v.dot(b.psi_v);
+        const bool same_way = cos_ab >= cos_sim ? SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset
+                                                : -cos_ab >= cos_sim && SpanOnePassage(a, b);
+        if (!same_way) continue;
         if (Better(a, b)) {
           dead[j] = 1;
         } else {
@@ -374,6 +376,28 @@ class Extractor {
       }
     }
     Compact(dead);
+  }
+
+  // True when one of a and b is an opening along a wall line, the other
+  // shares one of its ends and their other ends lie on one wall segment:
+  // the opening of a skew side branch along the main wall and the branch's
+  // cross-section. Travel directions point away from the robot, so a robot
+  // in the thin triangle between the two sees them point apart, though they
+  // are one way found twice. (Two cross-sections from one corner, as at a
+  // wide L, are two ways.)
+  bool SpanOnePassage(const Cand& a, const Cand& b) const {
+    if (!a.has_p2 || !b.has_p2 || a.across == b.across) return false;
+    const double tol = o_.corner_tolerance;
+    const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        if ((ea[i] - eb[j]).norm() >= tol) continue;
+        const Vec2& x = ea[1 - i];
+        const Vec2& y = eb[1 - j];
+        for (const Seg& s : segs_)
+          if (DistanceToSegment(x, {s.a, s.b}) < tol && DistanceToSegment(y, {s.a, s.b}) < tol) return true;
+      }
+    return false;
   }
 
   // Of two gateways found for one way, the one to keep: determined; a

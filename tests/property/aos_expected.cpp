@@ -10,6 +10,7 @@ namespace hallway::aos_testing {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kNoMouth = 1e300;
 
 double Angle(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 
@@ -56,7 +57,7 @@ std::vector<Arm> Arms(const LayoutGraph& graph, int node_index) {
     int oi = 0;
     for (std::size_t k = 0; k < graph.nodes.size(); ++k)
       if (graph.nodes[k].id == other) oi = static_cast<int>(k);
-    arms.push_back({(graph.nodes[oi].p - node.p).normalized(), edge.width / 2, 0.0, static_cast<int>(e), oi});
+    arms.push_back({(graph.nodes[oi].p - node.p).normalized(), edge.width / 2, -kNoMouth, static_cast<int>(e), oi});
   }
   std::sort(arms.begin(), arms.end(), [](const Arm& a, const Arm& b) { return Angle(a.u) < Angle(b.u); });
   const std::size_t n = arms.size();
@@ -72,6 +73,11 @@ std::vector<Arm> Arms(const LayoutGraph& graph, int node_index) {
       ai.mouth = std::max(ai.mouth, c.dot(ai.u));
       aj.mouth = std::max(aj.mouth, c.dot(aj.u));
     }
+  // The mouth is the farther corner, which lies behind the node for an arm
+  // wider than its neighbours; an arm without corners (straight through,
+  // a dead end) has its mouth at the node.
+  for (Arm& a : arms)
+    if (a.mouth == -kNoMouth) a.mouth = 0.0;
   return arms;
 }
 

@@ -158,7 +158,7 @@ void CheckRegions(const Case& c) {
       if (!all_in_field) continue;
       const Aos aos = ExtractAos(c.world.truth, at, o);
       const std::string why = CompareStar(aos, *expected);
-      if (!why.empty()) RC_FAIL("inside the region: " + why + "\n" + Replay(at));
+      if (!why.empty()) RC_FAIL("inside the region: " + why + "\nat its centre: " + Signature(at_centre) + "\n" + Replay(at));
       // Not only the signature: the gateways are the same too.
       for (std::size_t j = 0; j < aos.opportunities.size(); ++j) {
         const Gateway& x = aos.opportunities[j].gateway;
