@@ -186,15 +186,19 @@ FloorPlan BuildFloorPlan(const WorldSpec& spec, const LayoutGeometry& geometry, 
     }
   }
   // The pieces only share edges, so the union's area is the sum of theirs:
-  // a cheap guard against a degenerate union that lost a piece.
+  // a cheap guard against a degenerate union that lost a piece (square
+  // metres). The union of sampled network 59060 comes out 1.4e-5 m^2 larger
+  // than the sum of its 17 pieces (236 m^2), presumably rounding where a
+  // sheared junction meets its corridors, hence a relative 1e-6 rather than
+  // exact equality.
   double pieces_area = 0;
   for (const BPolygon& p : pieces) pieces_area += bg::area(p);
+  const auto lost_area = [&](const BMultiPolygon& m) { return std::abs(bg::area(m) - pieces_area) > 1e-6 * std::max(1.0, pieces_area); };
   BMultiPolygon multi = Union(pieces);
-  if (std::abs(bg::area(multi) - pieces_area) > 1e-9 * std::max(1.0, pieces_area)) {
+  if (lost_area(multi)) {
     std::reverse(pieces.begin(), pieces.end());
     multi = Union(pieces);
-    if (std::abs(bg::area(multi) - pieces_area) > 1e-9 * std::max(1.0, pieces_area))
-      throw std::logic_error("BuildFloorPlan: the union of the layout pieces lost area (Boost.Geometry degenerate case)");
+    if (lost_area(multi)) throw std::logic_error("BuildFloorPlan: the union of the layout pieces lost area (Boost.Geometry degenerate case)");
   }
   FloorPlan plan = FromMulti(multi, options);
   // The canonical frame: origin at node a of edge 0, x along that edge.

@@ -231,5 +231,14 @@ TEST(WorldsLayout, CentrelinesTrimmedToTheMouths) {
   }
 }
 
+// Found by the AOS properties (RC seed 2): the union of this network's
+// pieces is 1.4e-5 m^2 larger than their sum, which an exact area guard
+// refused as a degenerate union.
+TEST(WorldsLayout, SampledNetwork59060Generates) {
+  const World w = GenerateLayout(SampleSpec("network", 59060));
+  EXPECT_NEAR(Area(w.free_space), 235.8308, 1e-3);
+  EXPECT_EQ(w.truth.walls.size(), 19u);
+}
+
 }  // namespace
 }  // namespace hallway

@@ -378,8 +378,9 @@ class Extractor {
     Compact(dead);
   }
 
-  // True when one of a and b is an opening along a wall line, the other
-  // shares one of its ends and their other ends lie on one wall segment:
+  // True when one of a and b is an opening along a wall line (between
+  // endpoints of full knowledge), the other shares one of its ends and their
+  // other ends lie on one wall segment:
   // the opening of a skew side branch along the main wall and the branch's
   // cross-section. Travel directions point away from the robot, so a robot
   // in the thin triangle between the two sees them point apart, though they
@@ -387,6 +388,7 @@ class Extractor {
   // wide L, are two ways.)
   bool SpanOnePassage(const Cand& a, const Cand& b) const {
     if (!a.has_p2 || !b.has_p2 || a.across == b.across) return false;
+    if (!(a.across ? b : a).full_knowledge) return false;  // a frontier, not an opening
     const double tol = o_.corner_tolerance;
     const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
     for (int i = 0; i < 2; ++i)
