@@ -190,16 +190,19 @@ class Extractor {
         const double len = ab.norm();
         if (len < o_.robot_width || len > o_.max_gateway_length) continue;
         const Vec2 d = ab / len;
-        // Both walls strictly on one side: that side is the observed one.
+        // Both walls on one side, at least one clearly (the other may run
+        // on along the frontier's line: an arm perpendicular to the cut one
+        // has its wall along the cut arm's mouth): that side is observed.
         const double side_a = Cross(d, a.e), side_b = Cross(d, b.e);
-        if (!(side_a * side_b > 0) || std::abs(side_a) < 0.05 || std::abs(side_b) < 0.05) continue;
+        const double side = std::abs(side_a) > std::abs(side_b) ? side_a : side_b;
+        if (side_a * side_b < 0 || std::abs(side) < 0.05) continue;
         if (!FreeDirection(a.p, d) || !FreeDirection(b.p, -d)) continue;
         // Nothing in between: the first wall the ray meets is b's end.
         const Hit hit = CastGatewayRay(a.p, d);
         if (hit.kind != HitKind::kValid || std::abs(hit.t - len) > o_.corner_tolerance) continue;
         Cand c;
         // Observed on the right of p1 -> p2 (right of d is -Perp(d)).
-        const bool observed_left = side_a > 0;
+        const bool observed_left = side > 0;
         c.p1 = observed_left ? b.p : a.p;
         c.p2 = observed_left ? a.p : b.p;
         c.g = observed_left ? Vec2(-d) : d;
@@ -364,8 +367,9 @@ class Extractor {
         const Cand& a = cands_[i];
         const Cand& b = cands_[j];
         const double cos_ab = a.psi_v.dot(b.psi_v);
-        const bool same_way = cos_ab >= cos_sim ? SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset
-                                                : -cos_ab >= cos_sim && SpanOnePassage(a, b);
+        const bool same_way =
+            cos_ab >= cos_sim ? SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset || InSeries(a, b)
+                              : -cos_ab >= cos_sim && SpanOnePassage(a, b);
         if (!same_way) continue;
         if (Better(a, b)) {
           dead[j] = 1;
@@ -376,6 +380,23 @@ class Extractor {
       }
     }
     Compact(dead);
+  }
+
+  // True when one of a and b is undetermined, anchored at an end of a wall
+  // segment on which the other, determined one ends: the same passage
+  // crossed twice, once where its far side is seen and once where it is not
+  // (at an L seen from one arm, the outer corner's gateway runs across the
+  // unseen inside of the bend, parallel to the seen mouth of the other arm).
+  bool InSeries(const Cand& a, const Cand& b) const {
+    if (a.has_p2 == b.has_p2) return false;
+    const Cand& open = a.has_p2 ? b : a;
+    const Cand& closed = a.has_p2 ? a : b;
+    const double tol = o_.corner_tolerance;
+    for (const Seg& s : segs_) {
+      if ((open.p1 - s.a).norm() >= tol && (open.p1 - s.b).norm() >= tol) continue;
+      if (DistanceToSegment(closed.p1, {s.a, s.b}) < tol || DistanceToSegment(closed.p2, {s.a, s.b}) < tol) return true;
+    }
+    return false;
   }
 
   // True when one of a and b is an opening along a wall line (between
@@ -459,17 +480,21 @@ class Extractor {
       // Seen edge-on (the robot on the gateway's line, past its end) it
       // bounds no region of the robot's: the sight line only grazes the
       // corner it hangs on.
-      bool hidden = std::abs(Cross(cands_[i].g, r_ - cands_[i].p1)) < 10 * tol;
-      for (const Seg& s : segs_)
-        if (ProperlyCrosses(r_, c, s.a, s.b, tol)) {
-          hidden = true;
-          break;
-        }
-      for (std::size_t j = 0; !hidden && j < cands_.size(); ++j)
-        if (j != i && ProperlyCrosses(r_, c, cands_[j].p1, cands_[j].FarEnd(nominal), tol)) hidden = true;
-      dead[i] = hidden;
+      const bool edge_on = std::abs(Cross(cands_[i].g, r_ - cands_[i].p1)) < 10 * tol;
+      dead[i] = edge_on || !Sees(c, &cands_[i]);
     }
     Compact(dead);
+  }
+
+  // True when the sight line from the robot to q crosses no wall segment and
+  // no gateway in cands_ other than `self`.
+  bool Sees(const Vec2& q, const Cand* self) const {
+    const double tol = o_.corner_tolerance;
+    for (const Seg& s : segs_)
+      if (ProperlyCrosses(r_, q, s.a, s.b, tol)) return false;
+    for (const Cand& c : cands_)
+      if (&c != self && ProperlyCrosses(r_, q, c.p1, c.FarEnd(o_.robot_width), tol)) return false;
+    return true;
   }
 
   void Compact(const std::vector<char>& dead) {
@@ -638,6 +663,9 @@ class Extractor {
       Vec2 d = Perp(iv.u);
       if (d.dot(tangent) < 0) d = -d;
       if (d.dot(tangent.normalized()) < 0.1) continue;  // element points at the robot
+      // Behind a wall is not free space: an arc there is seen only through
+      // an unobserved gap beside the wall's end, and leads nowhere known.
+      if (iv.wall && d.dot(-Perp(iv.u)) < 0) continue;
       Cand c;
       c.p1 = p1;
       c.g = d;
@@ -653,8 +681,9 @@ class Extractor {
       if ((c.Centre(o_.robot_width) - r_).dot(c.psi_v) < 0) c.psi_v = -c.psi_v;
       // Like an anchored one, the gateway must bound the robot's region: the
       // robot sees its centre without crossing a wall (with partial
-      // knowledge a wall ending inside the field can stand between them).
-      if (!SeesPoint(c.Centre(o_.robot_width))) continue;
+      // knowledge a wall ending inside the field can stand between them) or
+      // a kept gateway (the arc lies beyond a mouth, in the arm).
+      if (!Sees(c.Centre(o_.robot_width), nullptr)) continue;
       // A way out leads somewhere: a wall closer than the robot's width
       // beyond the gateway (an end wall just past the field's circle) makes
       // it the mouth of a pocket, not an exit.
@@ -668,12 +697,6 @@ class Extractor {
       }
     }
     if (best) exiting_.push_back(*best);
-  }
-
-  bool SeesPoint(const Vec2& q) const {
-    for (const Seg& s : segs_)
-      if (ProperlyCrosses(r_, q, s.a, s.b, o_.corner_tolerance)) return false;
-    return true;
   }
 
   // True when a wall closes the space beyond gateway c within robot_width

@@ -367,5 +367,103 @@ TEST(AosExtract, SeenDeadEndAtTheFieldsEdgeIsTheEndOfAPath) {
   EXPECT_TRUE(ExpectAosInvariants(psm, robot, aos));
 }
 
+// The model with every segment that `cut` selects removed, and every
+// endpoint at an end of a removed segment made indefinite (what a robot that
+// has not seen those walls knows).
+template <typename Cut>
+Psm CutAway(const Psm& psm, Cut cut) {
+  std::vector<Vec2> exposed;
+  for (const Wall& w : psm.walls)
+    for (const WallSegment& s : w.segments)
+      if (cut(s)) exposed.insert(exposed.end(), {s.first.p, s.second.p});
+  Psm out;
+  for (const Wall& w : psm.walls) {
+    std::vector<WallSegment> keep;
+    for (WallSegment s : w.segments) {
+      if (cut(s)) continue;
+      for (Endpoint* e : {&s.first, &s.second})
+        for (const Vec2& q : exposed)
+          if ((e->p - q).norm() < 1e-9) e->type = EndpointType::kIndefinite;
+      keep.push_back(s);
+    }
+    if (!keep.empty()) out.walls.push_back(MakeWall(w.id, keep));
+  }
+  return out;
+}
+
+// Cutting the east arm of a skew Y: the corners left are on the other two
+// arms' walls, which are neither parallel nor perpendicular to each other,
+// so no wall-aligned gateway joins them; the frontier between the two
+// indefinite ends is the potential way east.
+TEST(AosExtract, FrontierJoinsTheMouthOfACutSkewArm) {
+  const Psm y = Junction({-2.2, 0.0, 2.0});
+  const Psm cut = CutAway(y, [](const WallSegment& s) { return std::max(s.first.p.x(), s.second.p.x()) > L - 1; });
+  const Aos aos = Extract(cut, {0, 0, 0});
+  const Opportunity* east = nullptr;
+  for (const Opportunity& o : aos.opportunities)
+    if (o.type == OT::kPotential) east = &o;
+  ASSERT_NE(east, nullptr);
+  EXPECT_LT(std::abs(east->gateway.psi), 20 * kPi / 180);
+  // p1 and p2 are the two corners the east arm hung on, the junction (the
+  // observed side) on the right of p1 -> p2.
+  ASSERT_TRUE(east->gateway.p2);
+  const Vec2 d = *east->gateway.p2 - east->gateway.p1;
+  EXPECT_GT(std::abs(d.y()), 1.0);
+  EXPECT_LT(Cross(d, Vec2(-east->gateway.p1)), 0);
+}
+
+// The east arm's walls are seen 0.2 m past its corners: the mouth at the
+// corners is observed, the frontier where the walls end is potential, and
+// the way east is potential, at the frontier.
+TEST(AosExtract, PotentialFrontierBeyondAnObservedMouthWins) {
+  const double seen = h + 0.2;
+  Psm plus = Plus();
+  Psm cut = CutAway(plus, [](const WallSegment& s) {
+    return std::min(s.first.p.x(), s.second.p.x()) > h - 1e-9 && std::max(std::abs(s.first.p.y()), std::abs(s.second.p.y())) < h + 1e-9;
+  });
+  // Put back the first 0.2 m of the two east walls, ending indefinite.
+  // (Free space on the right of first -> second.)
+  cut.walls.push_back(MakeWall(100, {{Endpoint{{seen, -h}, EndpointType::kIndefinite}, Endpoint{{h, -h}, EndpointType::kOccluding}}}));
+  cut.walls.push_back(MakeWall(101, {{Endpoint{{h, h}, EndpointType::kOccluding}, Endpoint{{seen, h}, EndpointType::kIndefinite}}}));
+  for (Wall& w : cut.walls)
+    for (WallSegment& s : w.segments)
+      for (Endpoint* e : {&s.first, &s.second})
+        if (std::abs(e->p.x() - h) < 1e-9 && std::abs(std::abs(e->p.y()) - h) < 1e-9) e->type = EndpointType::kOccluding;
+  ASSERT_FALSE(ValidatePsm(cut).has_value());
+  const Aos aos = Extract(cut, {0, 0, 0});
+  ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
+  EXPECT_EQ(aos.opportunities[1].type, OT::kPotential);
+  EXPECT_NEAR(aos.opportunities[1].gateway.p1.x(), seen, 1e-9);
+}
+
+// A T whose stem leaves the main corridor at 70 degrees: its opening along
+// the main wall and its cross-section from the obtuse corner share that
+// corner and bound a thin triangle. Standing in it, the robot sees the
+// junction's star, not one of a region of its own.
+TEST(AosExtract, ThinTriangleOfASkewStemIsPartOfTheJunction) {
+  const double a = 70 * kPi / 180;
+  const Vec2 u = UnitVector(a), v = Perp(u);
+  const auto corner = [&](double o) { return Vec2(o * v + (h - o * v.y()) / u.y() * u); };  // stem wall o v + s u on y = h
+  const Vec2 cl = corner(h), cr = corner(-h);
+  Psm tee = PsmFromPolygon({{-L, -h}, {L, -h}, {L, h}, cr, -h * v + L * u, h * v + L * u, cl, {-L, h}});
+  for (Wall& w : tee.walls)  // reflex corners are occluding (docs/worlds.md)
+    for (WallSegment& s : w.segments)
+      for (Endpoint* e : {&s.first, &s.second})
+        if ((e->p - cl).norm() < 1e-9 || (e->p - cr).norm() < 1e-9) e->type = EndpointType::kOccluding;
+  // The cross-section from cr meets the left stem wall at q.
+  const Vec2 q = h * v + (cr - h * v).dot(u) * u;
+  const Vec2 in_triangle = (cl + cr + q) / 3;
+  ASSERT_GT(in_triangle.y(), h);
+  const Aos centre = Extract(tee, {0, 0, 0});
+  const Aos inside = Extract(tee, {in_triangle.x(), in_triangle.y(), 0});
+  EXPECT_EQ(Types(inside), Types(centre));
+  EXPECT_EQ(Types(centre), (std::vector<OT>{OT::kUnnavigable, OT::kObserved, OT::kObserved, OT::kObserved}));
+  ASSERT_EQ(inside.opportunities.size(), centre.opportunities.size());
+  for (std::size_t i = 0; i < centre.opportunities.size(); ++i) {
+    EXPECT_NEAR(inside.opportunities[i].gateway.psi, centre.opportunities[i].gateway.psi, 1e-9) << i;
+    EXPECT_LT((inside.opportunities[i].gateway.p1 - centre.opportunities[i].gateway.p1).norm(), 1e-9) << i;
+  }
+}
+
 }  // namespace
 }  // namespace hallway

@@ -26,6 +26,9 @@ using aos_testing::CompareStar;
 using aos_testing::ExpectedStar;
 using aos_testing::Signature;
 constexpr double kPi = std::numbers::pi;
+// Worlds per RapidCheck case: the CTest run of 100 cases per property
+// checks 1000 worlds per property, 6000 in all, in under a second.
+constexpr int kWorldsPerCase = 10;
 
 struct Case {
   WorldSpec spec;
@@ -76,10 +79,9 @@ void CheckSignatures(const Case& c) {
   }
 }
 
-// Every layout kind (corridor, L, T, plus, Y, deadend, network); four
-// worlds per case: 400 worlds in the default run of 100 cases.
+// Every layout kind (corridor, L, T, plus, Y, deadend, network).
 RC_GTEST_PROP(AosProperty, SignatureMatchesTheGraphInEveryKind, ()) {
-  for (int k = 0; k < 4; ++k) CheckSignatures(AnyWorld());
+  for (int k = 0; k < kWorldsPerCase; ++k) CheckSignatures(AnyWorld());
 }
 
 // Same types, pairing and psi (psi rotated by dtheta, or negated and
@@ -107,8 +109,7 @@ std::string CompareMoved(const Aos& a, const Aos& b, double dtheta, bool mirrore
   return "";
 }
 
-RC_GTEST_PROP(AosProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
-  const Case c = AnyWorld();
+void CheckRigidMotionAndMirror(const Case& c) {
   const double angle = *rc::gen::inRange(-3141, 3141) * 1e-3;
   const Rigid2 T{*rc::gen::inRange(-50, 50) * 1.0, *rc::gen::inRange(-50, 50) * 1.0, angle};
   const Psm moved = Transform(c.world.truth, T);
@@ -125,6 +126,10 @@ RC_GTEST_PROP(AosProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
     why = CompareMoved(a, m, 0.0, true);
     if (!why.empty()) RC_FAIL("mirror at " + e.what + ": " + why + "\n" + Replay(at));
   }
+}
+
+RC_GTEST_PROP(AosProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
+  for (int k = 0; k < kWorldsPerCase; ++k) CheckRigidMotionAndMirror(AnyWorld());
 }
 
 // Seed figure 2: the star is the same everywhere in a junction's region (the
@@ -178,15 +183,12 @@ void CheckRegions(const Case& c) {
   }
 }
 
-// Every kind. Still fails about 1 case in 300 at skew T junctions (a thin
-// triangle of the region where the star differs; docs/aos.md, Known
-// failures); passes with the CTest seed.
+// Every kind.
 RC_GTEST_PROP(AosProperty, SameStarWithinAJunctionRegionAndADifferentOneAcrossItsBoundary, ()) {
-  for (int k = 0; k < 4; ++k) CheckRegions(AnyWorld());
+  for (int k = 0; k < kWorldsPerCase; ++k) CheckRegions(AnyWorld());
 }
 
-RC_GTEST_PROP(AosProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
-  const Case c = AnyWorld();
+void CheckInvariantsInFreeSpace(const Case& c) {
   const AosOptions o;
   // Points along the corridor centrelines and across them.
   const LayoutGraph& g = c.spec.graph;
@@ -201,6 +203,10 @@ RC_GTEST_PROP(AosProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
     const Aos aos = ExtractAos(c.world.truth, at, o);
     if (!testing::ExpectAosInvariants(c.world.truth, at, aos, o)) RC_FAIL(Signature(aos) + "\n" + Replay(at));
   }
+}
+
+RC_GTEST_PROP(AosProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
+  for (int k = 0; k < kWorldsPerCase; ++k) CheckInvariantsInFreeSpace(AnyWorld());
 }
 
 // The opportunity whose travel direction is nearest psi (by angle).
@@ -219,8 +225,7 @@ const Opportunity* NearestByPsi(const Aos& aos, double psi) {
 // run across the arm rather than along the junction's wall at a skew mouth).
 // The neighbouring arms' mouths may hang on the corners made indefinite, so
 // only the cut arm is checked (and the invariants).
-RC_GTEST_PROP(AosProperty, CuttingAnArmMakesItsOpportunityPotential, ()) {
-  const Case c = AnyWorld();
+void CheckCutArms(const Case& c) {
   const AosOptions o;
   const LayoutGraph& g = c.spec.graph;
   for (int i = 0; i < static_cast<int>(g.nodes.size()); ++i) {
@@ -246,10 +251,13 @@ RC_GTEST_PROP(AosProperty, CuttingAnArmMakesItsOpportunityPotential, ()) {
   }
 }
 
+RC_GTEST_PROP(AosProperty, CuttingAnArmMakesItsOpportunityPotential, ()) {
+  for (int k = 0; k < kWorldsPerCase; ++k) CheckCutArms(AnyWorld());
+}
+
 // Seed figure 5, frame 20: with only the world ahead of a line across the
 // corridor observed, a robot behind the line sees a beginning opportunity.
-RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
-  const Case c = AnyWorld();
+void CheckBeginnings(const Case& c) {
   const AosOptions o;
   const LayoutGraph& g = c.spec.graph;
   for (int e = 0; e < static_cast<int>(g.edges.size()); ++e) {
@@ -267,6 +275,10 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
     if (!beginning) RC_FAIL("no beginning opportunity ahead: " + Signature(aos) + "\n" + Replay(at));
     RC_ASSERT(testing::ExpectAosInvariants(seen, at, aos, o));
   }
+}
+
+RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
+  for (int k = 0; k < kWorldsPerCase; ++k) CheckBeginnings(AnyWorld());
 }
 
 }  // namespace
