@@ -465,5 +465,26 @@ TEST(AosExtract, ThinTriangleOfASkewStemIsPartOfTheJunction) {
   }
 }
 
+// A knowledge Psm from the main job's Y world (Y-5, frame 109): the robot
+// in the stem, at the junction, with the corner between the two branches
+// unseen. The branch ahead (NW) has an observed mouth; its left wall (5)
+// crosses the field's circle, and behind that wall, seen only through the
+// unseen corner, lies an unexplained arc. It is not a way out: the star is
+// the beginning behind, the observed mouth ahead, and their unnavigable
+// opposites, one opportunity per way.
+TEST(AosExtract, NoExitBehindAWallSeenThroughAnUnobservedGap) {
+  using E = Endpoint;
+  const auto O = EndpointType::kOccluding, I = EndpointType::kIndefinite;
+  Psm psm;
+  psm.walls.push_back(MakeWall(1, {{E{{8.560396061333783, -2.6292187528671755}, I}, E{{0.4692533547534825, -1.420878218265321}, O}}}));
+  psm.walls.push_back(MakeWall(2, {{E{{0.4692533547534834, -1.420878218265321}, O}, E{{-6.588750046504787, -9.52867092671296}, I}}}));
+  psm.walls.push_back(MakeWall(4, {{E{{-8.529984640503944, -7.838785546095035}, I}, E{{-3.22967139122484, -1.7501173106373493}, I}}}));
+  psm.walls.push_back(MakeWall(5, {{E{{-1.5696895744256394, 0.15676594022660506}, O}, E{{-2.6963405706537147, 2.468998281528185}, I}}}));
+  psm.walls.push_back(MakeWall(7, {{E{{-0.282761922742073, 3.645030957644878}, I}, E{{0.9006566000674215, 1.2162942939429295}, O}}}));
+  const Aos aos = Extract(psm, {-1.05, -1.20, -2.29});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kBeginning, OT::kUnnavigable, OT::kUnnavigable, OT::kObserved}));
+  EXPECT_EQ(aos.paths, 2);
+}
+
 }  // namespace
 }  // namespace hallway
