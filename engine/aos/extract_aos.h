@@ -6,6 +6,7 @@
 //     an opening of the same wall, or where the ray first meets a wall end or
 //     a perpendicular wall (a first meeting with an oblique wall means the
 //     gateway would cross it: not in free space); undetermined if nothing;
+//     plus frontiers between indefinite endpoints facing each other;
 //  2. narrow gateways and near-duplicates removed; of the rest, those the
 //     robot sees without crossing a wall or another gateway are kept (the
 //     gateways that bound the robot's region of free space);
