@@ -288,15 +288,17 @@ struct OsmesaRenderer::Impl {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertex_count * sizeof(GLuint)), nullptr, GL_STREAM_DRAW);
     CheckGl("vertex setup");
 
-    // The atlas, already decoded to linear (the decode table's values, so
-    // the shader's texel fetch returns what the C++ table lookup returns).
+    // The atlas, already decoded to linear (SrgbTables::texel: values of
+    // half precision, which an RGBA16F buffer holds exactly, so the shader's
+    // texel fetch returns the very floats the Embree backend reads).
     glGenBuffers(1, &atlas_buffer);
     glBindBuffer(GL_TEXTURE_BUFFER, atlas_buffer);
-    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(atlas.linear.size() * sizeof(float)), atlas.linear.data(), GL_STATIC_DRAW);
+    std::vector<Eigen::half> half_atlas(atlas.linear.begin(), atlas.linear.end());
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(half_atlas.size() * sizeof(Eigen::half)), half_atlas.data(), GL_STATIC_DRAW);
     glGenTextures(1, &atlas_texture);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, atlas_texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, atlas_buffer);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA16F, atlas_buffer);
     // The sRGB encode's bucket table (SrgbTables::Encode).
     glGenBuffers(1, &bucket_buffer);
     glBindBuffer(GL_TEXTURE_BUFFER, bucket_buffer);

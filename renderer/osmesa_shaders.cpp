@@ -65,7 +65,7 @@ in float v_z;
 flat in uint v_label;
 flat in ivec4 v_texture;  // the material's texture in the atlas: offset, width - 1, height - 1, stride (width + 1: padded rows)
 uniform vec3 u_camera_world;
-uniform samplerBuffer u_atlas;         // TextureAtlas::linear (RGBA32F, the decode table's values)
+uniform samplerBuffer u_atlas;         // TextureAtlas::linear (RGBA16F: SrgbTables::texel's values, exactly)
 uniform usamplerBuffer u_buckets;      // SrgbTables::buckets (R32UI)
 )";
   if (linear_rgb) {

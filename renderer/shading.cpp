@@ -29,6 +29,7 @@ double SrgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 
 
 SrgbTables::SrgbTables() {
   for (int k = 0; k < 256; ++k) decode[k] = static_cast<float>(SrgbToLinear(k / 255.0));
+  for (int k = 0; k < 256; ++k) texel[k] = static_cast<float>(Eigen::half(decode[k]));
   for (int k = 0; k < 255; ++k) thresholds[k] = static_cast<float>(SrgbToLinear((k + 0.5) / 255.0));
   buckets.resize(kBuckets);
   for (std::uint32_t b = 0; b < buckets.size(); ++b) {
@@ -84,7 +85,7 @@ TextureAtlas TextureAtlas::Build(const std::vector<Material>& materials, const S
       const std::uint8_t* src = t.rgb.data() + static_cast<std::size_t>(y % t.height) * t.width * 3;
       for (int x = 0; x <= t.width; ++x) {
         const std::uint8_t* texel = src + (x % t.width) * 3;
-        for (int c = 0; c < 3; ++c) dst[4 * x + c] = srgb.decode[texel[c]];
+        for (int c = 0; c < 3; ++c) dst[4 * x + c] = srgb.texel[texel[c]];
         dst[4 * x + 3] = 0.0f;
       }
     }

@@ -4,8 +4,8 @@
 // float, in the order written, so that the two agree to rounding.
 //
 //   albedo   bilinear sample of the material's baked sRGB8 texture, decoded
-//            to linear through a 256-entry table (once, when the atlas is
-//            built), texel centres at (i + 0.5) / size, repeat wrapping; uv
+//            to linear through a 256-entry table of half-precision values
+//            (once, when the atlas is built), texel centres at (i + 0.5) / size, repeat wrapping; uv
 //            are metres on the surface and one texture covers
 //            Material::tile_size_m. Texel coordinates are computed at the
 //            triangle corners (TexelCoords) and interpolated.
@@ -45,6 +45,11 @@ inline constexpr float kOverheadGain = 0.35f;
 // Conversion tables shared by both backends.
 struct SrgbTables {
   std::array<float, 256> decode;      // sRGB code -> linear
+  // decode rounded to half precision (11 significant bits, 0.05% at most):
+  // the texel values of the atlas. A GL RGBA16F texture holds them exactly,
+  // so both backends read the same values and llvmpipe fetches half the
+  // bytes; the rounding is far below an 8-bit output step.
+  std::array<float, 256> texel;
   std::array<float, 255> thresholds;  // linear value where code k becomes k + 1
   SrgbTables();
 
@@ -84,9 +89,10 @@ struct SrgbTables {
 };
 
 // All material textures of a world packed one after the other, already
-// decoded to linear through SrgbTables::decode (RGBA32F, alpha 0): both
-// backends read these very floats (the Embree backend with one SSE load per
-// texel, GL from an RGBA32F texture buffer), so no decode happens per pixel.
+// decoded to linear through SrgbTables::texel (floats, 4 per texel, alpha 0):
+// both backends read these very values (the Embree backend with one SSE load
+// per texel, GL from an RGBA16F texture buffer, which holds them exactly),
+// so no decode happens per pixel.
 // Each texture is stored with one extra column and one extra row, copies of
 // its column 0 and row 0: the 2 x 2 footprint of a bilinear lookup at the
 // wrapped texel (x0, y0) is then always (x0, y0), (x0 + 1, y0), (x0, y0 + 1),

@@ -55,7 +55,7 @@ TEST(RendererShading, SamplingHitsTexelCentresAndRepeats) {
     const Eigen::Vector2f st = TexelCoords(atlas.entries[0], u, v);
     return SampleAlbedo(atlas, 0, st.x(), st.y());
   };
-  const auto texel = [&](int x, int y, int c) { return srgb.decode[m.albedo.rgb[(static_cast<std::size_t>(y) * 64 + x) * 3 + c]]; };
+  const auto texel = [&](int x, int y, int c) { return srgb.texel[m.albedo.rgb[(static_cast<std::size_t>(y) * 64 + x) * 3 + c]]; };
   // The centre of texel (5, 7) is at u = (5 + 0.5) / 32, v = (7 + 0.5) / 64.
   const Eigen::Vector3f a = sample(5.5f / 32.0f, 7.5f / 64.0f);
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(a[c], texel(5, 7, c));
