@@ -123,6 +123,7 @@ class Extractor {
       }
     }
     cos_perp_ = std::sin(o.perpendicular_tolerance);  // |cos| of the angle to a perpendicular wall
+    cos_similar_ = std::cos(o.similar_gateway_angle);
   }
 
   Aos Run() {
@@ -357,8 +358,6 @@ class Extractor {
 
   // --- step 2: duplicates, then what the robot sees -----------------------
   void RemoveSimilar() {
-    const double cos_sim = std::cos(o_.similar_gateway_angle);
-    const double nominal = o_.robot_width;
     std::vector<char> dead(cands_.size(), 0);
     for (std::size_t i = 0; i < cands_.size(); ++i) {
       if (dead[i]) continue;
@@ -367,9 +366,7 @@ class Extractor {
         const Cand& a = cands_[i];
         const Cand& b = cands_[j];
         const double cos_ab = a.psi_v.dot(b.psi_v);
-        const bool same_way =
-            cos_ab >= cos_sim ? SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset || InSeries(a, b)
-                              : -cos_ab >= cos_sim && SpanOnePassage(a, b);
+        const bool same_way = Close(a, b) || (cos_ab >= cos_similar_ && InSeries(a, b)) || (-cos_ab >= cos_similar_ && SpanOnePassage(a, b));
         if (!same_way) continue;
         if (Better(a, b)) {
           dead[j] = 1;
@@ -380,6 +377,14 @@ class Extractor {
       }
     }
     Compact(dead);
+  }
+
+  // True when a and b travel within similar_gateway_angle of each other and
+  // come within similar_gateway_offset: one mouth found twice.
+  bool Close(const Cand& a, const Cand& b) const {
+    const double nominal = o_.robot_width;
+    return a.psi_v.dot(b.psi_v) >= cos_similar_ &&
+           SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
   }
 
   // True when one of a and b is undetermined, anchored at an end of a wall
@@ -601,12 +606,7 @@ class Extractor {
   // RemoveSimilar) to a kept anchored gateway or to an earlier exiting one
   // is that way found again, and is dropped.
   void RemoveSimilarExiting() {
-    const double cos_sim = std::cos(o_.similar_gateway_angle);
     const double nominal = o_.robot_width;
-    auto similar = [&](const Cand& a, const Cand& b) {
-      return a.psi_v.dot(b.psi_v) >= cos_sim &&
-             SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
-    };
     // Straight ahead of the exiting gateway, a kept gateway of similar
     // direction met before any wall: the arc only leads up to that mouth
     // (the part of the robot's region between the circle and a mouth whose
@@ -617,15 +617,15 @@ class Extractor {
       for (const Seg& s : segs_)
         if (auto t = RayHit(from, e.psi_v, s.a, s.b, o_.corner_tolerance); t && *t < wall) wall = *t;
       for (const Cand& c : cands_)
-        if (c.psi_v.dot(e.psi_v) >= cos_sim)
+        if (c.psi_v.dot(e.psi_v) >= cos_similar_)
           if (auto t = RayHit(from, e.psi_v, c.p1, c.FarEnd(nominal), o_.corner_tolerance); t && *t < wall) return true;
       return false;
     };
     std::size_t out = 0;
     for (std::size_t i = 0; i < exiting_.size(); ++i) {
       bool dup = leads_to_gateway(exiting_[i]);
-      for (const Cand& c : cands_) dup = dup || similar(exiting_[i], c);
-      for (std::size_t j = 0; j < out && !dup; ++j) dup = similar(exiting_[i], exiting_[j]);
+      for (const Cand& c : cands_) dup = dup || Close(exiting_[i], c);
+      for (std::size_t j = 0; j < out && !dup; ++j) dup = Close(exiting_[i], exiting_[j]);
       if (!dup) exiting_[out++] = exiting_[i];
     }
     exiting_.resize(out);
@@ -831,6 +831,7 @@ class Extractor {
   Vec2 r_;
   double heading_;
   double cos_perp_;
+  double cos_similar_;
   std::vector<Seg> segs_;
   std::vector<Cand> cands_;
   std::vector<Cand> exiting_;

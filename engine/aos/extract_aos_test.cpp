@@ -73,6 +73,42 @@ Aos Extract(const Psm& psm, Pose2 at) {
   return aos;
 }
 
+// Gives every endpoint at p (within 1e-9 m) the type t.
+void SetTypeAt(Psm& psm, const Vec2& p, EndpointType t) {
+  for (Wall& w : psm.walls)
+    for (WallSegment& s : w.segments)
+      for (Endpoint* e : {&s.first, &s.second})
+        if ((e->p - p).norm() < 1e-9) e->type = t;
+}
+
+// The model with every segment that `cut` selects removed, and every
+// endpoint at an end of a removed segment made indefinite (what a robot that
+// has not seen those walls knows).
+template <typename Cut>
+Psm CutAway(const Psm& psm, Cut cut) {
+  std::vector<Vec2> exposed;
+  for (const Wall& w : psm.walls)
+    for (const WallSegment& s : w.segments)
+      if (cut(s)) exposed.insert(exposed.end(), {s.first.p, s.second.p});
+  Psm out;
+  for (const Wall& w : psm.walls) {
+    std::vector<WallSegment> keep;
+    for (WallSegment s : w.segments) {
+      if (cut(s)) continue;
+      keep.push_back(s);
+    }
+    if (!keep.empty()) out.walls.push_back(MakeWall(w.id, keep));
+  }
+  for (const Vec2& q : exposed) SetTypeAt(out, q, EndpointType::kIndefinite);
+  return out;
+}
+
+// The segments of Plus()'s east arm (its walls from the corners at x = h
+// on, and its end wall).
+bool InEastArm(const WallSegment& s) {
+  return std::min(s.first.p.x(), s.second.p.x()) > h - 1e-9 && std::max(std::abs(s.first.p.y()), std::abs(s.second.p.y())) < h + 1e-9;
+}
+
 TEST(AosExtract, PlusHasFourObservedOnTwoPaths) {
   const Aos aos = Extract(Plus(), {0.2, -0.3, 1.0});
   ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
@@ -178,20 +214,7 @@ TEST(AosExtract, ShortCorridorBetweenJunctionMouthsIsOnAPath) {
 // Cutting the walls of the plus's east arm away leaves the corners at its
 // mouth indefinite: the opportunity they bounded becomes potential.
 TEST(AosExtract, CutArmBecomesPotential) {
-  Psm psm = Plus();
-  Psm cut;
-  for (Wall w : psm.walls) {
-    std::vector<WallSegment> keep;
-    for (WallSegment s : w.segments) {
-      const bool east_arm = s.first.p.x() >= h - 1e-9 && s.second.p.x() >= h - 1e-9 && std::abs(s.first.p.y()) <= h + 1e-9 &&
-                            std::abs(s.second.p.y()) <= h + 1e-9;
-      if (east_arm) continue;
-      for (Endpoint* e : {&s.first, &s.second})
-        if (std::abs(e->p.x() - h) < 1e-9 && std::abs(std::abs(e->p.y()) - h) < 1e-9) e->type = EndpointType::kIndefinite;
-      keep.push_back(s);
-    }
-    if (!keep.empty()) cut.walls.push_back(MakeWall(w.id, keep));
-  }
+  const Psm cut = CutAway(Plus(), InEastArm);
   const Aos aos = Extract(cut, {0, 0, 0});
   ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
   EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kPotential, OT::kObserved, OT::kObserved}));
@@ -367,30 +390,6 @@ TEST(AosExtract, SeenDeadEndAtTheFieldsEdgeIsTheEndOfAPath) {
   EXPECT_TRUE(ExpectAosInvariants(psm, robot, aos));
 }
 
-// The model with every segment that `cut` selects removed, and every
-// endpoint at an end of a removed segment made indefinite (what a robot that
-// has not seen those walls knows).
-template <typename Cut>
-Psm CutAway(const Psm& psm, Cut cut) {
-  std::vector<Vec2> exposed;
-  for (const Wall& w : psm.walls)
-    for (const WallSegment& s : w.segments)
-      if (cut(s)) exposed.insert(exposed.end(), {s.first.p, s.second.p});
-  Psm out;
-  for (const Wall& w : psm.walls) {
-    std::vector<WallSegment> keep;
-    for (WallSegment s : w.segments) {
-      if (cut(s)) continue;
-      for (Endpoint* e : {&s.first, &s.second})
-        for (const Vec2& q : exposed)
-          if ((e->p - q).norm() < 1e-9) e->type = EndpointType::kIndefinite;
-      keep.push_back(s);
-    }
-    if (!keep.empty()) out.walls.push_back(MakeWall(w.id, keep));
-  }
-  return out;
-}
-
 // Cutting the east arm of a skew Y: the corners left are on the other two
 // arms' walls, which are neither parallel nor perpendicular to each other,
 // so no wall-aligned gateway joins them; the frontier between the two
@@ -417,18 +416,12 @@ TEST(AosExtract, FrontierJoinsTheMouthOfACutSkewArm) {
 // the way east is potential, at the frontier.
 TEST(AosExtract, PotentialFrontierBeyondAnObservedMouthWins) {
   const double seen = h + 0.2;
-  Psm plus = Plus();
-  Psm cut = CutAway(plus, [](const WallSegment& s) {
-    return std::min(s.first.p.x(), s.second.p.x()) > h - 1e-9 && std::max(std::abs(s.first.p.y()), std::abs(s.second.p.y())) < h + 1e-9;
-  });
+  Psm cut = CutAway(Plus(), InEastArm);
   // Put back the first 0.2 m of the two east walls, ending indefinite.
   // (Free space on the right of first -> second.)
   cut.walls.push_back(MakeWall(100, {{Endpoint{{seen, -h}, EndpointType::kIndefinite}, Endpoint{{h, -h}, EndpointType::kOccluding}}}));
   cut.walls.push_back(MakeWall(101, {{Endpoint{{h, h}, EndpointType::kOccluding}, Endpoint{{seen, h}, EndpointType::kIndefinite}}}));
-  for (Wall& w : cut.walls)
-    for (WallSegment& s : w.segments)
-      for (Endpoint* e : {&s.first, &s.second})
-        if (std::abs(e->p.x() - h) < 1e-9 && std::abs(std::abs(e->p.y()) - h) < 1e-9) e->type = EndpointType::kOccluding;
+  for (const Vec2& corner : {Vec2(h, -h), Vec2(h, h)}) SetTypeAt(cut, corner, EndpointType::kOccluding);
   ASSERT_FALSE(ValidatePsm(cut).has_value());
   const Aos aos = Extract(cut, {0, 0, 0});
   ExpectPsis(aos, {-kPi / 2, 0, kPi / 2, kPi});
@@ -446,10 +439,7 @@ TEST(AosExtract, ThinTriangleOfASkewStemIsPartOfTheJunction) {
   const auto corner = [&](double o) { return Vec2(o * v + (h - o * v.y()) / u.y() * u); };  // stem wall o v + s u on y = h
   const Vec2 cl = corner(h), cr = corner(-h);
   Psm tee = PsmFromPolygon({{-L, -h}, {L, -h}, {L, h}, cr, -h * v + L * u, h * v + L * u, cl, {-L, h}});
-  for (Wall& w : tee.walls)  // reflex corners are occluding (docs/worlds.md)
-    for (WallSegment& s : w.segments)
-      for (Endpoint* e : {&s.first, &s.second})
-        if ((e->p - cl).norm() < 1e-9 || (e->p - cr).norm() < 1e-9) e->type = EndpointType::kOccluding;
+  for (const Vec2& corner : {cl, cr}) SetTypeAt(tee, corner, EndpointType::kOccluding);  // reflex corners (docs/worlds.md)
   // The cross-section from cr meets the left stem wall at q.
   const Vec2 q = h * v + (cr - h * v).dot(u) * u;
   const Vec2 in_triangle = (cl + cr + q) / 3;

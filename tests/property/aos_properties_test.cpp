@@ -46,6 +46,11 @@ Case AnyWorld(const std::vector<std::string>& kinds = {"corridor", "L", "T", "pl
   return c;
 }
 
+// Runs one check on kWorldsPerCase random worlds (one RapidCheck case).
+void ForEachWorld(void (*check)(const Case&)) {
+  for (int k = 0; k < kWorldsPerCase; ++k) check(AnyWorld());
+}
+
 std::string Replay(const Pose2& at) {
   std::ostringstream s;
   s.precision(17);
@@ -81,7 +86,7 @@ void CheckSignatures(const Case& c) {
 
 // Every layout kind (corridor, L, T, plus, Y, deadend, network).
 RC_GTEST_PROP(AosProperty, SignatureMatchesTheGraphInEveryKind, ()) {
-  for (int k = 0; k < kWorldsPerCase; ++k) CheckSignatures(AnyWorld());
+  ForEachWorld(CheckSignatures);
 }
 
 // Same types, pairing and psi (psi rotated by dtheta, or negated and
@@ -129,7 +134,7 @@ void CheckRigidMotionAndMirror(const Case& c) {
 }
 
 RC_GTEST_PROP(AosProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
-  for (int k = 0; k < kWorldsPerCase; ++k) CheckRigidMotionAndMirror(AnyWorld());
+  ForEachWorld(CheckRigidMotionAndMirror);
 }
 
 // Seed figure 2: the star is the same everywhere in a junction's region (the
@@ -185,7 +190,7 @@ void CheckRegions(const Case& c) {
 
 // Every kind.
 RC_GTEST_PROP(AosProperty, SameStarWithinAJunctionRegionAndADifferentOneAcrossItsBoundary, ()) {
-  for (int k = 0; k < kWorldsPerCase; ++k) CheckRegions(AnyWorld());
+  ForEachWorld(CheckRegions);
 }
 
 void CheckInvariantsInFreeSpace(const Case& c) {
@@ -206,7 +211,7 @@ void CheckInvariantsInFreeSpace(const Case& c) {
 }
 
 RC_GTEST_PROP(AosProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
-  for (int k = 0; k < kWorldsPerCase; ++k) CheckInvariantsInFreeSpace(AnyWorld());
+  ForEachWorld(CheckInvariantsInFreeSpace);
 }
 
 // The opportunity whose travel direction is nearest psi (by angle).
@@ -252,7 +257,7 @@ void CheckCutArms(const Case& c) {
 }
 
 RC_GTEST_PROP(AosProperty, CuttingAnArmMakesItsOpportunityPotential, ()) {
-  for (int k = 0; k < kWorldsPerCase; ++k) CheckCutArms(AnyWorld());
+  ForEachWorld(CheckCutArms);
 }
 
 // Seed figure 5, frame 20: with only the world ahead of a line across the
@@ -278,7 +283,7 @@ void CheckBeginnings(const Case& c) {
 }
 
 RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
-  for (int k = 0; k < kWorldsPerCase; ++k) CheckBeginnings(AnyWorld());
+  ForEachWorld(CheckBeginnings);
 }
 
 }  // namespace
