@@ -198,25 +198,28 @@ struct EmbreeRenderer::Impl {
     const __m128 lamp_gain = _mm_set1_ps(render_detail::kLampGain), overhead_gain = _mm_set1_ps(render_detail::kOverheadGain);
     const __m128 ambient = _mm_set1_ps(render_detail::kAmbient);
     const __m128 sign = _mm_set1_ps(-0.0f);
-    const auto floor4 = [&](__m128 x) {  // FloorExact
-      const __m128 small = _mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), x), _mm_set1_ps(8388608.0f));
-      const __m128 xs = _mm_and_ps(small, x);
-      const __m128 t = _mm_cvtepi32_ps(_mm_cvttps_epi32(xs));
-      const __m128 r = _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, xs), one));
-      return _mm_or_ps(_mm_and_ps(small, r), _mm_andnot_ps(small, x));
-    };
-    const auto to_int4 = [](__m128 x) {  // static_cast<int>(std::clamp(x, -2^24, 2^24))
-      return _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-16777216.0f)), _mm_set1_ps(16777216.0f)));
-    };
     for (int k = 0; k < kBatch; k += 4) {
-      const TriangleShading* tri[4];
-      for (int i = 0; i < 4; ++i) tri[i] = &tri_shading[b.prim[k + i] + 1u];
-      __m128 nx = _mm_load_ps(tri[0]->q0), ny = _mm_load_ps(tri[1]->q0), nz = _mm_load_ps(tri[2]->q0), sc0 = _mm_load_ps(tri[3]->q0);
-      _MM_TRANSPOSE4_PS(nx, ny, nz, sc0);
-      __m128 sc1 = _mm_load_ps(tri[0]->q1), sc2 = _mm_load_ps(tri[1]->q1), tc0 = _mm_load_ps(tri[2]->q1), tc1 = _mm_load_ps(tri[3]->q1);
-      _MM_TRANSPOSE4_PS(sc1, sc2, tc0, tc1);
-      __m128 tc2 = _mm_load_ps(tri[0]->q2), offset = _mm_load_ps(tri[1]->q2), stride = _mm_load_ps(tri[2]->q2), masks = _mm_load_ps(tri[3]->q2);
-      _MM_TRANSPOSE4_PS(tc2, offset, stride, masks);
+      // The triangles' rows as per-lane vectors: where the four points hit
+      // one triangle (most groups: walls and floor are large), its three
+      // rows broadcast lane by lane; else four triangles' rows transposed.
+      __m128 nx, ny, nz, sc0, sc1, sc2, tc0, tc1, tc2, offset, stride, masks;
+      const unsigned* prim = b.prim + k;
+      if (prim[0] == prim[1] && prim[0] == prim[2] && prim[0] == prim[3]) {
+        const TriangleShading& tri = tri_shading[prim[0] + 1u];
+        const __m128 q0 = _mm_load_ps(tri.q0), q1 = _mm_load_ps(tri.q1), q2 = _mm_load_ps(tri.q2);
+        nx = _mm_shuffle_ps(q0, q0, 0x00), ny = _mm_shuffle_ps(q0, q0, 0x55), nz = _mm_shuffle_ps(q0, q0, 0xAA), sc0 = _mm_shuffle_ps(q0, q0, 0xFF);
+        sc1 = _mm_shuffle_ps(q1, q1, 0x00), sc2 = _mm_shuffle_ps(q1, q1, 0x55), tc0 = _mm_shuffle_ps(q1, q1, 0xAA), tc1 = _mm_shuffle_ps(q1, q1, 0xFF);
+        tc2 = _mm_shuffle_ps(q2, q2, 0x00), offset = _mm_shuffle_ps(q2, q2, 0x55), stride = _mm_shuffle_ps(q2, q2, 0xAA), masks = _mm_shuffle_ps(q2, q2, 0xFF);
+      } else {
+        const TriangleShading* tri[4];
+        for (int i = 0; i < 4; ++i) tri[i] = &tri_shading[prim[i] + 1u];
+        nx = _mm_load_ps(tri[0]->q0), ny = _mm_load_ps(tri[1]->q0), nz = _mm_load_ps(tri[2]->q0), sc0 = _mm_load_ps(tri[3]->q0);
+        _MM_TRANSPOSE4_PS(nx, ny, nz, sc0);
+        sc1 = _mm_load_ps(tri[0]->q1), sc2 = _mm_load_ps(tri[1]->q1), tc0 = _mm_load_ps(tri[2]->q1), tc1 = _mm_load_ps(tri[3]->q1);
+        _MM_TRANSPOSE4_PS(sc1, sc2, tc0, tc1);
+        tc2 = _mm_load_ps(tri[0]->q2), offset = _mm_load_ps(tri[1]->q2), stride = _mm_load_ps(tri[2]->q2), masks = _mm_load_ps(tri[3]->q2);
+        _MM_TRANSPOSE4_PS(tc2, offset, stride, masks);
+      }
       // Barycentric interpolation, (w0 a0 + u a1) + v a2.
       const __m128 hu = _mm_load_ps(b.bu + k), hv = _mm_load_ps(b.bv + k);
       const __m128 w0 = _mm_sub_ps(_mm_sub_ps(one, hu), hv);
@@ -234,12 +237,14 @@ struct EmbreeRenderer::Impl {
       const __m128 overhead = _mm_mul_ps(overhead_gain, _mm_and_ps(_mm_cmplt_ps(zero, nz), nz));
       _mm_store_ps(lit.light + k, _mm_add_ps(_mm_add_ps(ambient, lamp), overhead));
       // SampleAlbedo's float part and FootprintIndex.
-      const __m128 s0 = floor4(s), t0 = floor4(t);
+      // s, t > 0 (TriangleTexelCoords) and below 2^23: the truncation is the floor.
+      const __m128i si = _mm_cvttps_epi32(s), ti = _mm_cvttps_epi32(t);
+      const __m128 s0 = _mm_cvtepi32_ps(si), t0 = _mm_cvtepi32_ps(ti);
       _mm_store_ps(lit.fs + k, _mm_sub_ps(s, s0));
       _mm_store_ps(lit.ft + k, _mm_sub_ps(t, t0));
       const __m128i m = _mm_castps_si128(masks);
-      const __m128i x0 = _mm_and_si128(to_int4(s0), _mm_and_si128(m, _mm_set1_epi32(0xFFFF)));
-      const __m128i y0 = _mm_and_si128(to_int4(t0), _mm_srli_epi32(m, 16));
+      const __m128i x0 = _mm_and_si128(si, _mm_and_si128(m, _mm_set1_epi32(0xFFFF)));
+      const __m128i y0 = _mm_and_si128(ti, _mm_srli_epi32(m, 16));
       // y0 * stride in one pmaddwd (SSE2 has no 32-bit multiply): y0 < 2^14
       // and stride <= 2^14 + 1 fill the low 16 bits of their lanes, so the
       // 16-bit products summed pairwise are the exact 32-bit products.
@@ -423,11 +428,8 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Eigen::Vector3f n = render_detail::TriangleNormal(mesh, t);
     const TextureAtlas::Entry& e = impl_->atlas.entries[mesh.materials[t]];
-    Eigen::Vector2f st[3];
-    for (int i = 0; i < 3; ++i) {
-      const Eigen::Vector2f& uv = mesh.uvs[mesh.triangles[t][i]];
-      st[i] = render_detail::TexelCoords(e, uv.x(), uv.y());
-    }
+    const std::array<Eigen::Vector2f, 3> st = render_detail::TriangleTexelCoords(
+        e, {mesh.uvs[mesh.triangles[t][0]], mesh.uvs[mesh.triangles[t][1]], mesh.uvs[mesh.triangles[t][2]]});
     const std::uint32_t ints[3] = {e.offset, static_cast<std::uint32_t>(e.stride), static_cast<std::uint32_t>((e.width - 1) | (e.height - 1) << 16)};
     TriangleShading s{{n.x(), n.y(), n.z(), st[0].x()}, {st[1].x(), st[2].x(), st[0].y(), st[1].y()}, {st[2].y(), 0, 0, 0}, mesh.labels[t]};
     std::memcpy(s.q2 + 1, ints, sizeof ints);

@@ -6,6 +6,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
@@ -41,7 +42,7 @@ constexpr float kClassicFar = 1000.0f;
 struct GlVertex {
   float p[3];
   float n[3];   // the triangle's normal (TriangleNormal) at all three corners
-  float st[2];  // texel coordinates (TexelCoords)
+  float st[2];  // texel coordinates (TriangleTexelCoords)
   std::uint32_t label;
   // The material's texture in the atlas: offset, width - 1, height - 1,
   // stride. A flat attribute rather than a uniform array indexed by the
@@ -250,15 +251,17 @@ struct OsmesaRenderer::Impl {
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const Eigen::Vector3f n = render_detail::TriangleNormal(m, t);
       const TextureAtlas::Entry& e = atlas.entries[m.materials[t]];
-      for (std::uint32_t i : m.triangles[t]) {
+      const std::array<Eigen::Vector2f, 3> st =
+          render_detail::TriangleTexelCoords(e, {m.uvs[m.triangles[t][0]], m.uvs[m.triangles[t][1]], m.uvs[m.triangles[t][2]]});
+      for (int corner = 0; corner < 3; ++corner) {
+        const std::uint32_t i = m.triangles[t][corner];
         GlVertex v;
         for (int c = 0; c < 3; ++c) {
           v.p[c] = m.positions[i][c];
           v.n[c] = n[c];
         }
-        const Eigen::Vector2f st = render_detail::TexelCoords(e, m.uvs[i].x(), m.uvs[i].y());
-        v.st[0] = st.x();
-        v.st[1] = st.y();
+        v.st[0] = st[corner].x();
+        v.st[1] = st[corner].y();
         v.label = m.labels[t];
         const std::int32_t texture[4] = {static_cast<std::int32_t>(e.offset), e.width - 1, e.height - 1, e.stride};
         std::copy(texture, texture + 4, v.texture);

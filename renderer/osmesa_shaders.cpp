@@ -79,13 +79,12 @@ vec3 Texel(int index) {
 }
 
 // Mirrors SampleAlbedo and FootprintIndex in renderer/shading.h.
+// s, t > 0 and below 2^23 (TriangleTexelCoords): the truncation is the floor.
 vec3 SampleAlbedo(ivec4 lay, float s, float t) {
-  float s0 = floor(s);
-  float t0 = floor(t);
-  float fs = s - s0;
-  float ft = t - t0;
-  int xi = int(clamp(s0, -16777216.0, 16777216.0));
-  int yi = int(clamp(t0, -16777216.0, 16777216.0));
+  int xi = int(s);
+  int yi = int(t);
+  float fs = s - float(xi);
+  float ft = t - float(yi);
   // Power-of-two sizes and two's complement ints: the mask is the
   // non-negative remainder (repeat wrapping); the padded column and row
   // make x0 + 1 and y0 + 1 need no wrap.

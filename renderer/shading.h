@@ -29,10 +29,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/core/error.h"
 #include "worlds/world.h"
 
 namespace hallway::render_detail {
@@ -137,11 +139,32 @@ inline float FloorExact(float x) {
   return t > x ? t - 1.0f : t;
 }
 
-// Texel coordinates (s, t) of surface point (u, v) metres on material e,
-// texel centres at integers: what both backends interpolate over a triangle
-// (computed once per triangle corner, so no pixel pays for the scaling).
-inline Eigen::Vector2f TexelCoords(const TextureAtlas::Entry& e, float u, float v) {
-  return {u * e.texels_per_u - 0.5f, v * e.texels_per_v - 0.5f};
+// Texel coordinates (s, t) of the three corners of a triangle whose corners
+// are at surface points uv[i] (metres) on material e, texel centres at
+// integers: what both backends interpolate over the triangle (computed once
+// per triangle, so no pixel pays for the scaling). Each of s and t is
+// shifted by the same whole number of texture sizes at the three corners
+// (repeat wrapping makes that the same texels) so that every corner is
+// more than one texture size above 0: then every point of the triangle has
+// s, t > 0 and its floor is its truncation, which is what the SIMD code
+// computes. Throws InputError where a corner lies 2^22 texels or more from
+// the origin (where floats no longer resolve a texel's fraction).
+inline std::array<Eigen::Vector2f, 3> TriangleTexelCoords(const TextureAtlas::Entry& e, const std::array<Eigen::Vector2f, 3>& uv) {
+  std::array<Eigen::Vector2d, 3> st;
+  for (int i = 0; i < 3; ++i) st[i] = {uv[i].x() * static_cast<double>(e.texels_per_u) - 0.5, uv[i].y() * static_cast<double>(e.texels_per_v) - 0.5};
+  const double size[2] = {static_cast<double>(e.width), static_cast<double>(e.height)};
+  std::array<Eigen::Vector2f, 3> out;
+  for (int c = 0; c < 2; ++c) {
+    const double lowest = std::min({st[0][c], st[1][c], st[2][c]});
+    const double shift = size[c] * (std::floor(-lowest / size[c]) + 2.0);  // lowest + shift in (size, 2 size]
+    for (int i = 0; i < 3; ++i) {
+      const double x = st[i][c] + shift;
+      if (!(std::abs(st[i][c]) < 4194304.0 && x < 8388608.0))
+        ThrowInputError("world.mesh", "texture coordinates of " + std::to_string(st[i][c]) + " texels: surfaces must lie within 2^22 texels of the origin");
+      out[i][c] = static_cast<float>(x);
+    }
+  }
+  return out;
 }
 
 // Index in TextureAtlas::linear (in texels) of the lower corner of the

@@ -9,8 +9,9 @@
 // llvmpipe fixes its thread count once per process, so each OSMesa figure
 // comes from a child process forked before this process starts any thread;
 // its blocks alternate with those of Embree's default query on as many
-// threads, and the render's with the ceiling's, so the ratios compare
-// figures taken over the same stretch of time on the shared machine.
+// threads, and the render's with the ceiling's; each ratio is the median
+// over blocks of the ratio of two blocks timed one right after the other,
+// so a change in the load of the shared machine hits both sides of it.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,23 +44,31 @@ double TimeBlock(int b, int frames, const std::vector<Isometry3>& poses, F&& ren
 }
 
 // Frames per second of each of `runners` (runner(b) times block b and
-// returns its fps): the median of `blocks` blocks. The runners' blocks
-// alternate (block 0 of each, then block 1 of each, ...), so a change in the
-// load of the shared machine between blocks hits every runner alike and
-// their ratios stay fair.
+// returns its fps) in each of `blocks` blocks: [runner][block]. The
+// runners' blocks alternate (block 0 of each, then block 1 of each, ...).
 template <typename... F>
-std::vector<double> MedianFps(int blocks, F&&... runners) {
+std::vector<std::vector<double>> BlockFps(int blocks, F&&... runners) {
   std::vector<std::vector<double>> fps(sizeof...(runners));
   for (int b = 0; b < blocks; ++b) {
     std::size_t which = 0;
     ((fps[which++].push_back(runners(b))), ...);
   }
-  std::vector<double> medians;
-  for (auto& v : fps) {
-    std::sort(v.begin(), v.end());
-    medians.push_back(v[v.size() / 2]);
-  }
-  return medians;
+  return fps;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The median over blocks of a[b] / c[b]: each ratio compares two blocks
+// timed one right after the other, so a change in the load of the shared
+// machine between blocks moves both of its sides (a ratio of medians would
+// compare blocks taken at different times).
+double MedianRatio(const std::vector<double>& a, const std::vector<double>& c) {
+  std::vector<double> r;
+  for (std::size_t b = 0; b < a.size(); ++b) r.push_back(a[b] / c[b]);
+  return Median(r);
 }
 
 // An OSMesa renderer with `threads` llvmpipe threads in a forked child
@@ -139,8 +148,8 @@ class OsmesaChild {
 }  // namespace
 
 int BenchRender(const BenchArgs& args) {
-  const int frames = args.repetitions > 0 ? args.repetitions : 20;
-  const int blocks = 3;
+  const int frames = args.repetitions > 0 ? args.repetitions : 10;
+  const int blocks = 9;
   const WorldSpec spec = SampleSpec("T", 1);
   const World world = GenerateWorld(spec);
   const PinholeIntrinsics K = PinholeIntrinsics::Default();
@@ -148,7 +157,7 @@ int BenchRender(const BenchArgs& args) {
   std::vector<int> thread_counts = {1, 2};
   if (args.threads > 2) thread_counts.push_back(args.threads);
 
-  std::printf("bench render: %d x %d, world T seed 1 (%zu triangles, %zu materials), %zu poses, fps = median of %d blocks of %d frames\n", K.width,
+  std::printf("bench render: %d x %d, world T seed 1 (%zu triangles, %zu materials), %zu poses, fps = median of %d blocks of %d frames, ratios = median of the blocks' ratios\n", K.width,
               K.height, world.mesh.triangles.size(), world.materials.size(), poses.size(), blocks, frames);
   // The OSMesa children first: they must be forked before this process has threads.
   std::vector<std::unique_ptr<OsmesaChild>> osmesa;
@@ -160,7 +169,7 @@ int BenchRender(const BenchArgs& args) {
       {EmbreeQuery::kSingle, "rtcIntersect1"}, {EmbreeQuery::kPacket4, "rtcIntersect4"}, {EmbreeQuery::kPacket8, "rtcIntersect8"},
       {EmbreeQuery::kPacket16, "rtcIntersect16"}};
   std::printf("%-8s %-15s %12s %12s %8s\n", "threads", "embree query", "render fps", "ceiling fps", "ratio");
-  std::vector<double> embree_default_fps, ceiling_default_fps, osmesa_fps;
+  std::vector<double> embree_default_fps, ceiling_default_fps, osmesa_fps, ratio, osmesa_vs_embree;
   for (std::size_t ti = 0; ti < thread_counts.size(); ++ti) {
     const int t = thread_counts[ti];
     for (const auto& [query, name] : queries) {
@@ -172,23 +181,26 @@ int BenchRender(const BenchArgs& args) {
       const auto render_block = [&](int b) { return TimeBlock(b, frames, poses, render); };
       const auto ceiling_block = [&](int b) { return TimeBlock(b, frames, poses, ceiling); };
       // The default query's blocks alternate with OSMesa's on as many threads.
-      const std::vector<double> fps = query == EmbreeQuery::kPacket16
-                                          ? MedianFps(blocks, render_block, ceiling_block, [&](int b) { return osmesa[ti]->Block(b); })
-                                          : MedianFps(blocks, render_block, ceiling_block);
-      std::printf("%-8d %-15s %12.1f %12.1f %8.3f%s\n", t, name, fps[0], fps[1], fps[0] / fps[1], query == EmbreeQuery::kPacket16 ? "   (the default)" : "");
+      const std::vector<std::vector<double>> fps = query == EmbreeQuery::kPacket16
+                                                       ? BlockFps(blocks, render_block, ceiling_block, [&](int b) { return osmesa[ti]->Block(b); })
+                                                       : BlockFps(blocks, render_block, ceiling_block);
+      const double render_fps = Median(fps[0]), ceiling_fps = Median(fps[1]), render_ratio = MedianRatio(fps[0], fps[1]);
+      std::printf("%-8d %-15s %12.1f %12.1f %8.3f%s\n", t, name, render_fps, ceiling_fps, render_ratio, query == EmbreeQuery::kPacket16 ? "   (the default)" : "");
       if (query == EmbreeQuery::kPacket16) {
-        embree_default_fps.push_back(fps[0]);
-        ceiling_default_fps.push_back(fps[1]);
-        osmesa_fps.push_back(fps[2]);
+        embree_default_fps.push_back(render_fps);
+        ceiling_default_fps.push_back(ceiling_fps);
+        ratio.push_back(render_ratio);
+        osmesa_fps.push_back(Median(fps[2]));
+        osmesa_vs_embree.push_back(MedianRatio(fps[2], fps[0]));
       }
-      results.push_back({{"backend", "embree"}, {"threads", t}, {"query", name}, {"render_fps", fps[0]}, {"ceiling_fps", fps[1]},
-                         {"ratio", fps[0] / fps[1]}});
+      results.push_back({{"backend", "embree"}, {"threads", t}, {"query", name}, {"render_fps", render_fps}, {"ceiling_fps", ceiling_fps},
+                         {"ratio", render_ratio}});
     }
   }
   std::printf("\n%-8s %12s %12s %12s\n", "threads", "osmesa fps", "embree fps", "osmesa/embree");
   for (std::size_t i = 0; i < thread_counts.size(); ++i) {
-    std::printf("%-8d %12.1f %12.1f %12.3f\n", thread_counts[i], osmesa_fps[i], embree_default_fps[i], osmesa_fps[i] / embree_default_fps[i]);
-    results.push_back({{"backend", "osmesa"}, {"threads", thread_counts[i]}, {"render_fps", osmesa_fps[i]}});
+    std::printf("%-8d %12.1f %12.1f %12.3f\n", thread_counts[i], osmesa_fps[i], embree_default_fps[i], osmesa_vs_embree[i]);
+    results.push_back({{"backend", "osmesa"}, {"threads", thread_counts[i]}, {"render_fps", osmesa_fps[i]}, {"osmesa_over_embree", osmesa_vs_embree[i]}});
   }
   // The summary: the default query (rtcIntersect16) against its ceiling,
   // OSMesa against Embree, and each one's scaling over thread counts.
@@ -202,11 +214,6 @@ int BenchRender(const BenchArgs& args) {
     if (scaling) std::printf("   %.2fx", v.back() / v.front());
     std::printf("\n");
   };
-  std::vector<double> ratio, osmesa_vs_embree;
-  for (std::size_t i = 0; i < thread_counts.size(); ++i) {
-    ratio.push_back(embree_default_fps[i] / ceiling_default_fps[i]);
-    osmesa_vs_embree.push_back(osmesa_fps[i] / embree_default_fps[i]);
-  }
   row("embree render fps", embree_default_fps, true);
   row("embree ceiling fps", ceiling_default_fps, true);
   row("render / ceiling (>= 0.6)", ratio, false);
