@@ -8,7 +8,7 @@
 //            (once, when the atlas is built), texel centres at (i + 0.5) / size, repeat wrapping; uv
 //            are metres on the surface and one texture covers
 //            Material::tile_size_m. Texel coordinates are computed at the
-//            triangle corners (TexelCoords) and interpolated.
+//            triangle corners (TriangleTexelCoords) and interpolated.
 //   normal   one per triangle (TriangleNormal), not interpolated.
 //   light    linear = albedo * (ambient + lamp + overhead), where
 //              lamp     = kLampGain * max(0, n . L) / (|L| (1 + |L|^2 / kLampRange^2))
@@ -181,7 +181,7 @@ inline std::size_t FootprintIndex(const TextureAtlas::Entry& e, float s0, float 
   return e.offset + static_cast<std::size_t>(y0) * e.stride + x0;
 }
 
-// Linear albedo of material `m` at texel coordinates (s, t) (TexelCoords,
+// Linear albedo of material `m` at texel coordinates (s, t) (TriangleTexelCoords,
 // interpolated): bilinear between texel centres, repeat wrapping.
 inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, int m, float s, float t) {
   const TextureAtlas::Entry& e = atlas.entries[m];
