@@ -2,6 +2,7 @@
 #   testing/   hallway::testing, reusable invariant checkers (ExpectValidPsm, ...)
 #   property/  RapidCheck properties over generated worlds (default run)
 #   e2e/       render -> sim -> engine end-to-end checks (*_slowtest.cpp: label "slow")
+#   cli/       the built `hallway` binary run as a child process (label "unit-cli")
 file(GLOB_RECURSE testing_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cpp)
 add_library(hallway_testing STATIC ${testing_sources})
 add_library(hallway::testing ALIAS hallway_testing)
@@ -17,3 +18,9 @@ hallway_add_tests(property test unit SOURCES ${property_sources}
 file(GLOB_RECURSE e2e_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_slowtest.cpp)
 hallway_add_tests(e2e slowtest slow SOURCES ${e2e_sources}
   LIBS hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::testing)
+
+# The command line as users run it: the tests start the built binary.
+file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+hallway_add_tests(cli test unit SOURCES ${cli_sources} LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(hallway_cli_tests PRIVATE HALLWAY_CLI="$<TARGET_FILE:hallway>")
+add_dependencies(hallway_cli_tests hallway)

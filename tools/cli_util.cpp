@@ -54,4 +54,14 @@ void RunCommand(const std::string& command, const std::function<int()>& body) {
   if (code != kExitOk) throw CLI::RuntimeError(code);
 }
 
+CLI::Validator NonNegative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x = 0.0;
+        if (!CLI::detail::lexical_cast(text, x) || !(x >= 0.0)) return "must be a number >= 0 (got " + text + ")";
+        return "";
+      },
+      "NONNEGATIVE");
+}
+
 }  // namespace hallway::tools

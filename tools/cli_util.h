@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "engine/geometry/pose2.h"
 
 namespace hallway::tools {
@@ -21,6 +23,10 @@ inline constexpr int kExitBadInput = 2;   // bad flags, files or fields
 Pose2 ParsePose(const std::string& text, const std::string& flag);
 // Parses a comma-separated list of numbers.
 std::vector<double> ParseNumbers(const std::string& text, const std::string& flag);
+
+// A CLI11 check for numbers >= 0 whose message reads "must be >= 0 (got
+// -1)" (CLI::NonNegativeNumber prints the whole range of a double).
+CLI::Validator NonNegative();
 
 // Runs body(), mapping InputError to the error policy above; other
 // exceptions are reported as internal errors (exit 1), never a crash.

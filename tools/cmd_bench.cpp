@@ -15,8 +15,8 @@ void AddBenchCommand(CLI::App& app) {
   auto name = std::make_shared<std::string>();
   auto args = std::make_shared<BenchArgs>();
   cmd->add_option("name", *name, "Benchmark to run: worlds, aos, render, sequence")->required();
-  cmd->add_option("--repetitions", args->repetitions, "Repetitions (0: the benchmark's default)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", args->threads, "Threads (0: all hardware threads)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--repetitions", args->repetitions, "Repetitions (0: the benchmark's default)")->check(NonNegative());
+  cmd->add_option("--threads", args->threads, "Threads (0: all hardware threads)")->check(NonNegative());
   cmd->add_option("--json", args->json_out, "Also write the figures as JSON to this file");
   cmd->callback([name, args] {
     RunCommand("bench", [&]() -> int {

@@ -8,6 +8,7 @@
 
 #include "engine/core/error.h"
 #include "renderer/renderer.h"
+#include "sim/route.h"
 #include "sim/sequence_writer.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -57,6 +58,7 @@ int Run(const RenderArgs& a) {
   const WorldSpec spec = ReadWorldSpecFile(a.world_file);
   const World world = GenerateWorld(spec);
   if (!a.route.empty()) {
+    RouteFromText(a.route, world.spec.graph, spec.seed, "--route");  // a bad route is named by its flag
     SequenceRequest request;
     request.route = a.route;
     request.seed = spec.seed;

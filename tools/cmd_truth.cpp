@@ -68,7 +68,7 @@ void AddTruthCommand(CLI::App& app) {
   cmd->add_option("--png", args->png, "Draw the truth PSM and AOS at the robot's pose into this PNG");
   cmd->add_flag("--json", args->json, "Print the frame's hallway.truth/1 document instead of the summary");
   cmd->add_option("--view-radius", args->view_radius, "With --png: show only this half-width (m) around the robot (0: everything)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   cmd->callback([args] { RunCommand("truth", [&] { return Run(*args); }); });
 }
 

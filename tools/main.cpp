@@ -1,6 +1,10 @@
 // hallway: the command line of the test bed and engine. See `hallway --help`.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
 #include "tools/commands.h"
 
 int main(int argc, char** argv) {
@@ -16,9 +20,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    // CLI11 uses its own codes for parse errors; the contract is exit 2.
-    return code == 0 ? 0 : (e.get_name() == "RuntimeError" ? code : 2);
+    // --help and --version (exit 0), and a subcommand's own exit code
+    // (RunCommand: it has printed its one line already), go through CLI11.
+    if (e.get_exit_code() == 0 || e.get_name() == "RuntimeError") return app.exit(e);
+    // A bad flag: one line on stderr and exit 2, the command line's contract.
+    std::string message = e.what();
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::fprintf(stderr, "hallway: error: %s (see --help)\n", message.c_str());
+    return 2;
   }
   return 0;
 }

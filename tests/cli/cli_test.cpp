@@ -1,0 +1,158 @@
+// The `hallway` command line as its users run it: the built binary in a
+// child process, its exit status, stdout and stderr. Each subcommand works
+// on a small world, writes what it promises, and refuses bad input with
+// exit status 2 and one line on stderr that names what is wrong.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace hallway {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;  // exit status, -1 if the process did not exit normally
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// A scratch directory per test, removed afterwards.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("hallway_cli_" + std::to_string(getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `hallway ARGS` (ARGS as a shell word list).
+  Result Run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string("'") + HALLWAY_CLI + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    return r;
+  }
+  // Expects exit status 2 with one line on stderr that contains `names`.
+  void ExpectRefused(const std::string& args, const std::string& names) const {
+    const Result r = Run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(names), std::string::npos) << args << ": stderr does not name " << names << ":\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": want one line on stderr:\n" << r.err;
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  // A T world in DIR/t (world.json, psm.json, world.glb).
+  std::string GenT() const {
+    const Result r = Run("gen --layout T --seed 3 --out " + Path("t"));
+    EXPECT_EQ(r.status, 0) << r.err;
+    return Path("t");
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpListsEverySubcommand) {
+  const Result r = Run("--help");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* sub : {"gen", "aos", "render", "truth", "demo", "bench"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+}
+
+TEST_F(Cli, GenWritesTheWorldAndRegeneratesItBytewiseFromItsSpec) {
+  const std::string t = GenT();
+  for (const char* file : {"world.json", "psm.json", "world.glb"}) ASSERT_TRUE(fs::exists(fs::path(t) / file)) << file;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(fs::path(t) / "psm.json")).at("schema"), "hallway.psm/1");
+  ASSERT_EQ(Run("gen --spec " + t + "/world.json --out " + Path("again")).status, 0);
+  for (const char* file : {"world.json", "psm.json", "world.glb"})
+    EXPECT_EQ(Slurp(fs::path(t) / file), Slurp(dir_ / "again" / file)) << file << " differs when regenerated from the spec";
+}
+
+TEST_F(Cli, GenRefusesBadInput) {
+  ExpectRefused("gen --layout zigzag --seed 1 --out " + Path("x"), "--layout");
+  ExpectRefused("gen --layout T --out " + Path("x"), "--seed");
+  std::ofstream(Path("bad.json")) << R"({"schema": "hallway.world/1", "bogus": 1})";
+  ExpectRefused("gen --spec " + Path("bad.json") + " --out " + Path("x"), "bogus");
+  std::ofstream(Path("broken.json")) << "{";
+  ExpectRefused("gen --spec " + Path("broken.json") + " --out " + Path("x"), "broken.json");
+}
+
+TEST_F(Cli, AosPrintsTheStarAndRefusesBadInput) {
+  const std::string t = GenT();
+  const Result r = Run("aos " + t + "/psm.json --at 0,0,0 --png " + Path("aos.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json aos = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(aos.at("opportunities").empty());
+  EXPECT_GT(fs::file_size(Path("aos.png")), 0u);
+  ExpectRefused("aos " + Path("missing.json") + " --at 0,0,0", "missing.json");
+  ExpectRefused("aos " + t + "/psm.json --at 0,zero,0", "--at");
+  ExpectRefused("aos " + t + "/psm.json --at 0,0,0 --field-radius -1", "--field-radius");
+  ExpectRefused("aos " + t + "/psm.json --at 0,0,0 --path-threshold 2", "--path-threshold");
+  ExpectRefused("aos " + t + "/psm.json --at 0,0,0 --view-radius -1", "--view-radius");
+}
+
+TEST_F(Cli, RenderWritesAViewWithBothBackends) {
+  const std::string t = GenT();
+  for (const char* backend : {"embree", "osmesa"}) {
+    const std::string out = Path(std::string("view_") + backend);
+    const Result r = Run("render " + t + "/world.json --pose 0,0,0 --backend " + backend + " --width 96 --height 40 --out " + out);
+    ASSERT_EQ(r.status, 0) << backend << ": " << r.err;
+    for (const char* file : {"rgb.png", "depth.png", "depth.tiff", "labels.png", "depth_vis.png", "labels_vis.png", "camera.json"})
+      EXPECT_TRUE(fs::exists(fs::path(out) / file)) << backend << ": " << file;
+    const nlohmann::json camera = nlohmann::json::parse(Slurp(fs::path(out) / "camera.json"));
+    EXPECT_EQ(camera.at("schema"), "hallway.camera/1");
+    EXPECT_EQ(camera.at("width"), 96);
+  }
+}
+
+TEST_F(Cli, RenderRefusesBadInput) {
+  const std::string t = GenT();
+  const std::string world = t + "/world.json --out " + Path("x");
+  ExpectRefused("render " + world + " --pose 100,100,0", "outside");
+  ExpectRefused("render " + world + " --pose nan,0,0", "--pose");
+  ExpectRefused("render " + world + " --pose 0,0,0 --width 0", "--width");
+  ExpectRefused("render " + world + " --pose 0,0,0 --backend vulkan", "--backend");
+  ExpectRefused("render " + world + " --pose 0,0,0 --supersampling 9", "supersampling");
+  ExpectRefused("render " + world, "--pose");
+}
+
+TEST_F(Cli, RenderedSequenceHasItsTruthPerFrame) {
+  const std::string t = GenT();
+  const std::string seq = Path("seq");
+  const Result r = Run("render " + t + "/world.json --route auto --width 64 --height 27 --out " + seq);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* file : {"manifest.json", "rgb.txt", "depth.txt", "groundtruth.txt"}) EXPECT_TRUE(fs::exists(fs::path(seq) / file)) << file;
+  const Result frame = Run("truth " + seq + " --frame 10 --json");
+  ASSERT_EQ(frame.status, 0) << frame.err;
+  EXPECT_EQ(nlohmann::json::parse(frame.out).at("schema"), "hallway.truth/1");
+  const Result summary = Run("truth " + seq + " --frame 0 --png " + Path("truth.png"));
+  ASSERT_EQ(summary.status, 0) << summary.err;
+  EXPECT_NE(summary.out.find("frame 0"), std::string::npos) << summary.out;
+  EXPECT_GT(fs::file_size(Path("truth.png")), 0u);
+  ExpectRefused("truth " + seq + " --frame 99999", "--frame");
+  ExpectRefused("truth " + Path("no_sequence") + " --frame 0", "no_sequence");
+  ExpectRefused("render " + t + "/world.json --route 0,99 --width 64 --height 27 --out " + Path("seq2"), "--route");
+}
+
+TEST_F(Cli, BenchRefusesAnUnknownBenchmark) { ExpectRefused("bench nosuch", "nosuch"); }
+
+}  // namespace
+}  // namespace hallway
