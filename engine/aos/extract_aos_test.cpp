@@ -439,7 +439,6 @@ TEST(AosExtract, ThinTriangleOfASkewStemIsPartOfTheJunction) {
   const auto corner = [&](double o) { return Vec2(o * v + (h - o * v.y()) / u.y() * u); };  // stem wall o v + s u on y = h
   const Vec2 cl = corner(h), cr = corner(-h);
   Psm tee = PsmFromPolygon({{-L, -h}, {L, -h}, {L, h}, cr, -h * v + L * u, h * v + L * u, cl, {-L, h}});
-  for (const Vec2& corner : {cl, cr}) SetTypeAt(tee, corner, EndpointType::kOccluding);  // reflex corners (docs/worlds.md)
   // The cross-section from cr meets the left stem wall at q.
   const Vec2 q = h * v + (cr - h * v).dot(u) * u;
   const Vec2 in_triangle = (cl + cr + q) / 3;

@@ -187,10 +187,17 @@ Psm PsmFromPolygon(const std::vector<Vec2>& outer_ccw, int first_id) {
   };
   std::vector<Group> groups;
   const std::size_t n = outer_ccw.size();
+  // As in generated truth: a convex corner of the free space is dihedral, a
+  // reflex one (a right turn of the counter-clockwise boundary: the edge of
+  // a side opening, the inside of an L) occluding.
+  const auto corner = [&](std::size_t i) {
+    const Vec2 in = outer_ccw[i] - outer_ccw[(i + n - 1) % n], out = outer_ccw[(i + 1) % n] - outer_ccw[i];
+    return in.x() * out.y() - in.y() * out.x() < 0.0 ? EndpointType::kOccluding : EndpointType::kDihedral;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = outer_ccw[i], b = outer_ccw[(i + 1) % n];
     // CCW: free space on the left of a -> b, so the segment runs b -> a.
-    WallSegment s{{b, EndpointType::kDihedral}, {a, EndpointType::kDihedral}};
+    WallSegment s{{b, corner((i + 1) % n)}, {a, corner(i)}};
     const Line2 line = Line2::Through(a, b);
     const Vec2 fn = s.free_normal();
     Group* g = nullptr;

@@ -37,7 +37,8 @@ bool ExpectAosInvariants(const Psm& psm, const Pose2& robot, const Aos& aos, con
 
 // The complete-knowledge Psm of a simple polygon of free space given
 // counter-clockwise: one wall per line (collinear edges with free space on
-// the same side share it), every endpoint dihedral. Wall ids from first_id.
+// the same side share it); convex corners dihedral, reflex ones occluding,
+// as in generated truth. Wall ids from first_id.
 Psm PsmFromPolygon(const std::vector<Vec2>& outer_ccw, int first_id = 0);
 
 }  // namespace hallway::testing
