@@ -129,6 +129,7 @@ class Extractor {
   Aos Run() {
     AnchorGateways();
     RemoveSimilar();
+    RemoveRaysIntoMouths();
     RemoveCrossing();
     KeepVisible();
     ExitingGateways();
@@ -445,6 +446,32 @@ class Extractor {
     if (a.full_knowledge != b.full_knowledge) return a.full_knowledge;
     if (a.across != b.across) return a.across;
     return true;
+  }
+
+  // An undetermined gateway of full knowledge whose ray reaches an observed
+  // gateway before any wall runs through a region whose whole boundary is
+  // known: standing in a junction whose mouths are all seen, the corner of
+  // an arm whose far wall is not casts its ray across the junction, parallel
+  // to the far mouth, and on to the opposite mouth. It bounds nothing.
+  void RemoveRaysIntoMouths() {
+    const double tol = o_.corner_tolerance;
+    std::vector<char> dead(cands_.size(), 0);
+    for (std::size_t i = 0; i < cands_.size(); ++i) {
+      const Cand& ray = cands_[i];
+      if (ray.has_p2 || !ray.full_knowledge) continue;
+      double wall = std::numeric_limits<double>::infinity();
+      for (const Seg& s : segs_)
+        if (const auto t = RayHit(ray.p1, ray.g, s.a, s.b, tol)) wall = std::min(wall, *t);
+      for (const Cand& mouth : cands_) {
+        if (!mouth.has_p2 || mouth.type != OpportunityType::kObserved) continue;
+        const auto t = RayHit(ray.p1, ray.g, mouth.p1, mouth.p2, tol);
+        if (t && *t < wall) {
+          dead[i] = 1;
+          break;
+        }
+      }
+    }
+    Compact(dead);
   }
 
   // Gateways bound regions of free space, so two that cross cannot both be

@@ -7,7 +7,8 @@
 //     a perpendicular wall (a first meeting with an oblique wall means the
 //     gateway would cross it: not in free space); undetermined if nothing;
 //     plus frontiers between indefinite endpoints facing each other;
-//  2. narrow gateways and near-duplicates removed; of the rest, those the
+//  2. narrow gateways, near-duplicates and rays that reach an observed
+//     gateway before any wall removed; of the rest, those the
 //     robot sees without crossing a wall or another gateway are kept (the
 //     gateways that bound the robot's region of free space);
 //  3. types from the anchor type, p2 and the robot's side;

@@ -475,5 +475,26 @@ TEST(AosExtract, NoExitBehindAWallSeenThroughAnUnobservedGap) {
   EXPECT_EQ(aos.paths, 2);
 }
 
+// The main job's plus-4 frame 97: the robot stands in the junction and sees
+// all four mouths, but not the north wall of the east arm. The north-east
+// corner's ray across the junction, parallel to the south mouth, reaches the
+// west mouth before any wall: it bounds nothing, and the star is the four
+// mouths, one opportunity per way.
+TEST(AosExtract, NoRayAcrossAJunctionWhoseMouthsAreSeen) {
+  using E = Endpoint;
+  const auto D = EndpointType::kDihedral, O = EndpointType::kOccluding, I = EndpointType::kIndefinite;
+  Psm psm;
+  psm.walls.push_back(MakeWall(1, {{E{{1.6624488561957613, 5.56133095415689}, I}, E{{1.305110289385275, 1.1912045354953964}, O}},
+                                   {E{{1.0769253602865592, -1.599417803132718}, O}, E{{0.7002738392765695, -6.205734936171845}, D}}}));
+  psm.walls.push_back(MakeWall(4, {{E{{3.669754553663487, -2.0437550982524}, I}, E{{1.0769253602865596, -1.5994178031327178}, O}},
+                                   {E{{-1.3051102893852748, -1.1912045354953955}, O}, E{{-3.50577206763815, -0.8140735989416426}, I}}}));
+  psm.walls.push_back(MakeWall(5, {{E{{0.70027383927657, -6.205734936171845}, D}, E{{-1.699098383703399, -6.009541931836021}, D}}}));
+  psm.walls.push_back(MakeWall(6, {{E{{-1.6990983837033986, -6.009541931836023}, D}, E{{-1.3051102893852746, -1.1912045354953962}, O}},
+                                   {E{{-1.0769253602865587, 1.599417803132718}, O}, E{{-0.7369233667842061, 5.757523958492718}, I}}}));
+  ASSERT_FALSE(ValidatePsm(psm).has_value());
+  const Aos aos = Extract(psm, {0.11, 1.32, -1.65});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kObserved, OT::kObserved, OT::kObserved}));
+}
+
 }  // namespace
 }  // namespace hallway
