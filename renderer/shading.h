@@ -131,14 +131,6 @@ struct TextureAtlas {
   static TextureAtlas Build(const std::vector<Material>& materials, const SrgbTables& srgb);
 };
 
-// floor(x), exactly, without a libm call on baseline x86-64 (floats of
-// magnitude >= 2^23 are integers already; NaN passes through).
-inline float FloorExact(float x) {
-  if (!(std::abs(x) < 8388608.0f)) return x;
-  const float t = static_cast<float>(static_cast<int>(x));
-  return t > x ? t - 1.0f : t;
-}
-
 // Texel coordinates (s, t) of the three corners of a triangle whose corners
 // are at surface points uv[i] (metres) on material e, texel centres at
 // integers: what both backends interpolate over the triangle (computed once
@@ -168,28 +160,26 @@ inline std::array<Eigen::Vector2f, 3> TriangleTexelCoords(const TextureAtlas::En
 }
 
 // Index in TextureAtlas::linear (in texels) of the lower corner of the
-// bilinear footprint whose texel is (s0, t0) (already floored), repeat-
-// wrapped; the other three are +1, +stride and +stride + 1.
-inline std::size_t FootprintIndex(const TextureAtlas::Entry& e, float s0, float t0) {
-  // Clamped to +-2^24 so the conversion is defined; for a power-of-two size
-  // the mask of a two's complement int is the non-negative remainder, also
-  // for negative coordinates (repeat wrapping).
-  const int xi = static_cast<int>(std::clamp(s0, -16777216.0f, 16777216.0f));
-  const int yi = static_cast<int>(std::clamp(t0, -16777216.0f, 16777216.0f));
+// bilinear footprint whose texel is (xi, yi), repeat-wrapped; the other
+// three are +1, +stride and +stride + 1. (The sizes are powers of two, so
+// the mask is the remainder.)
+inline std::size_t FootprintIndex(const TextureAtlas::Entry& e, int xi, int yi) {
   const int x0 = xi & (e.width - 1);
   const int y0 = yi & (e.height - 1);
   return e.offset + static_cast<std::size_t>(y0) * e.stride + x0;
 }
 
-// Linear albedo of material `m` at texel coordinates (s, t) (TriangleTexelCoords,
-// interpolated): bilinear between texel centres, repeat wrapping.
+// Linear albedo of material `m` at texel coordinates (s, t)
+// (TriangleTexelCoords, interpolated): bilinear between texel centres,
+// repeat wrapping. s, t > 0 and below 2^23, so the floor is the truncation,
+// as both backends take it.
 inline Eigen::Vector3f SampleAlbedo(const TextureAtlas& atlas, int m, float s, float t) {
   const TextureAtlas::Entry& e = atlas.entries[m];
-  const float s0 = FloorExact(s);
-  const float t0 = FloorExact(t);
-  const float fs = s - s0;
-  const float ft = t - t0;
-  const float* c00 = atlas.linear.data() + 4 * FootprintIndex(e, s0, t0);
+  const int xi = static_cast<int>(s);
+  const int yi = static_cast<int>(t);
+  const float fs = s - static_cast<float>(xi);
+  const float ft = t - static_cast<float>(yi);
+  const float* c00 = atlas.linear.data() + 4 * FootprintIndex(e, xi, yi);
   const float* c10 = c00 + 4;
   const float* c01 = c00 + 4 * e.stride;
   const float* c11 = c01 + 4;

@@ -34,15 +34,6 @@ TEST(RendererShading, EncodeEqualsSearchAtEveryThresholdAndRandomly) {
   EXPECT_EQ(t.Encode(std::nanf("")), 0);
 }
 
-TEST(RendererShading, FloorExactIsFloor) {
-  Rng rng(4, Stream::kTest);
-  for (int i = 0; i < 100000; ++i) {
-    const float x = static_cast<float>(rng.Uniform(-3e7, 3e7) * (i % 3 == 0 ? 1e-6 : 1.0));
-    ASSERT_EQ(FloorExact(x), std::floor(x)) << x;
-  }
-  for (float x : {0.0f, -0.0f, -1.0f, 1.0f, -0.5f, 0.5f, 8388607.5f, -8388607.5f, 1e30f, -1e30f}) EXPECT_EQ(FloorExact(x), std::floor(x)) << x;
-}
-
 TEST(RendererShading, EncodeInvertsDecode) {
   const SrgbTables t;
   for (int k = 0; k < 256; ++k) EXPECT_EQ(t.Encode(t.decode[k]), k);
