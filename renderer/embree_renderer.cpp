@@ -428,8 +428,7 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Eigen::Vector3f n = render_detail::TriangleNormal(mesh, t);
     const TextureAtlas::Entry& e = impl_->atlas.entries[mesh.materials[t]];
-    const std::array<Eigen::Vector2f, 3> st = render_detail::TriangleTexelCoords(
-        e, {mesh.uvs[mesh.triangles[t][0]], mesh.uvs[mesh.triangles[t][1]], mesh.uvs[mesh.triangles[t][2]]});
+    const std::array<Eigen::Vector2f, 3> st = render_detail::TriangleTexelCoords(impl_->atlas, mesh, t);
     const std::uint32_t ints[3] = {e.offset, static_cast<std::uint32_t>(e.stride), static_cast<std::uint32_t>((e.width - 1) | (e.height - 1) << 16)};
     TriangleShading s{{n.x(), n.y(), n.z(), st[0].x()}, {st[1].x(), st[2].x(), st[0].y(), st[1].y()}, {st[2].y(), 0, 0, 0}, mesh.labels[t]};
     std::memcpy(s.q2 + 1, ints, sizeof ints);

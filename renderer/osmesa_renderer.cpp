@@ -251,8 +251,7 @@ struct OsmesaRenderer::Impl {
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const Eigen::Vector3f n = render_detail::TriangleNormal(m, t);
       const TextureAtlas::Entry& e = atlas.entries[m.materials[t]];
-      const std::array<Eigen::Vector2f, 3> st =
-          render_detail::TriangleTexelCoords(e, {m.uvs[m.triangles[t][0]], m.uvs[m.triangles[t][1]], m.uvs[m.triangles[t][2]]});
+      const std::array<Eigen::Vector2f, 3> st = render_detail::TriangleTexelCoords(atlas, m, t);
       for (int corner = 0; corner < 3; ++corner) {
         const std::uint32_t i = m.triangles[t][corner];
         GlVertex v;

@@ -159,6 +159,12 @@ inline std::array<Eigen::Vector2f, 3> TriangleTexelCoords(const TextureAtlas::En
   return out;
 }
 
+// TriangleTexelCoords of triangle t of the mesh, on its material's texture.
+inline std::array<Eigen::Vector2f, 3> TriangleTexelCoords(const TextureAtlas& atlas, const Mesh& mesh, std::size_t t) {
+  const auto& tri = mesh.triangles[t];
+  return TriangleTexelCoords(atlas.entries[mesh.materials[t]], {mesh.uvs[tri[0]], mesh.uvs[tri[1]], mesh.uvs[tri[2]]});
+}
+
 // Index in TextureAtlas::linear (in texels) of the lower corner of the
 // bilinear footprint whose texel is (xi, yi), repeat-wrapped; the other
 // three are +1, +stride and +stride + 1. (The sizes are powers of two, so
