@@ -459,9 +459,7 @@ class Extractor {
     for (std::size_t i = 0; i < cands_.size(); ++i) {
       const Cand& ray = cands_[i];
       if (ray.has_p2 || !ray.full_knowledge) continue;
-      double wall = std::numeric_limits<double>::infinity();
-      for (const Seg& s : segs_)
-        if (const auto t = RayHit(ray.p1, ray.g, s.a, s.b, tol)) wall = std::min(wall, *t);
+      const double wall = CastGatewayRay(ray.p1, ray.g).t;  // the first wall met (infinity: none)
       for (const Cand& mouth : cands_) {
         if (!mouth.has_p2 || mouth.type != OpportunityType::kObserved) continue;
         const auto t = RayHit(ray.p1, ray.g, mouth.p1, mouth.p2, tol);
