@@ -21,7 +21,7 @@ include(HallwayTargets)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video ximgproc)
 find_package(Boost 1.74 REQUIRED)
 find_package(assimp 5 REQUIRED)
 find_package(embree 3 REQUIRED)

@@ -23,7 +23,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libopencv-dev libembree-dev libosmesa6-dev mesa-common-dev
   libassimp-dev assimp-utils libboost-dev nlohmann-json3-dev libcli11-dev
-  libpng-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  libopencv-contrib-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
 )
 
 log() { printf '[dev.sh] %s\n' "$*" >&2; }

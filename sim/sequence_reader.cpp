@@ -140,6 +140,16 @@ double SequenceReader::Time(int i) const {
   return frames_[static_cast<std::size_t>(i)].t;
 }
 
+cv::Mat SequenceReader::ReadRgb(int i) const {
+  CheckIndex(i);
+  const Entry& e = frames_[static_cast<std::size_t>(i)];
+  cv::Mat rgb = ReadImage(e.rgb, cv::IMREAD_COLOR);
+  if (rgb.cols != rig_.intrinsics.width || rgb.rows != rig_.intrinsics.height)
+    ThrowInputError(e.rgb.string(), std::to_string(rgb.cols) + " x " + std::to_string(rgb.rows) + " pixels, camera.json says " +
+                                        std::to_string(rig_.intrinsics.width) + " x " + std::to_string(rig_.intrinsics.height));
+  return rgb;
+}
+
 SequenceFrame SequenceReader::ReadFrame(int i, bool images) const {
   CheckIndex(i);
   const Entry& e = frames_[static_cast<std::size_t>(i)];

@@ -50,6 +50,8 @@ class SequenceReader {
   double Time(int i) const;
   // Reads the frame's images; `images` false reads poses only.
   SequenceFrame ReadFrame(int i, bool images = true) const;
+  // Reads only the frame's colour image (CV_8UC3), what the engine may see.
+  cv::Mat ReadRgb(int i) const;
   // truth/NNNNNN.json (hallway format only; nullopt when absent).
   std::optional<FrameTruth> ReadTruth(int i) const;
   // world.json's path (hallway format), or nullopt.

@@ -24,3 +24,10 @@ file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 hallway_add_tests(cli test unit SOURCES ${cli_sources} LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hallway_cli_tests PRIVATE HALLWAY_CLI="$<TARGET_FILE:hallway>")
 add_dependencies(hallway_cli_tests hallway)
+
+# The engine's stages on rendered frames (the tests render; the engine only
+# reads images, intrinsics and poses).
+file(GLOB_RECURSE engine_stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+list(FILTER engine_stage_sources EXCLUDE REGEX "_slowtest\\.cpp$")
+hallway_add_tests(engine_stages test unit SOURCES ${engine_stage_sources}
+  LIBS hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::testing)

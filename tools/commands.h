@@ -12,5 +12,8 @@ void AddRenderCommand(CLI::App& app);  // cmd_render.cpp: images of a world, or 
 void AddTruthCommand(CLI::App& app);   // cmd_truth.cpp:  per-frame truth of a sequence
 void AddDemoCommand(CLI::App& app);    // cmd_demo.cpp:   the main job on the default worlds
 void AddBenchCommand(CLI::App& app);   // cmd_bench.cpp:  hallway bench NAME
+void AddRunCommand(CLI::App& app);     // cmd_run.cpp:    the engine over a sequence
+void AddEvalCommand(CLI::App& app);    // cmd_eval.cpp:   a run scored against the truth
+void AddVizCommand(CLI::App& app);     // cmd_viz.cpp:    pictures of an engine run
 
 }  // namespace hallway::tools

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   hallway::tools::AddTruthCommand(app);
   hallway::tools::AddDemoCommand(app);
   hallway::tools::AddBenchCommand(app);
+  hallway::tools::AddRunCommand(app);
+  hallway::tools::AddEvalCommand(app);
+  hallway::tools::AddVizCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

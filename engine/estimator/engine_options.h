@@ -1,0 +1,33 @@
+#pragma once
+// Every option of the engine, stage by stage, in one validated struct. The
+// run records it whole (ToJson) beside its estimates.
+
+#include <string>
+
+#include "engine/aos/extract_aos.h"
+#include "engine/core/json_reader.h"
+#include "engine/hypotheses/boundary_map.h"
+#include "engine/hypotheses/hypothesis_filter.h"
+#include "engine/hypotheses/psm_builder.h"
+#include "engine/hypotheses/track_likelihood.h"
+#include "engine/vision/boundary_evidence.h"
+#include "engine/vision/line_segments.h"
+#include "engine/vision/point_tracker.h"
+
+namespace hallway {
+
+struct EngineOptions {
+  TrackerOptions tracker;          // 1. point tracks
+  LineOptions lines;               // 1. line segments
+  BoundaryOptions boundary;        // 2. boundary evidence of a frame
+  BoundaryMapOptions boundary_map; // 2. evidence merged across frames
+  PsmBuilderOptions builder;       // 3. the PSM of a hypothesis
+  LikelihoodOptions likelihood;    // 4. track likelihood
+  FilterOptions filter;            // 5. the filter
+  AosOptions aos;                  // 6. the star at the robot
+  bool IsValid(std::string* why) const;
+};
+
+Json ToJson(const EngineOptions& options);
+
+}  // namespace hallway

@@ -1,0 +1,27 @@
+#pragma once
+// The per-frame output of the engine, "hallway.estimate/1":
+//   {"schema", "frame", "t", "state", "message", "psm": Psm, "aos": Aos,
+//    "posterior": {"slots", "alternatives", "hypotheses",
+//    "map_probability", "top": [{"flipped_cluster", "log_posterior",
+//    "probability", "walls": [ids]}]},
+//    "features": {"tracks", "segments", "boundary_candidates", "clusters"},
+//    "times_ms": {"tracking", "lines", "boundaries", "filter", "aos", "total"}}
+
+#include "engine/core/json_reader.h"
+#include "engine/estimator/psm_estimator.h"
+
+namespace hallway {
+
+inline constexpr std::string_view kEstimateSchema = "hallway.estimate/1";
+
+Json ToJson(const Estimate& estimate);
+// Reads the psm and aos back (the rest is informational); validates the PSM.
+struct EstimateModels {
+  int frame = 0;
+  Psm psm;
+  Aos aos;
+};
+EstimateModels EstimateModelsFromJson(const JsonReader& reader);
+EstimateModels ReadEstimateFile(const std::filesystem::path& file);
+
+}  // namespace hallway

@@ -1,0 +1,119 @@
+#include "engine/estimator/psm_estimator.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/core/error.h"
+
+namespace hallway {
+
+const char* ToString(EstimatorState state) {
+  switch (state) {
+    case EstimatorState::kOk: return "ok";
+    case EstimatorState::kNoModelYet: return "no_model_yet";
+    case EstimatorState::kBadFrame: return "bad_frame";
+  }
+  return "?";
+}
+
+namespace {
+
+const EngineOptions& Checked(const EngineOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) ThrowInputError("engine options", why);
+  return o;
+}
+
+class Stopwatch {
+ public:
+  double Lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+PsmEstimator::PsmEstimator(const EngineOptions& options)
+    : options_(Checked(options)), tracker_(options.tracker), map_(options.boundary_map), filter_(options.filter, options.builder, options.likelihood) {}
+
+TrackPairs PsmEstimator::PairsFor(int frame) const {
+  TrackPairs out;
+  const int before = frame - options_.likelihood.frame_gap;
+  for (const auto& [f, T] : poses_) {
+    if (f == before) out.T_world_before = T, out.frame_before = f;
+    if (f == frame) out.T_world_now = T;
+  }
+  if (out.frame_before < 0) return out;
+  for (const Track& t : tracker_.tracks()) {
+    if (t.newest().frame != frame) continue;
+    for (const TrackObservation& o : t.history)
+      if (o.frame == before) {
+        out.pairs.push_back({o.uv, t.newest().uv, t.id});
+        break;
+      }
+  }
+  return out;
+}
+
+Estimate PsmEstimator::Step(const EngineFrame& frame) {
+  Estimate e;
+  e.frame = frame.index;
+  e.t = frame.t;
+  const PinholeIntrinsics& K = frame.K;
+  if (frame.image.empty() || frame.image.cols != K.width || frame.image.rows != K.height ||
+      (frame.image.type() != CV_8UC3 && frame.image.type() != CV_8UC1)) {
+    e.state = EstimatorState::kBadFrame;
+    e.message = "frame " + std::to_string(frame.index) + ": image missing or not " + std::to_string(K.width) + " x " +
+                std::to_string(K.height) + " 8-bit";
+    e.psm = filter_.BestPsm();
+    e.aos = ExtractAos(e.psm, frame.T_world_robot, options_.aos);
+    return e;
+  }
+  Stopwatch clock;
+  cv::Mat gray;
+  if (frame.image.type() == CV_8UC3)
+    cv::cvtColor(frame.image, gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = frame.image;
+  poses_.emplace_back(frame.index, frame.T_world_camera);
+  while (static_cast<int>(poses_.size()) > options_.tracker.history + 1) poses_.pop_front();
+
+  // 1. Features.
+  e.tracks = static_cast<int>(tracker_.Update(frame.index, gray).size());
+  e.times.tracking_ms = clock.Lap();
+  const std::vector<ImageSegment> segments = DetectLineSegments(gray, options_.lines);
+  e.segments = static_cast<int>(segments.size());
+  e.times.lines_ms = clock.Lap();
+  // 2. Boundary evidence, merged into the map.
+  const FrameBoundaries boundaries = ExtractBoundaries(segments, K, frame.T_world_camera, options_.boundary);
+  const auto merges = map_.Add(frame.index, boundaries);
+  e.boundary_candidates = static_cast<int>(boundaries.candidates.size());
+  e.clusters = static_cast<int>(map_.clusters().size());
+  e.times.boundaries_ms = clock.Lap();
+  // 3.-5. Hypotheses, likelihood, filter.
+  filter_.Step(map_, merges, K, PairsFor(frame.index));
+  e.times.filter_ms = clock.Lap();
+  // 6. The MAP PSM and the star.
+  e.psm = filter_.BestPsm();
+  e.aos = ExtractAos(e.psm, frame.T_world_robot, options_.aos);
+  e.times.aos_ms = clock.Lap();
+
+  const std::vector<double> p = filter_.Probabilities();
+  e.slots = filter_.slots();
+  e.alternatives = filter_.alternatives();
+  e.hypotheses = static_cast<int>(filter_.hypotheses().size());
+  e.map_probability = p.front();
+  for (std::size_t i = 0; i < filter_.hypotheses().size(); ++i) {
+    const Hypothesis& h = filter_.hypotheses()[i];
+    e.top.push_back({h.flipped_cluster, h.log_posterior, p[i], h.walls});
+  }
+  e.state = e.psm.walls.empty() ? EstimatorState::kNoModelYet : EstimatorState::kOk;
+  return e;
+}
+
+}  // namespace hallway

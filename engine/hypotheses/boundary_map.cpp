@@ -1,0 +1,195 @@
+#include "engine/hypotheses/boundary_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hallway {
+
+bool BoundaryMapOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(association_angle > 0 && association_angle < 0.5)) return fail("boundary_map.association_angle must be in (0, 0.5) rad");
+  if (!(association_offset > 0 && std::isfinite(association_offset))) return fail("boundary_map.association_offset must be > 0");
+  if (!(offset_per_metre >= 0 && std::isfinite(offset_per_metre))) return fail("boundary_map.offset_per_metre must be >= 0");
+  if (!(join_gap >= 0 && std::isfinite(join_gap))) return fail("boundary_map.join_gap must be >= 0");
+  if (!(merge_angle > 0 && merge_angle < 0.5)) return fail("boundary_map.merge_angle must be in (0, 0.5) rad");
+  if (!(merge_offset > 0 && std::isfinite(merge_offset))) return fail("boundary_map.merge_offset must be > 0");
+  return true;
+}
+
+double LineCluster::supported_length() const {
+  double sum = 0;
+  for (const Interval& i : support) sum += i.length();
+  return sum;
+}
+
+void AddInterval(std::vector<Interval>* intervals, Interval in, double gap) {
+  std::vector<Interval> out;
+  out.reserve(intervals->size() + 1);
+  for (const Interval& i : *intervals) {
+    if (i.hi + gap < in.lo || in.hi + gap < i.lo) {
+      out.push_back(i);
+    } else {
+      in.lo = std::min(in.lo, i.lo);
+      in.hi = std::max(in.hi, i.hi);
+    }
+  }
+  out.push_back(in);
+  std::sort(out.begin(), out.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  *intervals = std::move(out);
+}
+
+BoundaryMap::BoundaryMap(const BoundaryMapOptions& options) : options_(options) {}
+
+const LineCluster* BoundaryMap::Find(int id) const {
+  for (const LineCluster& c : clusters_)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+namespace {
+
+// Weight of a candidate: longer is better, far is worse (the depth error of
+// a row grows with the square of the distance).
+double CandidateWeight(const BoundaryCandidate& cand) {
+  const double r = std::max(1.0, cand.range);
+  return cand.map.length() / (r * r);
+}
+
+}  // namespace
+
+void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const Vec2& camera, int frame, double weight) {
+  // Points along the candidate: ends and middle, each carrying a third.
+  const Vec2 pts[3] = {cand.map.a, cand.map.midpoint(), cand.map.b};
+  for (const Vec2& p0 : pts) {
+    const Vec2 p = p0 - c.origin;
+    const double w = weight / 3.0;
+    c.sw += w;
+    c.sx += w * p.x();
+    c.sy += w * p.y();
+    c.sxx += w * p.x() * p.x();
+    c.sxy += w * p.x() * p.y();
+    c.syy += w * p.y() * p.y();
+  }
+  Refit(c);
+  const double sa = c.Coordinate(cand.map.a), sb = c.Coordinate(cand.map.b);
+  AddInterval(&c.support, {std::min(sa, sb), std::max(sa, sb)}, options_.join_gap);
+  // Ends seen inside the image. The candidate runs a -> b along direction()
+  // (both have free space on the right), so a is its first end.
+  if (cand.end_inside[0]) c.ends.push_back({sa, false, camera, frame});
+  if (cand.end_inside[1]) c.ends.push_back({sb, true, camera, frame});
+  ++c.observations;
+  if (c.last_frame != frame) {
+    ++c.frames;
+    c.last_frame = frame;
+  }
+}
+
+void BoundaryMap::Refit(LineCluster& c) const {
+  if (c.sw <= 0) return;
+  const double mx = c.sx / c.sw, my = c.sy / c.sw;
+  const double cxx = c.sxx / c.sw - mx * mx, cxy = c.sxy / c.sw - mx * my, cyy = c.syy / c.sw - my * my;
+  // The line's direction is the principal axis of the scatter.
+  const double angle = 0.5 * std::atan2(2 * cxy, cxx - cyy);
+  Vec2 dir = UnitVector(angle);
+  Vec2 n = -Perp(dir);  // a normal; pick the one on the free side
+  if (n.dot(c.free_normal) < 0) n = -n;
+  if (cxx + cyy <= 1e-12) n = c.free_normal;  // a single point: keep the normal
+  const Vec2 mean = c.origin + Vec2(mx, my);
+  // Re-express the support in the new direction's coordinates: move by the
+  // change of coordinate of the cluster's mean point.
+  const double s_old = c.Coordinate(mean);
+  c.free_normal = n;
+  c.offset = n.dot(mean);
+  const double s_new = c.Coordinate(mean);
+  const double shift = s_new - s_old;
+  if (std::abs(shift) > 0) {
+    for (Interval& i : c.support) i.lo += shift, i.hi += shift;
+    for (EndSighting& e : c.ends) e.s += shift;
+  }
+}
+
+std::vector<std::pair<int, int>> BoundaryMap::Add(int frame, const FrameBoundaries& boundaries) {
+  for (const BoundaryCandidate& cand : boundaries.candidates) {
+    const Vec2 d = (cand.map.b - cand.map.a).normalized();
+    const Vec2 n_free = -Perp(d);
+    const double tol = options_.association_offset + options_.offset_per_metre * cand.range;
+    LineCluster* best = nullptr;
+    double best_cost = 1e300;
+    const double cos_angle = std::cos(options_.association_angle);
+    for (LineCluster& c : clusters_) {
+      if (c.free_normal.dot(n_free) < cos_angle) continue;
+      const double da = std::abs(c.Distance(cand.map.a)), db = std::abs(c.Distance(cand.map.b));
+      if (da > tol || db > tol) continue;
+      const double cost = da + db;
+      if (cost < best_cost) best_cost = cost, best = &c;
+    }
+    const double w = CandidateWeight(cand);
+    if (!best) {
+      LineCluster c;
+      c.id = next_id_++;
+      c.origin = cand.map.midpoint();
+      c.free_normal = n_free;
+      c.offset = n_free.dot(cand.map.a);
+      c.first_frame = frame;
+      clusters_.push_back(c);
+      best = &clusters_.back();
+    }
+    AddToCluster(*best, cand, boundaries.camera, frame, w);
+  }
+  return MergeClusters();
+}
+
+std::vector<std::pair<int, int>> BoundaryMap::MergeClusters() {
+  std::vector<std::pair<int, int>> merged;
+  const double cos_angle = std::cos(options_.merge_angle);
+  for (std::size_t i = 0; i < clusters_.size(); ++i) {
+    for (std::size_t j = i + 1; j < clusters_.size();) {
+      LineCluster& a = clusters_[i];
+      LineCluster& b = clusters_[j];
+      bool same = a.free_normal.dot(b.free_normal) >= cos_angle && !a.support.empty() && !b.support.empty();
+      if (same) {
+        // b's evidence, in a's coordinates, must lie on a's line and overlap or touch a's.
+        const Vec2 b0 = b.PointAt(b.support.front().lo), b1 = b.PointAt(b.support.back().hi);
+        same = std::abs(a.Distance(b0)) <= options_.merge_offset && std::abs(a.Distance(b1)) <= options_.merge_offset;
+        if (same) {
+          const double lo = std::min(a.Coordinate(b0), a.Coordinate(b1)), hi = std::max(a.Coordinate(b0), a.Coordinate(b1));
+          same = !(hi + options_.join_gap < a.support.front().lo || a.support.back().hi + options_.join_gap < lo);
+        }
+      }
+      if (!same) {
+        ++j;
+        continue;
+      }
+      // Fold b's sums into a (both relative to their origins).
+      const Vec2 shift = b.origin - a.origin;
+      a.sxx += b.sxx + 2 * shift.x() * b.sx + shift.x() * shift.x() * b.sw;
+      a.sxy += b.sxy + shift.x() * b.sy + shift.y() * b.sx + shift.x() * shift.y() * b.sw;
+      a.syy += b.syy + 2 * shift.y() * b.sy + shift.y() * shift.y() * b.sw;
+      a.sx += b.sx + shift.x() * b.sw;
+      a.sy += b.sy + shift.y() * b.sw;
+      a.sw += b.sw;
+      std::vector<Interval> b_support;
+      std::vector<EndSighting> b_ends = b.ends;
+      for (const Interval& in : b.support) {
+        const double s0 = a.Coordinate(b.PointAt(in.lo)), s1 = a.Coordinate(b.PointAt(in.hi));
+        b_support.push_back({std::min(s0, s1), std::max(s0, s1)});
+      }
+      for (EndSighting& e : b_ends) e.s = a.Coordinate(b.PointAt(e.s));
+      for (const Interval& in : b_support) AddInterval(&a.support, in, options_.join_gap);
+      a.ends.insert(a.ends.end(), b_ends.begin(), b_ends.end());
+      Refit(a);
+      a.observations += b.observations;
+      a.frames = std::max(a.frames, b.frames);
+      a.first_frame = std::min(a.first_frame, b.first_frame);
+      a.last_frame = std::max(a.last_frame, b.last_frame);
+      merged.emplace_back(b.id, a.id);
+      clusters_.erase(clusters_.begin() + static_cast<std::ptrdiff_t>(j));
+    }
+  }
+  return merged;
+}
+
+}  // namespace hallway

@@ -1,0 +1,103 @@
+#pragma once
+// The map of ground-wall boundary evidence, accumulated over the whole
+// sequence in world coordinates: each frame's boundary candidates
+// (engine/vision/boundary_evidence.h) are merged into LINE CLUSTERS, one per
+// straight line on the ground with free space on one side. A cluster keeps a
+// weighted total-least-squares fit of its line, the intervals along it where
+// boundary evidence was seen, and the places where the evidence ended inside
+// the image (the only places where a wall can be seen to end).
+//
+// Clusters are never forgotten: a wall that leaves the view keeps its
+// estimate. Which clusters are walls (and which are floor-tile grout or the
+// top of a baseboard) is not decided here; that is the hypotheses' work.
+
+#include <string>
+#include <vector>
+
+#include "engine/geometry/line2.h"
+#include "engine/vision/boundary_evidence.h"
+
+namespace hallway {
+
+struct BoundaryMapOptions {
+  // A candidate joins a cluster when its direction is within this angle (rad)
+  // of the cluster's, with the same free side ...
+  double association_angle = 0.08;
+  // ... and both its ends within association_offset + offset_per_metre *
+  // range (m) of the cluster's line.
+  double association_offset = 0.06;
+  double offset_per_metre = 0.012;
+  // Evidence intervals of a cluster closer than this (m) along the line join.
+  double join_gap = 0.3;
+  // Two clusters whose lines are this close (rad, m) and whose evidence
+  // overlaps or nearly touches are one.
+  double merge_angle = 0.04;
+  double merge_offset = 0.05;
+  bool IsValid(std::string* why) const;
+};
+
+// An interval [lo, hi] along a cluster's direction.
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+  double length() const { return hi - lo; }
+};
+
+// A place where boundary evidence of a cluster ended inside the image, and
+// the camera that saw it end there.
+struct EndSighting {
+  double s = 0.0;  // coordinate along the cluster
+  bool is_second = false;  // the evidence ended going along direction() (its second end), else its first
+  Vec2 camera = Vec2::Zero();
+  int frame = 0;
+};
+
+struct LineCluster {
+  int id = 0;
+  Vec2 free_normal = Vec2(1, 0);  // unit, pointing into free space
+  double offset = 0.0;            // free_normal . p = offset on the line
+  // Direction of a wall segment along the line (free space on its right).
+  Vec2 direction() const { return Perp(free_normal); }
+  double Coordinate(const Vec2& p) const { return direction().dot(p); }
+  Vec2 PointAt(double s) const { return offset * free_normal + s * direction(); }
+  Line2 line() const { return Line2::FromNormal(std::atan2(free_normal.y(), free_normal.x()), offset); }
+  double Distance(const Vec2& p) const { return free_normal.dot(p) - offset; }  // > 0 on the free side
+
+  std::vector<Interval> support;  // sorted, disjoint
+  std::vector<EndSighting> ends;
+  int observations = 0;  // candidates merged in
+  int frames = 0;        // distinct frames that saw it
+  int first_frame = 0;
+  int last_frame = -1;
+  double supported_length() const;
+
+  // Weighted sums of the points of the fit (relative to `origin`, for conditioning).
+  Vec2 origin = Vec2::Zero();
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+};
+
+class BoundaryMap {
+ public:
+  explicit BoundaryMap(const BoundaryMapOptions& options = {});
+
+  // Merges one frame's candidates. Returns the ids of clusters merged away
+  // this frame as (from, into) pairs, so that decisions about them follow.
+  std::vector<std::pair<int, int>> Add(int frame, const FrameBoundaries& boundaries);
+
+  const std::vector<LineCluster>& clusters() const { return clusters_; }
+  const LineCluster* Find(int id) const;
+
+ private:
+  void AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const Vec2& camera, int frame, double weight);
+  void Refit(LineCluster& c) const;
+  std::vector<std::pair<int, int>> MergeClusters();
+
+  BoundaryMapOptions options_;
+  std::vector<LineCluster> clusters_;
+  int next_id_ = 0;
+};
+
+// Adds [lo, hi] to sorted disjoint intervals, joining those within gap.
+void AddInterval(std::vector<Interval>* intervals, Interval in, double gap);
+
+}  // namespace hallway

@@ -1,0 +1,109 @@
+#pragma once
+// The Bayesian filter over qualitatively distinct PSM hypotheses.
+//
+// The qualitative choices. Boundary clusters (engine/hypotheses/boundary_map.h)
+// old and long enough to matter are grouped into SLOTS: clusters that
+// compete for one wall (parallel, same free side, overlapping, less than
+// slot_offset apart: a wall's foot, the top of its baseboard, a floor-tile
+// joint in front of it). A slot's alternatives are "no wall" or one of its
+// members; a hypothesis picks one alternative per slot, and its PSM is
+// BuildPsm of the picked clusters (engine/hypotheses/psm_builder.h). New
+// clusters add alternatives, new slots new choices: the children of the
+// current hypotheses, describing the same scene in more detail.
+//
+// The posterior. The joint space is a product of slots; the filter keeps it
+// factorised, one log-likelihood ratio per alternative,
+//   A_c = sum over frames of  tempering * [log p(tracks | slot = c, rest = MAP)
+//                                         - log p(tracks | slot = none, rest = MAP)],
+// the coordinate-wise (Gibbs-like) update of each slot's choice in the
+// context of the maximum a posteriori choice of the others. Only tracks whose
+// map ray crosses the slot can tell its alternatives apart, so only those are
+// weighed (engine/hypotheses/track_likelihood.h). log posterior of a
+// hypothesis = sum over its picks of (prior + A). Nothing is pruned: every
+// alternative keeps its evidence, so an opening far ahead that shows no
+// parallax yet is never lost; the summary reports the best few joint
+// hypotheses (the MAP and its nearest rivals, one slot flipped each).
+//
+// The prior of a member: wall_log_prior (boundary evidence is evidence of a
+// wall) plus foot_log_prior for the member the geometry prefers (the farther
+// line, which bounds the free space, unless the two are closer than
+// baseboard_gap, where the nearer is the foot and the farther the top of
+// the baseboard). "No wall" has prior 0.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/hypotheses/boundary_map.h"
+#include "engine/hypotheses/psm_builder.h"
+#include "engine/hypotheses/track_likelihood.h"
+
+namespace hallway {
+
+struct FilterOptions {
+  // A cluster is eligible once seen in this many frames over this length (m).
+  int min_cluster_frames = 4;
+  double min_cluster_length = 1.0;
+  // Slot: clusters within slot_angle (rad) and slot_offset (m) whose
+  // evidence overlaps by slot_overlap (m, or half the shorter).
+  double slot_angle = 0.12;
+  double slot_offset = 0.8;
+  double slot_overlap = 0.3;
+  // Two slot members closer than this (m): the nearer is the wall's foot.
+  double baseboard_gap = 0.3;
+  // Log priors of a member being the slot's wall, against "no wall".
+  double wall_log_prior = 2.0;
+  double foot_log_prior = 1.0;
+  // Joint hypotheses reported (the MAP and its nearest rivals).
+  int reported_hypotheses = 5;
+  bool IsValid(std::string* why) const;
+};
+
+// One joint hypothesis: a pick per slot.
+struct Hypothesis {
+  std::vector<int> walls;       // picked cluster ids, sorted
+  double log_posterior = 0.0;   // relative to "no wall anywhere"
+  int flipped_cluster = -1;     // the rival of the MAP: the cluster whose slot it changes (-1: the MAP)
+};
+
+class HypothesisFilter {
+ public:
+  HypothesisFilter(const FilterOptions& filter = {}, const PsmBuilderOptions& builder = {}, const LikelihoodOptions& likelihood = {});
+
+  // One frame: follows the map's merges, regroups the slots, weighs each
+  // slot's alternatives by `pairs` against the MAP of the others.
+  void Step(const BoundaryMap& map, const std::vector<std::pair<int, int>>& merges, const PinholeIntrinsics& K, const TrackPairs& pairs);
+
+  // The best joint hypotheses, the MAP first.
+  const std::vector<Hypothesis>& hypotheses() const { return hypotheses_; }
+  const Psm& BestPsm() const { return best_psm_; }
+  // exp(log posterior) normalised over the reported hypotheses.
+  std::vector<double> Probabilities() const;
+  // Slots and alternatives currently held.
+  int slots() const { return static_cast<int>(slots_.size()); }
+  int alternatives() const;
+  // A_c of a cluster (0 when it has no evidence yet).
+  double Evidence(int cluster) const;
+
+ private:
+  struct Slot {
+    std::vector<const LineCluster*> members;
+    int preferred = -1;  // index into members
+  };
+  void Regroup(const BoundaryMap& map);
+  double Prior(const Slot& slot, std::size_t member) const;
+  // The MAP pick of each slot (-1: no wall).
+  std::vector<int> Picks() const;
+  std::vector<int> WallsOf(const std::vector<int>& picks) const;
+  void Report(const BoundaryMap& map);
+
+  FilterOptions options_;
+  PsmBuilderOptions builder_;
+  LikelihoodOptions likelihood_;
+  std::map<int, double> evidence_;  // cluster id -> A_c
+  std::vector<Slot> slots_;
+  std::vector<Hypothesis> hypotheses_;
+  Psm best_psm_;
+};
+
+}  // namespace hallway

@@ -1,0 +1,170 @@
+#include "engine/hypotheses/psm_builder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/error.h"
+#include "engine/geometry/psm_ray_caster.h"
+
+namespace hallway {
+
+bool PsmBuilderOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  for (double v : {opening_gap, min_segment, corner_snap, end_sighting_tolerance, behind_probe, behind_margin})
+    if (!(v >= 0 && std::isfinite(v))) return fail("psm_builder: lengths must be finite and >= 0");
+  if (!(min_segment > 0)) return fail("psm_builder.min_segment must be > 0");
+  if (!(min_corner_angle > 0 && min_corner_angle < 1.5)) return fail("psm_builder.min_corner_angle must be in (0, 1.5) rad");
+  return true;
+}
+
+namespace {
+
+struct PieceEnd {
+  double s = 0.0;
+  EndpointType type = EndpointType::kIndefinite;
+};
+
+struct Piece {
+  PieceEnd lo, hi;
+};
+
+struct WallDraft {
+  const LineCluster* cluster = nullptr;
+  std::vector<Piece> pieces;
+};
+
+std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o) {
+  std::vector<Interval> joined;
+  for (const Interval& in : c.support) AddInterval(&joined, in, o.opening_gap);
+  std::vector<Piece> out;
+  for (const Interval& in : joined)
+    if (in.length() >= o.min_segment) out.push_back({{in.lo, EndpointType::kIndefinite}, {in.hi, EndpointType::kIndefinite}});
+  return out;
+}
+
+// Snaps chain-ordered ends near two walls' intersection to it (dihedral).
+void SnapCorners(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
+  const double cos_min = std::cos(o.min_corner_angle);
+  for (WallDraft& a : *drafts) {
+    for (Piece& pa : a.pieces) {
+      // a's second end meets b's first end.
+      double best = o.corner_snap;
+      Piece* best_b = nullptr;
+      Vec2 best_x;
+      for (WallDraft& b : *drafts) {
+        if (&a == &b) continue;
+        const Vec2 da = a.cluster->direction(), db = b.cluster->direction();
+        if (std::abs(da.dot(db)) > cos_min) continue;
+        const auto x = Intersect(a.cluster->line(), b.cluster->line());
+        if (!x) continue;
+        const Vec2 ea = a.cluster->PointAt(pa.hi.s);
+        if ((ea - *x).norm() > best) continue;
+        for (Piece& pb : b.pieces) {
+          const Vec2 eb = b.cluster->PointAt(pb.lo.s);
+          const double dist = std::max((ea - *x).norm(), (eb - *x).norm());
+          if (dist <= best) {
+            best = dist;
+            best_b = &pb;
+            best_x = *x;
+          }
+        }
+      }
+      if (!best_b) continue;
+      // Find b's cluster again for its coordinate of x.
+      for (WallDraft& b : *drafts)
+        for (Piece& pb : b.pieces)
+          if (&pb == best_b) {
+            const double sa = a.cluster->Coordinate(best_x), sb = b.cluster->Coordinate(best_x);
+            if (sa > pa.lo.s + o.min_segment && sb < pb.hi.s - o.min_segment) {
+              pa.hi = {sa, EndpointType::kDihedral};
+              pb.lo = {sb, EndpointType::kDihedral};
+            }
+          }
+    }
+  }
+}
+
+// Keeps pieces sorted and disjoint after snapping (a snapped end may overrun a neighbour).
+void Tidy(WallDraft* d, const PsmBuilderOptions& o) {
+  std::sort(d->pieces.begin(), d->pieces.end(), [](const Piece& x, const Piece& y) { return x.lo.s < y.lo.s; });
+  std::vector<Piece> out;
+  for (const Piece& p : d->pieces) {
+    if (p.hi.s - p.lo.s < o.min_segment) continue;
+    if (!out.empty() && p.lo.s <= out.back().hi.s + 1e-3) {
+      if (p.hi.s > out.back().hi.s) out.back().hi = p.hi;
+      continue;
+    }
+    out.push_back(p);
+  }
+  d->pieces = std::move(out);
+}
+
+Psm ToPsm(const std::vector<WallDraft>& drafts) {
+  Psm psm;
+  for (const WallDraft& d : drafts) {
+    if (d.pieces.empty()) continue;
+    Wall w;
+    w.id = d.cluster->id;
+    w.line = d.cluster->line();
+    for (const Piece& p : d.pieces)
+      w.segments.push_back({{d.cluster->PointAt(p.lo.s), p.lo.type}, {d.cluster->PointAt(p.hi.s), p.hi.type}});
+    psm.walls.push_back(std::move(w));
+  }
+  return psm;
+}
+
+// Types the ends that are not corners: occluding where seen ending with
+// something behind, else indefinite.
+void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
+  const PsmRayCaster caster(ToPsm(*drafts));
+  for (WallDraft& d : *drafts) {
+    const LineCluster& c = *d.cluster;
+    for (Piece& p : d.pieces) {
+      for (int end = 0; end < 2; ++end) {
+        PieceEnd& e = end == 0 ? p.lo : p.hi;
+        if (e.type == EndpointType::kDihedral) continue;
+        const bool second = end == 1;
+        const Vec2 outward = second ? c.direction() : Vec2(-c.direction());
+        const Vec2 x = c.PointAt(e.s);
+        bool behind = false;
+        for (const EndSighting& s : c.ends) {
+          if (s.is_second != second || std::abs(s.s - e.s) > o.end_sighting_tolerance) continue;
+          const Vec2 q = x + o.behind_probe * outward;
+          const Vec2 ray = q - s.camera;
+          const double dist = ray.norm();
+          if (dist < 1e-6) continue;
+          const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
+          if (!hit || hit->t > (x - s.camera).norm() + o.behind_margin) {
+            behind = true;
+            break;
+          }
+        }
+        e.type = behind ? EndpointType::kOccluding : EndpointType::kIndefinite;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& o) {
+  std::vector<WallDraft> drafts;
+  for (int id : wall_clusters) {
+    const LineCluster* c = map.Find(id);
+    if (!c) continue;
+    WallDraft d{c, Pieces(*c, o)};
+    if (!d.pieces.empty()) drafts.push_back(std::move(d));
+  }
+  SnapCorners(&drafts, o);
+  for (WallDraft& d : drafts) Tidy(&d, o);
+  TypeFreeEnds(&drafts, o);
+  Psm psm = ToPsm(drafts);
+  const auto why = ValidatePsm(psm, {1e-6, 1e-6});
+  HALLWAY_CHECK(!why) << "BuildPsm made an invalid Psm: " << *why;
+  return psm;
+}
+
+}  // namespace hallway

@@ -1,0 +1,49 @@
+#pragma once
+// The PSM that a hypothesis describes: the boundary clusters it takes for
+// walls (engine/hypotheses/boundary_map.h), each a wall whose segments are
+// the cluster's evidence, with typed endpoints (seed section 2):
+//  - DIHEDRAL where the evidence of two walls ends near their lines'
+//    intersection, in chain order (one wall's second end, the other's first:
+//    free space on the right of both), both snapped to the intersection;
+//  - OCCLUDING where the evidence ended inside the image and, seen from the
+//    camera that saw it end, the ray just past the end goes on behind it
+//    (meets a wall farther away, or none): the wall's end seen against what
+//    lies behind it;
+//  - INDEFINITE otherwise: seeing stopped there (the image border or lower
+//    edge, the range, a nearer wall in front).
+// Gaps in a wall's evidence narrower than opening_gap are bridged (a door's
+// dark foot, a missed detection); wider ones split the wall into segments.
+
+#include <string>
+#include <vector>
+
+#include "engine/hypotheses/boundary_map.h"
+#include "engine/model/psm.h"
+
+namespace hallway {
+
+struct PsmBuilderOptions {
+  // Evidence gaps narrower than this (m) are bridged; wider ones are openings
+  // or unseen (a passage is at least 0.9 m wide).
+  double opening_gap = 0.8;
+  // Evidence pieces shorter than this (m) make no segment.
+  double min_segment = 0.4;
+  // Ends within this (m) of two walls' intersection meet there.
+  double corner_snap = 0.6;
+  // Walls meet at a corner only when their directions differ by this much (rad).
+  double min_corner_angle = 0.35;
+  // A sighting of evidence ending within this (m) of a segment's end is a sighting of that end.
+  double end_sighting_tolerance = 0.3;
+  // How far past an end (m) the "what lies behind" ray aims, and how much
+  // farther (m) than the end a hit must be to lie behind it.
+  double behind_probe = 0.1;
+  double behind_margin = 0.25;
+  bool IsValid(std::string* why) const;
+};
+
+// The PSM of the walls `wall_clusters` (cluster ids) of `map`. Wall ids are
+// the cluster ids, so a wall keeps its id from frame to frame. The result
+// passes ValidatePsm.
+Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& options = {});
+
+}  // namespace hallway

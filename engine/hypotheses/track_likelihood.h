@@ -1,0 +1,59 @@
+#pragma once
+// How well a PSM explains the 2-D motion of tracked points (the test of the
+// hypotheses in [22]): a track seen at an earlier frame k and now at frame t
+// is back-projected from its pixel at k onto the surface that pixel sees
+// under the PSM (the ground or a wall; engine/geometry/psm_ray_caster.h),
+// moved with the known camera motion from k to t, and reprojected; the
+// error to where the track is now is scored by a robust mixture
+//     p(e) = w N(e; 0, sigma^2 I) + (1 - w) / (image area).
+// A pixel that sees nothing the PSM models (above the horizon where no wall
+// is, the ceiling, beyond the range) scores the outlier term alone, the same
+// as a badly predicted point, so no hypothesis wins by explaining less.
+
+#include <string>
+#include <vector>
+
+#include "engine/geometry/camera.h"
+#include "engine/model/psm.h"
+#include "engine/vision/point_tracker.h"
+
+namespace hallway {
+
+struct LikelihoodOptions {
+  // Track noise (pixels at 965 wide).
+  double sigma_px = 1.0;
+  // Weight of the inlier term of the mixture.
+  double inlier_weight = 0.6;
+  // Frames between the two observations compared (the track's oldest
+  // within this many frames is used; younger tracks wait).
+  int frame_gap = 4;
+  // Each frame's log-likelihood is multiplied by this (tracks overlap
+  // from frame to frame, so their evidence is not independent).
+  double tempering = 0.25;
+  bool IsValid(std::string* why) const;
+};
+
+// A track's two observations and the camera poses at both.
+struct TrackPair {
+  Vec2 uv_before = Vec2::Zero();
+  Vec2 uv_now = Vec2::Zero();
+  int track_id = 0;
+};
+
+// The pairs of this frame's tracks that are old enough, with the pose of
+// their earlier frame: the earlier frame is the same for all (now - gap),
+// so that every pair is scored under one motion.
+struct TrackPairs {
+  int frame_before = -1;
+  Isometry3 T_world_before = Isometry3::Identity();
+  Isometry3 T_world_now = Isometry3::Identity();
+  std::vector<TrackPair> pairs;
+};
+
+// The summed log-likelihood of the pairs under `psm` (before tempering).
+double TrackLogLikelihood(const Psm& psm, const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& options);
+
+// Per-pair log-likelihoods (for tests and diagnostics).
+std::vector<double> TrackLogLikelihoods(const Psm& psm, const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& options);
+
+}  // namespace hallway

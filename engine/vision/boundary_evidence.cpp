@@ -1,0 +1,91 @@
+#include "engine/vision/boundary_evidence.h"
+
+#include <cmath>
+
+#include "engine/geometry/back_projection.h"
+
+namespace hallway {
+
+bool BoundaryOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(vertical_tolerance > 0 && vertical_tolerance < 1.0)) return fail("boundary.vertical_tolerance must be in (0, 1) rad");
+  if (!(horizon_margin_px >= 0 && std::isfinite(horizon_margin_px))) return fail("boundary.horizon_margin_px must be >= 0");
+  if (!(max_range > 0 && std::isfinite(max_range))) return fail("boundary.max_range must be > 0");
+  if (!(min_map_length > 0 && std::isfinite(min_map_length))) return fail("boundary.min_map_length must be > 0");
+  if (!(border_margin_px >= 0 && std::isfinite(border_margin_px))) return fail("boundary.border_margin_px must be >= 0");
+  return true;
+}
+
+namespace {
+
+bool NearBorder(const Vec2& uv, const PinholeIntrinsics& K, double margin) {
+  return uv.x() < margin || uv.y() < margin || uv.x() > K.width - margin || uv.y() > K.height - margin;
+}
+
+}  // namespace
+
+FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, const PinholeIntrinsics& K, const Isometry3& T_world_camera,
+                                  const BoundaryOptions& o) {
+  FrameBoundaries out;
+  const Vec3 c3 = T_world_camera.translation();
+  out.camera = {c3.x(), c3.y()};
+  const double scale = K.width / 965.0;
+  const double border = o.border_margin_px * scale;
+  const double cos_vertical = std::cos(o.vertical_tolerance);
+  // Rows `margin` pixels below the horizon descend by about margin / fy.
+  const double min_slope = o.horizon_margin_px * scale / K.fy;
+  for (const ImageSegment& s : segments) {
+    const Vec2 dir = (s.b - s.a) / s.length();
+    const Vec2 vertical = ImageVerticalAt(K, T_world_camera, 0.5 * (s.a + s.b));
+    if (std::abs(dir.dot(vertical)) >= cos_vertical) {
+      VerticalEdge e;
+      // The lower end is the one farther along the image vertical (down).
+      e.image = (s.b - s.a).dot(vertical) > 0 ? ImageSegment{s.a, s.b} : ImageSegment{s.b, s.a};
+      if (auto foot = BackProjectToGround(K, T_world_camera, e.image.b, min_slope)) {
+        e.has_foot = true;
+        e.foot = *foot;
+      }
+      out.verticals.push_back(e);
+      continue;
+    }
+    const auto ga = BackProjectToGround(K, T_world_camera, s.a, min_slope);
+    const auto gb = BackProjectToGround(K, T_world_camera, s.b, min_slope);
+    if (!ga || !gb) continue;
+    BoundaryCandidate cand;
+    cand.map = {*ga, *gb};
+    cand.image = s;
+    cand.end_inside[0] = !NearBorder(s.a, K, border);
+    cand.end_inside[1] = !NearBorder(s.b, K, border);
+    // Cut at max_range (a point beyond it is not evidence; the cut end was not seen ending).
+    const Vec2 e = cand.map.b - cand.map.a;
+    const double ra = (cand.map.a - out.camera).norm(), rb = (cand.map.b - out.camera).norm();
+    if (ra > o.max_range || rb > o.max_range) {
+      // Solve |a + t e - c| = max_range for the part inside the range disk.
+      const Vec2 w = cand.map.a - out.camera;
+      const double A = e.squaredNorm(), B = 2 * w.dot(e), C = w.squaredNorm() - o.max_range * o.max_range;
+      const double disc = B * B - 4 * A * C;
+      if (disc <= 0 || A <= 0) continue;
+      const double t0 = std::max(0.0, (-B - std::sqrt(disc)) / (2 * A)), t1 = std::min(1.0, (-B + std::sqrt(disc)) / (2 * A));
+      if (t1 <= t0) continue;
+      const Segment2 cut{cand.map.a + t0 * e, cand.map.a + t1 * e};
+      if (t0 > 0) cand.end_inside[0] = false;
+      if (t1 < 1) cand.end_inside[1] = false;
+      cand.map = cut;
+    }
+    if (cand.map.length() < o.min_map_length) continue;
+    // Free space (the camera) on the right of a -> b.
+    if (Cross(cand.map.b - cand.map.a, out.camera - cand.map.a) > 0) {
+      std::swap(cand.map.a, cand.map.b);
+      std::swap(cand.image.a, cand.image.b);
+      std::swap(cand.end_inside[0], cand.end_inside[1]);
+    }
+    cand.range = DistanceToSegment(out.camera, cand.map);
+    out.candidates.push_back(cand);
+  }
+  return out;
+}
+
+}  // namespace hallway

@@ -1,0 +1,69 @@
+#pragma once
+// Evidence of the PSM's ground-wall boundaries in one frame (seed section 2:
+// "a one-to-one correspondence between this representation and a set of
+// ground-wall boundary lines in the ground-plane map").
+//
+// With the camera pose known, the horizon and the image of the world's
+// vertical are known at every pixel:
+//  - a segment whose direction is within vertical_tolerance of the image
+//    vertical is a VERTICAL edge: evidence of a wall's end or a corner; its
+//    lower end, when below the horizon, is back-projected to the map;
+//  - any other segment lying wholly below the horizon (by horizon_margin_px)
+//    is a candidate GROUND-WALL BOUNDARY: both ends are back-projected to the
+//    ground plane, giving a map segment oriented so that the camera (free
+//    space) is on its right, as wall segments are (engine/model/psm.h).
+// Candidates beyond max_range are cut at it (depth from a row grows with the
+// square of the distance, so far rows say little). Each end records whether
+// it was seen inside the image (not cut by the image border, the lower edge
+// or the range): only such an end can be where a wall really ends.
+//
+// Segments above the horizon (ceiling lines, tops of doors) are not part of
+// the PSM and are left out; floor-tile grout and baseboard tops pass as
+// candidates and are told apart later, by the hypotheses and their tracks.
+
+#include <string>
+#include <vector>
+
+#include "engine/geometry/camera.h"
+#include "engine/geometry/line2.h"
+#include "engine/vision/line_segments.h"
+
+namespace hallway {
+
+struct BoundaryOptions {
+  // A segment is vertical within this angle (rad) of the image vertical.
+  double vertical_tolerance = 0.14;  // 8 degrees
+  // Both ends must lie this far below the horizon (pixels at 965 wide).
+  double horizon_margin_px = 3.0;
+  // Largest map distance (m) from the camera of boundary evidence.
+  double max_range = 10.0;
+  // Shortest map segment (m) kept as a candidate.
+  double min_map_length = 0.15;
+  // An end within this many pixels (at 965 wide) of the image border is cut by it.
+  double border_margin_px = 4.0;
+  bool IsValid(std::string* why) const;
+};
+
+struct BoundaryCandidate {
+  Segment2 map;                          // on the ground plane, free space on its right
+  bool end_inside[2] = {false, false};   // end a / b seen inside the image
+  ImageSegment image;                    // the image segment (a, b as on the map)
+  double range = 0.0;                    // map distance of the nearest point from the camera
+};
+
+struct VerticalEdge {
+  ImageSegment image;
+  bool has_foot = false;        // the lower end is below the horizon
+  Vec2 foot = Vec2::Zero();     // its ground point (when has_foot)
+};
+
+struct FrameBoundaries {
+  Vec2 camera = Vec2::Zero();  // the camera's ground position
+  std::vector<BoundaryCandidate> candidates;
+  std::vector<VerticalEdge> verticals;
+};
+
+FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, const PinholeIntrinsics& K, const Isometry3& T_world_camera,
+                                  const BoundaryOptions& options = {});
+
+}  // namespace hallway

@@ -1,0 +1,109 @@
+// The engine's stages on rendered frames, checked against what the renderer
+// knows (depth, labels, the complete truth). The engine itself reads only
+// the images, the intrinsics and the poses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/geometry/back_projection.h"
+#include "engine/hypotheses/track_likelihood.h"
+#include "engine/vision/boundary_evidence.h"
+#include "engine/vision/line_segments.h"
+#include "engine/vision/point_tracker.h"
+#include "tests/engine/rendered_frames.h"
+
+namespace hallway {
+namespace {
+
+cv::Mat Gray(const cv::Mat& bgr) {
+  cv::Mat g;
+  cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
+  return g;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 1e9 : v[v.size() / 2];
+}
+
+// Where the pixel uv of `from` moves in `to`, by the rendered depth.
+// Only points nearer than max_depth: the renderer has no mip levels, so far
+// floor texture aliases and its corners shimmer (docs/renderer.md).
+std::optional<Vec2> MoveByDepth(const testing::RenderedFrame& from, const testing::RenderedFrame& to, const PinholeIntrinsics& K, const Vec2& uv,
+                                double max_depth = 1e9) {
+  const int col = static_cast<int>(uv.x()), row = static_cast<int>(uv.y());
+  if (col < 0 || row < 0 || col >= K.width || row >= K.height) return std::nullopt;
+  const float z = from.images.depth.at<float>(row, col);
+  if (!(z > 0) || z > max_depth) return std::nullopt;
+  const Vec3 p_world = from.frame.T_world_camera * (K.Ray(uv.x(), uv.y()) * z);
+  return ProjectWorld(K, to.frame.T_world_camera.inverse(), p_world);
+}
+
+TEST(EngineStages, TrackedPointsMoveAsDepthAndPoseSay) {
+  const testing::RenderedRun run = testing::RenderDefaultWorld("T", 30, 3, 1, 965);
+  PointTracker tracker;
+  for (const auto& f : run.frames) tracker.Update(f.frame.index, Gray(f.frame.image));
+  std::vector<double> errors;
+  for (const Track& t : tracker.tracks()) {
+    if (t.history.size() < run.frames.size()) continue;
+    const auto moved = MoveByDepth(run.frames.front(), run.frames.back(), run.K, t.history.front().uv, 5.0);
+    if (moved) errors.push_back((*moved - t.newest().uv).norm());
+  }
+  ASSERT_GT(errors.size(), 50u);
+  const double within = static_cast<double>(std::count_if(errors.begin(), errors.end(), [](double e) { return e < 1.0; })) / errors.size();
+  // Measured: median 0.63 px, 61% within 1 px (LK on bilinearly sampled texture).
+  EXPECT_LT(Median(errors), 1.0);
+  EXPECT_GT(within, 0.55) << errors.size() << " tracks nearer than 5 m over 2 frames";
+}
+
+TEST(EngineStages, BoundaryCandidatesAtGroundWallEdgesLieOnTruthWalls) {
+  const testing::RenderedRun run = testing::RenderDefaultWorld("T", 40, 1);
+  const auto& f = run.frames.front();
+  const FrameBoundaries b = ExtractBoundaries(DetectLineSegments(Gray(f.frame.image)), run.K, f.frame.T_world_camera);
+  int on_edge = 0, on_wall = 0;
+  for (const BoundaryCandidate& c : b.candidates) {
+    // A ground-wall edge by the labels: wall above the middle, ground below.
+    const Vec2 m = 0.5 * (c.image.a + c.image.b);
+    const int col = static_cast<int>(m.x()), row = static_cast<int>(m.y());
+    if (row < 3 || row + 3 >= run.K.height) continue;
+    const int above = f.images.labels.at<std::uint16_t>(row - 3, col), below = f.images.labels.at<std::uint16_t>(row + 3, col);
+    if (above < 100 || below != 1) continue;
+    ++on_edge;
+    double best = 1e9;
+    for (const Wall& w : run.truth.walls)
+      for (const WallSegment& s : w.segments) best = std::min(best, std::max(DistanceToSegment(c.map.a, s.segment()), DistanceToSegment(c.map.b, s.segment())));
+    on_wall += best < 0.05;
+  }
+  ASSERT_GT(on_edge, 2);
+  EXPECT_GE(on_wall, on_edge - 1) << on_wall << " of " << on_edge << " ground-wall candidates within 5 cm of a truth wall";
+}
+
+TEST(EngineStages, TrackLikelihoodPrefersTheTruthToLessOrMovedWalls) {
+  const testing::RenderedRun run = testing::RenderDefaultWorld("T", 30, 5, 1);
+  PointTracker tracker;
+  for (const auto& f : run.frames) tracker.Update(f.frame.index, Gray(f.frame.image));
+  TrackPairs pairs;
+  pairs.frame_before = run.frames.front().frame.index;
+  pairs.T_world_before = run.frames.front().frame.T_world_camera;
+  pairs.T_world_now = run.frames.back().frame.T_world_camera;
+  for (const Track& t : tracker.tracks())
+    if (t.history.size() == run.frames.size()) pairs.pairs.push_back({t.history.front().uv, t.newest().uv, t.id});
+  ASSERT_GT(pairs.pairs.size(), 50u);
+  const LikelihoodOptions o;
+  const double truth = TrackLogLikelihood(run.truth, run.K, pairs, o);
+  const double empty = TrackLogLikelihood(Psm{}, run.K, pairs, o);
+  Psm moved = run.truth;
+  for (Wall& w : moved.walls) {
+    w.line.d += 0.3;
+    for (WallSegment& s : w.segments) s.first.p += 0.3 * w.line.normal(), s.second.p += 0.3 * w.line.normal();
+  }
+  const double shifted = TrackLogLikelihood(moved, run.K, pairs, o);
+  EXPECT_GT(truth, empty + 20) << "truth " << truth << " empty " << empty;
+  EXPECT_GT(truth, shifted + 20) << "truth " << truth << " walls moved 0.3 m " << shifted;
+}
+
+}  // namespace
+}  // namespace hallway

@@ -1,0 +1,207 @@
+#include "tools/engine_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/estimator/estimate_json.h"
+#include "engine/estimator/psm_estimator.h"
+#include "sim/frame_truth.h"
+#include "sim/sequence_format.h"
+#include "sim/sequence_reader.h"
+
+namespace hallway::tools {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string Percent(double f) {
+  if (std::isnan(f)) return "  n/a";
+  char b[32];
+  std::snprintf(b, sizeof b, "%5.1f%%", 100.0 * f);
+  return b;
+}
+
+}  // namespace
+
+std::string RunSummary::OneLine() const {
+  char b[256];
+  std::snprintf(b, sizeof b, "%d frames, engine %.1f ms a frame (%.0f fps; tracking %.1f, lines %.1f, boundaries %.1f, filter %.1f, aos %.2f ms), at most %d alternatives in the filter",
+                frames, engine_ms_per_frame, engine_ms_per_frame > 0 ? 1000.0 / engine_ms_per_frame : 0.0, mean_times.tracking_ms, mean_times.lines_ms,
+                mean_times.boundaries_ms, mean_times.filter_ms, mean_times.aos_ms, max_hypotheses);
+  return b;
+}
+
+RunSummary RunEngine(const std::filesystem::path& sequence, const std::filesystem::path& run, const RunRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SequenceReader reader = SequenceReader::Open(sequence);
+  PinholeIntrinsics K = reader.rig().intrinsics;
+  CameraMount mount = reader.rig().mount;
+  if (request.camera) {
+    const Json doc = ReadJsonFile(*request.camera);
+    const CameraRig rig = WithFileContext(*request.camera, [&] { return CameraRigFromJson(JsonReader(doc, "")); });
+    K = rig.intrinsics;
+    mount = rig.mount;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(run, ec);
+  if (ec) ThrowInputError(run.string(), "cannot create the run folder: " + ec.message());
+  const int n = request.max_frames > 0 ? std::min(request.max_frames, reader.size()) : reader.size();
+  PsmEstimator estimator(request.engine);
+  RunSummary summary;
+  summary.frames = n;
+  double engine_ms = 0;
+  Json frames = Json::array();
+  int next_report = 1;
+  for (int i = 0; i < n; ++i) {
+    EngineFrame frame;
+    frame.index = i;
+    frame.t = reader.Time(i);
+    frame.K = K;
+    frame.T_world_camera = reader.CameraPose(i);
+    frame.T_world_robot = reader.is_hallway_format() ? reader.RobotPose(i) : RobotPoseFromCamera(frame.T_world_camera, mount);
+    frame.image = reader.ReadRgb(i);
+    const auto s0 = std::chrono::steady_clock::now();
+    const Estimate e = estimator.Step(frame);
+    engine_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+    summary.mean_times.tracking_ms += e.times.tracking_ms;
+    summary.mean_times.lines_ms += e.times.lines_ms;
+    summary.mean_times.boundaries_ms += e.times.boundaries_ms;
+    summary.mean_times.filter_ms += e.times.filter_ms;
+    summary.mean_times.aos_ms += e.times.aos_ms;
+    summary.max_hypotheses = std::max(summary.max_hypotheses, e.alternatives);
+    WriteJsonFile(run / (FrameStem(i) + ".json"), ToJson(e));
+    frames.push_back({{"frame", i}, {"state", ToString(e.state)}, {"walls", e.psm.walls.size()}, {"opportunities", e.aos.opportunities.size()},
+                      {"slots", e.slots}, {"map_probability", e.map_probability}, {"total_ms", e.times.total_ms()}});
+    if (request.progress && (i + 1) * 10 >= next_report * n) {
+      std::fprintf(stderr, "hallway run: %d/%d frames (%.0f%%), %.1f ms a frame\n", i + 1, n, 100.0 * (i + 1) / n, engine_ms / (i + 1));
+      while ((i + 1) * 10 >= next_report * n) ++next_report;
+    }
+  }
+  if (n > 0) {
+    summary.engine_ms_per_frame = engine_ms / n;
+    for (double* v : {&summary.mean_times.tracking_ms, &summary.mean_times.lines_ms, &summary.mean_times.boundaries_ms, &summary.mean_times.filter_ms,
+                      &summary.mean_times.aos_ms})
+      *v /= n;
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Json doc;
+  doc["schema"] = "hallway.run/1";
+  doc["sequence"] = sequence.string();
+  doc["frames"] = n;
+  doc["options"] = ToJson(request.engine);
+  doc["engine_ms_per_frame"] = summary.engine_ms_per_frame;
+  doc["mean_times_ms"] = {{"tracking", summary.mean_times.tracking_ms}, {"lines", summary.mean_times.lines_ms},
+                          {"boundaries", summary.mean_times.boundaries_ms}, {"filter", summary.mean_times.filter_ms}, {"aos", summary.mean_times.aos_ms}};
+  doc["per_frame"] = frames;
+  WriteJsonFile(run / "summary.json", doc);
+  return summary;
+}
+
+std::string EvalSummary::OneLine() const {
+  char b[320];
+  std::snprintf(b, sizeof b, "PSM %s  AOS %s  AOS|PSM wrong %s (seed: 92.18%%, 73.72%%)  angle %.2f deg  offset %.3f m  endpoint %.3f m  (%d frames)",
+                Percent(psm_correct).c_str(), Percent(aos_correct).c_str(), Percent(aos_correct_when_psm_wrong).c_str(),
+                median_angle_error * 180.0 / 3.14159265358979323846, median_offset_error, median_endpoint_error, frames);
+  return b;
+}
+
+namespace {
+
+struct Pooled {
+  int frames = 0, psm_ok = 0, aos_ok = 0, psm_wrong = 0, aos_ok_psm_wrong = 0;
+  std::vector<double> angle, offset, endpoint;
+  EvalSummary Summary() const {
+    EvalSummary s;
+    s.frames = frames;
+    s.psm_correct = frames ? static_cast<double>(psm_ok) / frames : std::nan("");
+    s.aos_correct = frames ? static_cast<double>(aos_ok) / frames : std::nan("");
+    s.psm_wrong_frames = psm_wrong;
+    s.aos_correct_when_psm_wrong = psm_wrong ? static_cast<double>(aos_ok_psm_wrong) / psm_wrong : std::nan("");
+    s.median_angle_error = Median(angle);
+    s.median_offset_error = Median(offset);
+    s.median_endpoint_error = Median(endpoint);
+    return s;
+  }
+};
+
+}  // namespace
+
+EvalSummary EvaluateRun(const std::filesystem::path& sequence, const std::filesystem::path& run, const std::optional<std::filesystem::path>& out,
+                        const ScoreOptions& options) {
+  const SequenceReader reader = SequenceReader::Open(sequence);
+  if (!reader.is_hallway_format()) ThrowInputError(sequence.string(), "not a hallway sequence (no manifest.json): it holds no truth to score against");
+  std::vector<FrameScore> scores;
+  Pooled pool;
+  for (int i = 0; i < reader.size(); ++i) {
+    const std::filesystem::path file = run / (FrameStem(i) + ".json");
+    if (!std::filesystem::exists(file)) break;  // a run cut short (--max-frames) scores its frames
+    const std::optional<FrameTruth> truth = reader.ReadTruth(i);
+    if (!truth) ThrowInputError((sequence / "truth" / (FrameStem(i) + ".json")).string(), "missing");
+    const EstimateModels est = ReadEstimateFile(file);
+    FrameScore f;
+    f.frame = i;
+    f.psm = ScorePsm(est.psm, truth->psm, truth->region, options);
+    f.aos = ScoreAos(est.aos, truth->aos, options);
+    ++pool.frames;
+    pool.psm_ok += f.psm.correct;
+    pool.aos_ok += f.aos.correct;
+    if (!f.psm.correct) {
+      ++pool.psm_wrong;
+      pool.aos_ok_psm_wrong += f.aos.correct;
+    }
+    pool.angle.insert(pool.angle.end(), f.psm.angle_errors.begin(), f.psm.angle_errors.end());
+    pool.offset.insert(pool.offset.end(), f.psm.offset_errors.begin(), f.psm.offset_errors.end());
+    pool.endpoint.insert(pool.endpoint.end(), f.psm.endpoint_errors.begin(), f.psm.endpoint_errors.end());
+    scores.push_back(std::move(f));
+  }
+  if (scores.empty()) ThrowInputError(run.string(), "holds no estimate (000000.json) to score");
+  const EvalSummary summary = pool.Summary();
+  Json doc = ToJson(Summarize(std::move(scores)), options);
+  doc["headline"] = {{"psm_correct", summary.psm_correct},
+                     {"aos_correct", summary.aos_correct},
+                     {"aos_correct_when_psm_wrong", std::isnan(summary.aos_correct_when_psm_wrong) ? Json(nullptr) : Json(summary.aos_correct_when_psm_wrong)},
+                     {"median_angle_error", summary.median_angle_error},
+                     {"median_offset_error", summary.median_offset_error},
+                     {"median_endpoint_error", summary.median_endpoint_error},
+                     {"seed_psm_correct", 0.9218},
+                     {"seed_aos_correct_when_psm_wrong", 0.7372}};
+  WriteJsonFile(out ? *out : run / "score.json", doc);
+  return summary;
+}
+
+EvalSummary Pool(const std::vector<EvalSummary>& parts) {
+  // Medians cannot be pooled exactly from medians; frame-weighted means of them are reported.
+  EvalSummary s;
+  double psm = 0, aos = 0, aos_w = 0, angle = 0, offset = 0, endpoint = 0;
+  int wrong = 0, nm = 0;
+  for (const EvalSummary& p : parts) {
+    s.frames += p.frames;
+    psm += p.psm_correct * p.frames;
+    aos += p.aos_correct * p.frames;
+    if (p.psm_wrong_frames > 0) aos_w += p.aos_correct_when_psm_wrong * p.psm_wrong_frames;
+    wrong += p.psm_wrong_frames;
+    if (!std::isnan(p.median_angle_error)) {
+      angle += p.median_angle_error * p.frames;
+      offset += p.median_offset_error * p.frames;
+      endpoint += std::isnan(p.median_endpoint_error) ? 0 : p.median_endpoint_error * p.frames;
+      nm += p.frames;
+    }
+  }
+  s.psm_correct = s.frames ? psm / s.frames : std::nan("");
+  s.aos_correct = s.frames ? aos / s.frames : std::nan("");
+  s.psm_wrong_frames = wrong;
+  s.aos_correct_when_psm_wrong = wrong ? aos_w / wrong : std::nan("");
+  s.median_angle_error = nm ? angle / nm : std::nan("");
+  s.median_offset_error = nm ? offset / nm : std::nan("");
+  s.median_endpoint_error = nm ? endpoint / nm : std::nan("");
+  return s;
+}
+
+}  // namespace hallway::tools
