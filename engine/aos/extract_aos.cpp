@@ -123,6 +123,7 @@ class Extractor {
       }
     }
     cos_perp_ = std::sin(o.perpendicular_tolerance);  // |cos| of the angle to a perpendicular wall
+    cos_along_ = std::cos(o.perpendicular_tolerance);  // a direction this close to a wall's runs along it
     cos_similar_ = std::cos(o.similar_gateway_angle);
   }
 
@@ -234,7 +235,7 @@ class Extractor {
         const Vec2& q = end == 0 ? s.a : s.b;
         if (std::abs(q.x() - p.x()) > tol || std::abs(q.y() - p.y()) > tol) continue;
         const Vec2 e = end == 0 ? s.u : Vec2(-s.u);
-        if (e.dot(d) > 1.0 - 1e-9) return false;  // runs along this segment
+        if (e.dot(d) > cos_along_) return false;  // runs along this segment (within perpendicular_tolerance)
         ++count;
         single_n = s.n;
         // CCW angle from e to d in (0, 2 pi); the smallest names the sector.
@@ -856,6 +857,7 @@ class Extractor {
   Vec2 r_;
   double heading_;
   double cos_perp_;
+  double cos_along_;
   double cos_similar_;
   std::vector<Seg> segs_;
   std::vector<Cand> cands_;

@@ -48,6 +48,8 @@ Json ToJson(const EngineOptions& o) {
                  {"baseboard_gap", o.filter.baseboard_gap},
                  {"wall_log_prior", o.filter.wall_log_prior},
                  {"foot_log_prior", o.filter.foot_log_prior},
+                 {"hidden_fraction", o.filter.hidden_fraction},
+                 {"occlusion_margin", o.filter.occlusion_margin},
                  {"reported_hypotheses", o.filter.reported_hypotheses}};
   j["aos"] = {{"field_radius", o.aos.field_radius},
               {"robot_width", o.aos.robot_width},

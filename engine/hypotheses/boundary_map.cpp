@@ -80,6 +80,8 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   // (both have free space on the right), so a is its first end.
   if (cand.end_inside[0]) c.ends.push_back({sa, false, camera, frame});
   if (cand.end_inside[1]) c.ends.push_back({sb, true, camera, frame});
+  c.sightings.push_back({camera, cand.map.midpoint()});
+  if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
   if (c.last_frame != frame) {
     ++c.frames;
@@ -180,6 +182,8 @@ std::vector<std::pair<int, int>> BoundaryMap::MergeClusters() {
       for (EndSighting& e : b_ends) e.s = a.Coordinate(b.PointAt(e.s));
       for (const Interval& in : b_support) AddInterval(&a.support, in, options_.join_gap);
       a.ends.insert(a.ends.end(), b_ends.begin(), b_ends.end());
+      a.sightings.insert(a.sightings.end(), b.sightings.begin(), b.sightings.end());
+      while (a.sightings.size() > LineCluster::kSightings) a.sightings.erase(a.sightings.begin());
       Refit(a);
       a.observations += b.observations;
       a.frames = std::max(a.frames, b.frames);

@@ -52,6 +52,12 @@ struct EndSighting {
   int frame = 0;
 };
 
+// One sighting of a cluster's evidence: the camera and the middle of what it saw.
+struct Sighting {
+  Vec2 camera = Vec2::Zero();
+  Vec2 point = Vec2::Zero();
+};
+
 struct LineCluster {
   int id = 0;
   Vec2 free_normal = Vec2(1, 0);  // unit, pointing into free space
@@ -65,6 +71,8 @@ struct LineCluster {
 
   std::vector<Interval> support;  // sorted, disjoint
   std::vector<EndSighting> ends;
+  std::vector<Sighting> sightings;  // the latest kSightings, oldest first
+  static constexpr std::size_t kSightings = 12;
   int observations = 0;  // candidates merged in
   int frames = 0;        // distinct frames that saw it
   int first_frame = 0;

@@ -18,6 +18,8 @@ bool FilterOptions::IsValid(std::string* why) const {
     if (!(v >= 0 && std::isfinite(v))) return fail("filter: lengths must be finite and >= 0");
   if (!(slot_angle > 0 && slot_angle < 1)) return fail("filter.slot_angle must be in (0, 1) rad");
   if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior)) return fail("filter: log priors must be finite");
+  if (!(hidden_fraction >= 0 && hidden_fraction <= 1)) return fail("filter.hidden_fraction must be in [0, 1]");
+  if (!(occlusion_margin >= 0 && std::isfinite(occlusion_margin))) return fail("filter.occlusion_margin must be >= 0");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
 }
@@ -101,6 +103,7 @@ std::vector<int> HypothesisFilter::Picks() const {
     int pick = -1;
     double best = 0.0;  // "no wall"
     for (std::size_t k = 0; k < s.members.size(); ++k) {
+      if (std::binary_search(hidden_.begin(), hidden_.end(), s.members[k]->id)) continue;
       const double score = Prior(s, k) + Evidence(s.members[k]->id);
       if (score > best) best = score, pick = static_cast<int>(k);
     }
@@ -128,8 +131,9 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
     auto [jt, inserted] = evidence_.emplace(into, a);
     if (!inserted && std::abs(a) > std::abs(jt->second)) jt->second = a;
   }
-  // 2. Slots from the eligible clusters.
+  // 2. Slots from the eligible clusters, and what the others hide.
   Regroup(map);
+  FindHidden(map);
   // 3. Each slot's alternatives against the MAP of the others.
   if (!pairs.pairs.empty()) {
     const std::vector<int> picks = Picks();
@@ -169,6 +173,29 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
   Report(map);
 }
 
+void HypothesisFilter::FindHidden(const BoundaryMap& map) {
+  hidden_.clear();
+  const std::vector<int> picks = Picks();
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    // The MAP without this slot: what could hide its members.
+    std::vector<int> others = picks;
+    others[i] = -1;
+    const PsmRayCaster caster(BuildPsm(map, WallsOf(others), builder_));
+    for (const LineCluster* m : slots_[i].members) {
+      if (m->sightings.empty()) continue;
+      int hidden = 0;
+      for (const Sighting& s : m->sightings) {
+        const Vec2 ray = s.point - s.camera;
+        const double dist = ray.norm();
+        if (dist < 1e-6) continue;
+        if (const auto hit = caster.Cast(s.camera, ray / dist, 1e-6); hit && hit->t < dist - options_.occlusion_margin) ++hidden;
+      }
+      if (hidden > options_.hidden_fraction * static_cast<double>(m->sightings.size())) hidden_.push_back(m->id);
+    }
+  }
+  std::sort(hidden_.begin(), hidden_.end());
+}
+
 void HypothesisFilter::Report(const BoundaryMap& map) {
   const std::vector<int> picks = Picks();
   auto score = [&](const std::vector<int>& p) {
@@ -187,6 +214,7 @@ void HypothesisFilter::Report(const BoundaryMap& map) {
     double runner_score = -1e300;
     for (int k = -1; k < static_cast<int>(s.members.size()); ++k) {
       if (k == picks[i]) continue;
+      if (k >= 0 && std::binary_search(hidden_.begin(), hidden_.end(), s.members[static_cast<std::size_t>(k)]->id)) continue;
       const double sc = k < 0 ? 0.0 : Prior(s, static_cast<std::size_t>(k)) + Evidence(s.members[static_cast<std::size_t>(k)]->id);
       if (sc > runner_score) runner_score = sc, runner = k;
     }

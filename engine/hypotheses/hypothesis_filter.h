@@ -24,6 +24,12 @@
 // parallax yet is never lost; the summary reports the best few joint
 // hypotheses (the MAP and its nearest rivals, one slot flipped each).
 //
+// Occlusion: boundary evidence is evidence of a wall only where it was
+// visible. A member whose sightings mostly lie behind another wall of the
+// MAP, as seen from the cameras that made them (an edge of the nearer wall's
+// own texture below the horizon, back-projected onto the ground beyond it),
+// is no wall: no track could ever refute a wall that stays hidden.
+//
 // The prior of a member: wall_log_prior (boundary evidence is evidence of a
 // wall) plus foot_log_prior for the member the geometry prefers (the farther
 // line, which bounds the free space, unless the two are closer than
@@ -54,6 +60,10 @@ struct FilterOptions {
   // Log priors of a member being the slot's wall, against "no wall".
   double wall_log_prior = 2.0;
   double foot_log_prior = 1.0;
+  // A member is hidden when more than this fraction of its sightings lie
+  // behind another MAP wall by more than occlusion_margin (m).
+  double hidden_fraction = 0.5;
+  double occlusion_margin = 0.15;
   // Joint hypotheses reported (the MAP and its nearest rivals).
   int reported_hypotheses = 5;
   bool IsValid(std::string* why) const;
@@ -95,6 +105,8 @@ class HypothesisFilter {
   // The MAP pick of each slot (-1: no wall).
   std::vector<int> Picks() const;
   std::vector<int> WallsOf(const std::vector<int>& picks) const;
+  // Marks the members hidden behind other walls of the MAP.
+  void FindHidden(const BoundaryMap& map);
   void Report(const BoundaryMap& map);
 
   FilterOptions options_;
@@ -102,6 +114,7 @@ class HypothesisFilter {
   LikelihoodOptions likelihood_;
   std::map<int, double> evidence_;  // cluster id -> A_c
   std::vector<Slot> slots_;
+  std::vector<int> hidden_;  // cluster ids hidden this frame, sorted
   std::vector<Hypothesis> hypotheses_;
   Psm best_psm_;
 };
