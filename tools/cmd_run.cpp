@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/core/json_reader.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/engine_run.h"
@@ -17,7 +18,8 @@ struct RunArgs {
   std::string out;
   std::string camera;
   int max_frames = 0;
-  std::string detector = "lsd";
+  std::string detector;
+  std::string options;
   bool quiet = false;
 };
 
@@ -26,11 +28,15 @@ int Run(const RunArgs& a) {
   request.max_frames = a.max_frames;
   request.progress = !a.quiet;
   if (!a.camera.empty()) request.camera = a.camera;
+  if (!a.options.empty()) {
+    const Json doc = ReadJsonFile(a.options);
+    request.engine = WithFileContext(a.options, [&] { return EngineOptionsFromJson(JsonReader(doc, "")); });
+  }
   if (a.detector == "lsd")
     request.engine.lines.detector = LineDetector::kLsd;
   else if (a.detector == "fld")
     request.engine.lines.detector = LineDetector::kFld;
-  else
+  else if (!a.detector.empty())
     ThrowInputError("--lines", "must be lsd or fld (got \"" + a.detector + "\")");
   const RunSummary s = RunEngine(a.sequence, a.out, request);
   std::printf("run %s -> %s: %s\n", a.sequence.c_str(), a.out.c_str(), s.OneLine().c_str());
@@ -46,7 +52,8 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Run folder to write (NNNNNN.json, summary.json)")->required();
   cmd->add_option("--camera", args->camera, "camera.json to use instead of the sequence's (dataset folders)");
   cmd->add_option("--max-frames", args->max_frames, "Frames to run at most (0: all)")->check(CLI::Range(0, 100000000));
-  cmd->add_option("--lines", args->detector, "Line detector: lsd or fld")->capture_default_str();
+  cmd->add_option("--lines", args->detector, "Line detector: lsd or fld (default: the options')");
+  cmd->add_option("--options", args->options, "Engine options JSON (any subset of a run's summary.json \"options\")");
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
   cmd->callback([args] { RunCommand("run", [&] { return Run(*args); }); });
 }

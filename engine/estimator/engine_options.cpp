@@ -1,5 +1,7 @@
 #include "engine/estimator/engine_options.h"
 
+#include <string_view>
+
 namespace hallway {
 
 bool EngineOptions::IsValid(std::string* why) const {
@@ -7,62 +9,110 @@ bool EngineOptions::IsValid(std::string* why) const {
          likelihood.IsValid(why) && filter.IsValid(why) && aos.IsValid(why);
 }
 
-Json ToJson(const EngineOptions& o) {
-  Json j;
-  j["tracker"] = {{"max_tracks", o.tracker.max_tracks},
-                  {"refill_fraction", o.tracker.refill_fraction},
-                  {"quality_level", o.tracker.quality_level},
-                  {"min_distance_px", o.tracker.min_distance_px},
-                  {"window_px", o.tracker.window_px},
-                  {"pyramid_levels", o.tracker.pyramid_levels},
-                  {"max_forward_backward_px", o.tracker.max_forward_backward_px},
-                  {"history", o.tracker.history}};
-  j["lines"] = {{"detector", ToString(o.lines.detector)}, {"min_length_px", o.lines.min_length_px}};
-  j["boundary"] = {{"vertical_tolerance", o.boundary.vertical_tolerance},
-                   {"horizon_margin_px", o.boundary.horizon_margin_px},
-                   {"max_range", o.boundary.max_range},
-                   {"min_map_length", o.boundary.min_map_length},
-                   {"border_margin_px", o.boundary.border_margin_px}};
-  j["boundary_map"] = {{"association_angle", o.boundary_map.association_angle},
-                       {"association_offset", o.boundary_map.association_offset},
-                       {"offset_per_metre", o.boundary_map.offset_per_metre},
-                       {"join_gap", o.boundary_map.join_gap},
-                       {"merge_angle", o.boundary_map.merge_angle},
-                       {"merge_offset", o.boundary_map.merge_offset}};
-  j["builder"] = {{"opening_gap", o.builder.opening_gap},
-                  {"min_segment", o.builder.min_segment},
-                  {"corner_snap", o.builder.corner_snap},
-                  {"min_corner_angle", o.builder.min_corner_angle},
-                  {"end_sighting_tolerance", o.builder.end_sighting_tolerance},
-                  {"behind_probe", o.builder.behind_probe},
-                  {"behind_margin", o.builder.behind_margin}};
-  j["likelihood"] = {{"sigma_px", o.likelihood.sigma_px},
-                     {"inlier_weight", o.likelihood.inlier_weight},
-                     {"frame_gap", o.likelihood.frame_gap},
-                     {"tempering", o.likelihood.tempering}};
-  j["filter"] = {{"min_cluster_frames", o.filter.min_cluster_frames},
-                 {"min_cluster_length", o.filter.min_cluster_length},
-                 {"slot_angle", o.filter.slot_angle},
-                 {"slot_offset", o.filter.slot_offset},
-                 {"slot_overlap", o.filter.slot_overlap},
-                 {"baseboard_gap", o.filter.baseboard_gap},
-                 {"wall_log_prior", o.filter.wall_log_prior},
-                 {"foot_log_prior", o.filter.foot_log_prior},
-                 {"hidden_fraction", o.filter.hidden_fraction},
-                 {"occlusion_margin", o.filter.occlusion_margin},
-                 {"reported_hypotheses", o.filter.reported_hypotheses}};
-  j["aos"] = {{"field_radius", o.aos.field_radius},
-              {"robot_width", o.aos.robot_width},
-              {"similar_gateway_angle", o.aos.similar_gateway_angle},
-              {"similar_gateway_offset", o.aos.similar_gateway_offset},
-              {"exit_scan_step", o.aos.exit_scan_step},
-              {"min_exit_arc", o.aos.min_exit_arc},
-              {"path_similarity_threshold", o.aos.path_similarity_threshold},
-              {"perpendicular_tolerance", o.aos.perpendicular_tolerance},
-              {"max_gateway_length", o.aos.max_gateway_length},
-              {"corner_tolerance", o.aos.corner_tolerance},
-              {"epsilon", o.aos.epsilon}};
+namespace {
+
+// Every numeric option once, by section and name: the JSON writer and
+// reader both walk this list, so they cannot disagree.
+template <typename Options, typename Visit>
+void ForEachNumber(Options& o, Visit&& v) {
+  v("tracker", "max_tracks", o.tracker.max_tracks);
+  v("tracker", "refill_fraction", o.tracker.refill_fraction);
+  v("tracker", "quality_level", o.tracker.quality_level);
+  v("tracker", "min_distance_px", o.tracker.min_distance_px);
+  v("tracker", "window_px", o.tracker.window_px);
+  v("tracker", "pyramid_levels", o.tracker.pyramid_levels);
+  v("tracker", "min_eigenvalue", o.tracker.min_eigenvalue);
+  v("tracker", "max_forward_backward_px", o.tracker.max_forward_backward_px);
+  v("tracker", "history", o.tracker.history);
+  v("lines", "min_length_px", o.lines.min_length_px);
+  v("boundary", "vertical_tolerance", o.boundary.vertical_tolerance);
+  v("boundary", "horizon_margin_px", o.boundary.horizon_margin_px);
+  v("boundary", "max_range", o.boundary.max_range);
+  v("boundary", "min_map_length", o.boundary.min_map_length);
+  v("boundary", "border_margin_px", o.boundary.border_margin_px);
+  v("boundary_map", "association_angle", o.boundary_map.association_angle);
+  v("boundary_map", "association_offset", o.boundary_map.association_offset);
+  v("boundary_map", "association_px", o.boundary_map.association_px);
+  v("boundary_map", "vertical_join_px", o.boundary_map.vertical_join_px);
+  v("boundary_map", "join_gap", o.boundary_map.join_gap);
+  v("boundary_map", "merge_angle", o.boundary_map.merge_angle);
+  v("boundary_map", "merge_offset", o.boundary_map.merge_offset);
+  v("builder", "opening_gap", o.builder.opening_gap);
+  v("builder", "min_segment", o.builder.min_segment);
+  v("builder", "corner_snap", o.builder.corner_snap);
+  v("builder", "min_corner_angle", o.builder.min_corner_angle);
+  v("builder", "end_sighting_tolerance", o.builder.end_sighting_tolerance);
+  v("builder", "behind_probe", o.builder.behind_probe);
+  v("builder", "behind_margin", o.builder.behind_margin);
+  v("likelihood", "sigma_px", o.likelihood.sigma_px);
+  v("likelihood", "inlier_weight", o.likelihood.inlier_weight);
+  v("likelihood", "frame_gap", o.likelihood.frame_gap);
+  v("likelihood", "tempering", o.likelihood.tempering);
+  v("filter", "min_cluster_frames", o.filter.min_cluster_frames);
+  v("filter", "min_cluster_length", o.filter.min_cluster_length);
+  v("filter", "slot_angle", o.filter.slot_angle);
+  v("filter", "slot_offset", o.filter.slot_offset);
+  v("filter", "slot_overlap", o.filter.slot_overlap);
+  v("filter", "baseboard_gap", o.filter.baseboard_gap);
+  v("filter", "wall_log_prior", o.filter.wall_log_prior);
+  v("filter", "foot_log_prior", o.filter.foot_log_prior);
+  v("filter", "hidden_fraction", o.filter.hidden_fraction);
+  v("filter", "occlusion_margin", o.filter.occlusion_margin);
+  v("filter", "reported_hypotheses", o.filter.reported_hypotheses);
+  v("aos", "field_radius", o.aos.field_radius);
+  v("aos", "robot_width", o.aos.robot_width);
+  v("aos", "similar_gateway_angle", o.aos.similar_gateway_angle);
+  v("aos", "similar_gateway_offset", o.aos.similar_gateway_offset);
+  v("aos", "exit_scan_step", o.aos.exit_scan_step);
+  v("aos", "min_exit_arc", o.aos.min_exit_arc);
+  v("aos", "path_similarity_threshold", o.aos.path_similarity_threshold);
+  v("aos", "perpendicular_tolerance", o.aos.perpendicular_tolerance);
+  v("aos", "max_gateway_length", o.aos.max_gateway_length);
+  v("aos", "corner_tolerance", o.aos.corner_tolerance);
+  v("aos", "epsilon", o.aos.epsilon);
+}
+
+}  // namespace
+
+Json ToJson(const EngineOptions& options) {
+  Json j = Json::object();
+  EngineOptions copy = options;
+  ForEachNumber(copy, [&](const char* section, const char* key, auto& value) { j[section][key] = value; });
+  j["lines"]["detector"] = ToString(options.lines.detector);
   return j;
+}
+
+EngineOptions EngineOptionsFromJson(const JsonReader& reader, EngineOptions options) {
+  // Unknown sections and keys are refused: a typo must not pass silently.
+  const Json defaults = ToJson(options);
+  for (const auto& [section, value] : reader.value().items()) {
+    if (!defaults.contains(section)) reader.At(section).Fail("unknown section (sections: tracker, lines, boundary, boundary_map, builder, likelihood, filter, aos)");
+    for (const auto& [key, v] : value.items())
+      if (!defaults[section].contains(key)) reader.At(section).At(key).Fail("unknown option");
+  }
+  ForEachNumber(options, [&](const char* section, const char* key, auto& value) {
+    const auto s = reader.Find(section);
+    if (!s) return;
+    const auto k = s->Find(key);
+    if (!k) return;
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, int>)
+      value = static_cast<int>(k->Int());
+    else
+      value = k->Number();
+  });
+  if (const auto lines = reader.Find("lines"))
+    if (const auto d = lines->Find("detector")) {
+      const std::string name = d->String();
+      if (name == "lsd")
+        options.lines.detector = LineDetector::kLsd;
+      else if (name == "fld")
+        options.lines.detector = LineDetector::kFld;
+      else
+        d->Fail("must be lsd or fld (got \"" + name + "\")");
+    }
+  std::string why;
+  if (!options.IsValid(&why)) reader.Fail(why);
+  return options;
 }
 
 }  // namespace hallway

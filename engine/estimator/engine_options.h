@@ -28,6 +28,11 @@ struct EngineOptions {
   bool IsValid(std::string* why) const;
 };
 
+// {"tracker": {...}, "lines": {...}, ..., "aos": {...}}: every option.
 Json ToJson(const EngineOptions& options);
+// Reads a document of that form in which any option may be left out (it
+// keeps its value in `defaults`); unknown sections and options, wrong types
+// and invalid values are refused with an InputError naming the field.
+EngineOptions EngineOptionsFromJson(const JsonReader& reader, EngineOptions defaults = {});
 
 }  // namespace hallway

@@ -12,7 +12,8 @@ bool BoundaryMapOptions::IsValid(std::string* why) const {
   };
   if (!(association_angle > 0 && association_angle < 0.5)) return fail("boundary_map.association_angle must be in (0, 0.5) rad");
   if (!(association_offset > 0 && std::isfinite(association_offset))) return fail("boundary_map.association_offset must be > 0");
-  if (!(offset_per_metre >= 0 && std::isfinite(offset_per_metre))) return fail("boundary_map.offset_per_metre must be >= 0");
+  if (!(association_px >= 0 && std::isfinite(association_px))) return fail("boundary_map.association_px must be >= 0");
+  if (!(vertical_join_px >= 0 && std::isfinite(vertical_join_px))) return fail("boundary_map.vertical_join_px must be >= 0");
   if (!(join_gap >= 0 && std::isfinite(join_gap))) return fail("boundary_map.join_gap must be >= 0");
   if (!(merge_angle > 0 && merge_angle < 0.5)) return fail("boundary_map.merge_angle must be in (0, 0.5) rad");
   if (!(merge_offset > 0 && std::isfinite(merge_offset))) return fail("boundary_map.merge_offset must be > 0");
@@ -51,16 +52,29 @@ const LineCluster* BoundaryMap::Find(int id) const {
 
 namespace {
 
-// Weight of a candidate: longer is better, far is worse (the depth error of
-// a row grows with the square of the distance).
+// Weight of a candidate: its length over the variance of its depth (a
+// row's depth error grows with the square of the distance).
 double CandidateWeight(const BoundaryCandidate& cand) {
-  const double r = std::max(1.0, cand.range);
-  return cand.map.length() / (r * r);
+  const double sigma = std::max(0.01, cand.metres_per_pixel);
+  return cand.map.length() / (sigma * sigma);
 }
 
 }  // namespace
 
-void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const Vec2& camera, int frame, double weight) {
+namespace {
+
+// Whether a vertical edge of the frame rises from image point uv.
+bool VerticalRisesAt(const FrameBoundaries& f, const Vec2& uv, double join) {
+  for (const VerticalEdge& v : f.verticals)
+    if ((v.image.b - uv).norm() <= join) return true;
+  return false;
+}
+
+}  // namespace
+
+void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const FrameBoundaries& frame_evidence, int frame, double weight,
+                               double vertical_join) {
+  const Vec2& camera = frame_evidence.camera;
   // Points along the candidate: ends and middle, each carrying a third.
   const Vec2 pts[3] = {cand.map.a, cand.map.midpoint(), cand.map.b};
   for (const Vec2& p0 : pts) {
@@ -78,8 +92,8 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   AddInterval(&c.support, {std::min(sa, sb), std::max(sa, sb)}, options_.join_gap);
   // Ends seen inside the image. The candidate runs a -> b along direction()
   // (both have free space on the right), so a is its first end.
-  if (cand.end_inside[0]) c.ends.push_back({sa, false, camera, frame});
-  if (cand.end_inside[1]) c.ends.push_back({sb, true, camera, frame});
+  if (cand.end_inside[0]) c.ends.push_back({sa, false, VerticalRisesAt(frame_evidence, cand.image.a, vertical_join), camera, frame});
+  if (cand.end_inside[1]) c.ends.push_back({sb, true, VerticalRisesAt(frame_evidence, cand.image.b, vertical_join), camera, frame});
   c.sightings.push_back({camera, cand.map.midpoint()});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
@@ -113,11 +127,11 @@ void BoundaryMap::Refit(LineCluster& c) const {
   }
 }
 
-std::vector<std::pair<int, int>> BoundaryMap::Add(int frame, const FrameBoundaries& boundaries) {
+std::vector<std::pair<int, int>> BoundaryMap::Add(int frame, const FrameBoundaries& boundaries, double image_scale) {
   for (const BoundaryCandidate& cand : boundaries.candidates) {
     const Vec2 d = (cand.map.b - cand.map.a).normalized();
     const Vec2 n_free = -Perp(d);
-    const double tol = options_.association_offset + options_.offset_per_metre * cand.range;
+    const double tol = options_.association_offset + options_.association_px * cand.metres_per_pixel;
     LineCluster* best = nullptr;
     double best_cost = 1e300;
     const double cos_angle = std::cos(options_.association_angle);
@@ -139,7 +153,7 @@ std::vector<std::pair<int, int>> BoundaryMap::Add(int frame, const FrameBoundari
       clusters_.push_back(c);
       best = &clusters_.back();
     }
-    AddToCluster(*best, cand, boundaries.camera, frame, w);
+    AddToCluster(*best, cand, boundaries, frame, w, options_.vertical_join_px * image_scale);
   }
   return MergeClusters();
 }

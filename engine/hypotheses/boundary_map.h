@@ -23,10 +23,14 @@ struct BoundaryMapOptions {
   // A candidate joins a cluster when its direction is within this angle (rad)
   // of the cluster's, with the same free side ...
   double association_angle = 0.08;
-  // ... and both its ends within association_offset + offset_per_metre *
-  // range (m) of the cluster's line.
-  double association_offset = 0.06;
-  double offset_per_metre = 0.012;
+  // ... and both its ends within association_offset (m) + association_px
+  // rows of depth resolution there (BoundaryCandidate::metres_per_pixel) of
+  // the cluster's line.
+  double association_offset = 0.05;
+  double association_px = 0.4;
+  // A vertical edge whose lower end lies within this many pixels (at 965
+  // wide) of a candidate's end marks that end as a wall's vertical edge.
+  double vertical_join_px = 8.0;
   // Evidence intervals of a cluster closer than this (m) along the line join.
   double join_gap = 0.3;
   // Two clusters whose lines are this close (rad, m) and whose evidence
@@ -48,6 +52,7 @@ struct Interval {
 struct EndSighting {
   double s = 0.0;  // coordinate along the cluster
   bool is_second = false;  // the evidence ended going along direction() (its second end), else its first
+  bool vertical = false;   // a vertical image edge rose from the end in that frame (a wall's end or corner)
   Vec2 camera = Vec2::Zero();
   int frame = 0;
 };
@@ -90,13 +95,15 @@ class BoundaryMap {
 
   // Merges one frame's candidates. Returns the ids of clusters merged away
   // this frame as (from, into) pairs, so that decisions about them follow.
-  std::vector<std::pair<int, int>> Add(int frame, const FrameBoundaries& boundaries);
+  // image_scale: the image width / 965 (pixel options are given at 965 wide).
+  std::vector<std::pair<int, int>> Add(int frame, const FrameBoundaries& boundaries, double image_scale = 1.0);
 
   const std::vector<LineCluster>& clusters() const { return clusters_; }
   const LineCluster* Find(int id) const;
 
  private:
-  void AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const Vec2& camera, int frame, double weight);
+  void AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const FrameBoundaries& frame_evidence, int frame, double weight,
+                    double vertical_join);
   void Refit(LineCluster& c) const;
   std::vector<std::pair<int, int>> MergeClusters();
 

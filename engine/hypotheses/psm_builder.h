@@ -5,10 +5,11 @@
 //  - DIHEDRAL where the evidence of two walls ends near their lines'
 //    intersection, in chain order (one wall's second end, the other's first:
 //    free space on the right of both), both snapped to the intersection;
-//  - OCCLUDING where the evidence ended inside the image and, seen from the
-//    camera that saw it end, the ray just past the end goes on behind it
-//    (meets a wall farther away, or none): the wall's end seen against what
-//    lies behind it;
+//  - OCCLUDING where the evidence ended inside the image at the foot of a
+//    vertical edge (the wall's own vertical end) and, seen from the camera
+//    that saw it end, the ray just past the end goes on behind it (meets a
+//    wall farther away, or none): the wall's end seen against what lies
+//    behind it;
 //  - INDEFINITE otherwise: seeing stopped there (the image border or lower
 //    edge, the range, a nearer wall in front).
 // Gaps in a wall's evidence narrower than opening_gap are bridged (a door's

@@ -83,6 +83,8 @@ FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, con
       std::swap(cand.end_inside[0], cand.end_inside[1]);
     }
     cand.range = DistanceToSegment(out.camera, cand.map);
+    const double far = std::max((cand.map.a - out.camera).norm(), (cand.map.b - out.camera).norm());
+    cand.metres_per_pixel = far * far / (K.fy * std::max(c3.z(), 1e-3));
     out.candidates.push_back(cand);
   }
   return out;

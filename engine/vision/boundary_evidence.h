@@ -40,7 +40,7 @@ struct BoundaryOptions {
   // Shortest map segment (m) kept as a candidate.
   double min_map_length = 0.15;
   // An end within this many pixels (at 965 wide) of the image border is cut by it.
-  double border_margin_px = 4.0;
+  double border_margin_px = 8.0;
   bool IsValid(std::string* why) const;
 };
 
@@ -49,6 +49,9 @@ struct BoundaryCandidate {
   bool end_inside[2] = {false, false};   // end a / b seen inside the image
   ImageSegment image;                    // the image segment (a, b as on the map)
   double range = 0.0;                    // map distance of the nearest point from the camera
+  // How far (m) its farther end moves on the map per pixel of image error:
+  // range^2 / (fy * camera height), the depth resolution of a row there.
+  double metres_per_pixel = 0.0;
 };
 
 struct VerticalEdge {
