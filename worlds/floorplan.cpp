@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "engine/core/error.h"
@@ -24,14 +25,17 @@ std::vector<Vec2> FromBoost(const Ring& ring) {
   return out;
 }
 
-double DistanceToLine(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len = d.norm();
-  if (len <= 0) return (p - a).norm();
-  return std::abs(Cross(d, p - a)) / len;
+// Height of the triangle (prev, p, next) over its longest side: the distance
+// of p from the line through its neighbours when p lies between them, and
+// about 0 for a spike or slit (the ring runs out to p and back along the
+// same line, next on or near prev), where that line is ill-defined.
+double FlatCornerHeight(const Vec2& p, const Vec2& prev, const Vec2& next) {
+  const double longest = std::max({(p - prev).norm(), (next - p).norm(), (next - prev).norm()});
+  if (longest <= 0) return 0.0;
+  return std::abs(Cross(next - prev, p - prev)) / longest;
 }
 
-// Drops duplicate and collinear vertices until none is left.
+// Drops duplicate, collinear and spike vertices until none is left.
 void CleanRing(std::vector<Vec2>& ring, const FloorPlanOptions& o) {
   bool changed = true;
   while (changed && ring.size() >= 3) {
@@ -40,7 +44,7 @@ void CleanRing(std::vector<Vec2>& ring, const FloorPlanOptions& o) {
       const std::size_t n = ring.size();
       const Vec2& prev = ring[(i + n - 1) % n];
       const Vec2& next = ring[(i + 1) % n];
-      if ((ring[i] - prev).norm() <= o.duplicate_tolerance || DistanceToLine(ring[i], prev, next) <= o.collinear_tolerance) {
+      if ((ring[i] - prev).norm() <= o.duplicate_tolerance || FlatCornerHeight(ring[i], prev, next) <= o.collinear_tolerance) {
         ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
         changed = true;
         --i;
@@ -85,6 +89,95 @@ BMultiPolygon Union(const std::vector<BPolygon>& pieces) {
     acc = std::move(out);
   }
   return acc;
+}
+
+// The union of pieces that tile the free space: they overlap nowhere and
+// every edge two pieces share has the same two vertices, bit for bit (the
+// junction polygons and corridor rectangles of ComputeLayoutGeometry). Then
+// the boundary is exactly the set of directed edges whose reverse no other
+// piece has, chained into rings; nothing is computed, so no rotation of the
+// layout can leave a slit or a sliver (Boost.Geometry's union of pieces
+// that only share edges kept zero-width slits at some rotations and lost
+// area on long chains: issue 11). Rings come out counter-clockwise (outer)
+// or clockwise (holes) like the pieces' own edges.
+BMultiPolygon TileUnion(const std::vector<std::vector<Vec2>>& pieces) {
+  using Key = std::pair<std::pair<double, double>, std::pair<double, double>>;
+  auto key = [](const Vec2& a, const Vec2& b) { return Key{{a.x(), a.y()}, {b.x(), b.y()}}; };
+  std::map<Key, int> count;  // directed edge -> multiplicity
+  for (const auto& piece : pieces)
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      const Vec2& a = piece[i];
+      const Vec2& b = piece[(i + 1) % piece.size()];
+      if (a == b) continue;
+      auto twin = count.find(key(b, a));
+      if (twin != count.end()) {
+        if (--twin->second == 0) count.erase(twin);
+      } else {
+        ++count[key(a, b)];
+      }
+    }
+  // Outgoing boundary edges by start vertex.
+  std::map<std::pair<double, double>, std::vector<Vec2>> out;
+  std::size_t n_edges = 0;
+  for (const auto& [k, m] : count)
+    for (int r = 0; r < m; ++r) {
+      out[k.first].push_back({k.second.first, k.second.second});
+      ++n_edges;
+    }
+  std::vector<std::vector<Vec2>> rings;
+  while (n_edges > 0) {
+    auto start = out.begin();
+    while (start->second.empty()) ++start;
+    std::vector<Vec2> ring{{start->first.first, start->first.second}};
+    Vec2 cur = ring[0], prev_dir = Vec2::Zero();
+    for (;;) {
+      std::vector<Vec2>& nexts = out[{cur.x(), cur.y()}];
+      HALLWAY_CHECK(!nexts.empty()) << "TileUnion: the boundary is not closed at " << cur.transpose();
+      // Where rings touch at a vertex, the sharpest left turn keeps each
+      // region a simple ring (free space on the left).
+      std::size_t pick = 0;
+      if (nexts.size() > 1 && prev_dir != Vec2::Zero()) {
+        double best = -10;
+        for (std::size_t k = 0; k < nexts.size(); ++k) {
+          const Vec2 d = nexts[k] - cur;
+          const double turn = std::atan2(Cross(prev_dir, d), prev_dir.dot(d));
+          if (turn > best) best = turn, pick = k;
+        }
+      }
+      const Vec2 next = nexts[pick];
+      nexts.erase(nexts.begin() + static_cast<std::ptrdiff_t>(pick));
+      --n_edges;
+      prev_dir = next - cur;
+      cur = next;
+      if (cur == ring[0]) break;
+      ring.push_back(cur);
+    }
+    rings.push_back(std::move(ring));
+  }
+  // Outer rings (counter-clockwise) and the holes inside them.
+  BMultiPolygon multi;
+  std::vector<double> outer_area;
+  for (const auto& r : rings)
+    if (SignedArea(r) > 0) {
+      BPolygon poly;
+      for (const Vec2& p : r) bg::append(poly.outer(), BPoint(p.x(), p.y()));
+      bg::append(poly.outer(), BPoint(r[0].x(), r[0].y()));
+      multi.push_back(std::move(poly));
+      outer_area.push_back(SignedArea(r));
+    }
+  for (const auto& r : rings) {
+    if (SignedArea(r) > 0) continue;
+    // The smallest outer ring that holds the hole's vertices.
+    std::size_t best = multi.size();
+    for (std::size_t k = 0; k < multi.size(); ++k)
+      if (bg::covered_by(BPoint(r[0].x(), r[0].y()), multi[k]) && (best == multi.size() || outer_area[k] < outer_area[best]))
+        best = k;
+    HALLWAY_CHECK(best < multi.size()) << "TileUnion: a hole lies in no region";
+    multi[best].inners().emplace_back();
+    for (const Vec2& p : r) bg::append(multi[best].inners().back(), BPoint(p.x(), p.y()));
+    bg::append(multi[best].inners().back(), BPoint(r[0].x(), r[0].y()));
+  }
+  return multi;
 }
 
 // Lexicographic key of a point in the canonical frame, quantised so that
@@ -159,47 +252,11 @@ FloorPlan UnionOfPolygons(const std::vector<std::vector<Vec2>>& polygons, const 
 FloorPlan BuildFloorPlan(const WorldSpec& spec, const LayoutGeometry& geometry, const FloorPlanOptions& options) {
   std::string why;
   HALLWAY_CHECK(options.IsValid(&why)) << why;
-  // Pieces in breadth-first order over the graph: a junction, then its
-  // corridors counter-clockwise, then the junctions at their far ends, ...
-  std::vector<BPolygon> pieces;
-  const std::size_t n_nodes = geometry.nodes.size();
-  std::vector<bool> node_done(n_nodes, false), edge_done(geometry.corridors.size(), false);
-  for (std::size_t start = 0; start < n_nodes; ++start) {
-    if (node_done[start]) continue;
-    std::vector<std::size_t> queue{start};
-    node_done[start] = true;
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const NodeGeometry& node = geometry.nodes[queue[q]];
-      if (node.junction.size() >= 3) pieces.push_back(detail::ToBoost(node.junction));
-      for (const ArmGeometry& arm : node.arms) {
-        const auto e = static_cast<std::size_t>(arm.edge);
-        if (!edge_done[e]) {
-          edge_done[e] = true;
-          pieces.push_back(detail::ToBoost({geometry.corridors[e].begin(), geometry.corridors[e].end()}));
-        }
-        const auto other = static_cast<std::size_t>(arm.other);
-        if (!node_done[other]) {
-          node_done[other] = true;
-          queue.push_back(other);
-        }
-      }
-    }
-  }
-  // The pieces only share edges, so the union's area is the sum of theirs:
-  // a cheap guard against a degenerate union that lost a piece (square
-  // metres). The union of sampled network 59060 comes out 1.4e-5 m^2 larger
-  // than the sum of its 17 pieces (236 m^2), presumably rounding where a
-  // sheared junction meets its corridors, hence a relative 1e-6 rather than
-  // exact equality.
-  double pieces_area = 0;
-  for (const BPolygon& p : pieces) pieces_area += bg::area(p);
-  const auto lost_area = [&](const BMultiPolygon& m) { return std::abs(bg::area(m) - pieces_area) > 1e-6 * std::max(1.0, pieces_area); };
-  BMultiPolygon multi = Union(pieces);
-  if (lost_area(multi)) {
-    std::reverse(pieces.begin(), pieces.end());
-    multi = Union(pieces);
-    if (lost_area(multi)) throw std::logic_error("BuildFloorPlan: the union of the layout pieces lost area (Boost.Geometry degenerate case)");
-  }
+  std::vector<std::vector<Vec2>> pieces;
+  for (const NodeGeometry& node : geometry.nodes)
+    if (node.junction.size() >= 3) pieces.push_back(node.junction);
+  for (const auto& c : geometry.corridors) pieces.push_back({c.begin(), c.end()});
+  const BMultiPolygon multi = TileUnion(pieces);
   FloorPlan plan = FromMulti(multi, options);
   // The canonical frame: origin at node a of edge 0, x along that edge.
   const GraphEdge& e0 = spec.graph.edges.front();
@@ -207,6 +264,20 @@ FloorPlan BuildFloorPlan(const WorldSpec& spec, const LayoutGeometry& geometry, 
   const Vec2 u = (b - a).normalized();
   const Rigid2 T_world_canon{a.x(), a.y(), std::atan2(u.y(), u.x())};
   CanonicalOrder(plan, T_world_canon.Inverse());
+  // A guard, not a rule: validated layouts tile the plane without overlap, so
+  // the union is a valid multipolygon (simple rings, disjoint regions).
+  BMultiPolygon check;
+  for (const Polygon2& region : plan.regions) {
+    BPolygon poly = detail::ToBoost(region.outer);
+    for (const auto& h : region.holes) {
+      poly.inners().emplace_back();
+      for (const Vec2& p : h) bg::append(poly.inners().back(), BPoint(p.x(), p.y()));
+      bg::append(poly.inners().back(), BPoint(h[0].x(), h[0].y()));
+    }
+    check.push_back(std::move(poly));
+  }
+  std::string reason;
+  if (!bg::is_valid(check, reason)) throw std::logic_error("BuildFloorPlan: the layout pieces overlap (" + reason + ")");
   return plan;
 }
 

@@ -169,17 +169,29 @@ void BuildJunction(const Vec2& p, NodeGeometry& node, const LayoutOptions& o) {
     a.mouth_right = p + a.mouth * a.u - a.half_width * Perp(a.u);
     a.mouth_left = p + a.mouth * a.u + a.half_width * Perp(a.u);
   }
+  // A gap corner at an arm's mouth (a right angle, whatever the rotation) is
+  // that mouth's corner: the junction polygon and the corridor rectangle
+  // must share it bit for bit. Computed twice (Meet, and node + mouth u +-
+  // h Perp(u)) the two differ by rounding, and the union of pieces whose
+  // shared edge ends 1e-16 m apart keeps a zero-width slit between them
+  // (issue 11: an L rotated 2.5 degrees came out as two regions).
+  const double snap = o.vertex_snap_tolerance;
+  for (std::size_t k = 0; k < n && n >= 2; ++k)
+    for (const Vec2& c : gap_vertex[k]) {
+      if ((arms[k].mouth_left - c).norm() <= snap) arms[k].mouth_left = c;
+      if ((arms[(k + 1) % n].mouth_right - c).norm() <= snap) arms[(k + 1) % n].mouth_right = c;
+    }
   node.junction.clear();
   if (n < 2) return;
   auto push = [&](const Vec2& q) {
-    if (node.junction.empty() || (node.junction.back() - q).norm() > 1e-12) node.junction.push_back(q);
+    if (node.junction.empty() || (node.junction.back() - q).norm() > snap) node.junction.push_back(q);
   };
   for (std::size_t k = 0; k < n; ++k) {
     push(arms[k].mouth_right);
     push(arms[k].mouth_left);
     for (const Vec2& c : gap_vertex[k]) push(c);
   }
-  while (node.junction.size() > 1 && (node.junction.back() - node.junction.front()).norm() <= 1e-12) node.junction.pop_back();
+  while (node.junction.size() > 1 && (node.junction.back() - node.junction.front()).norm() <= snap) node.junction.pop_back();
 }
 
 void CheckSeparation(const LayoutGraph& graph, const Graph& g, const LayoutGeometry& geo, const LayoutOptions& o) {
@@ -238,6 +250,7 @@ bool LayoutOptions::IsValid(std::string* why) const {
   if (!(max_size > 0)) return fail("max_size must be > 0");
   if (!(min_width > 0 && min_width < max_size)) return fail("min_width must be in (0, max_size)");
   if (!(max_coordinate > 0)) return fail("max_coordinate must be > 0");
+  if (!(vertex_snap_tolerance >= 0 && vertex_snap_tolerance < min_wall_thickness)) return fail("vertex_snap_tolerance must be in [0, min_wall_thickness)");
   return true;
 }
 

@@ -39,6 +39,9 @@ struct LayoutOptions {
   // Node coordinates beyond +-this are rejected (metres), keeping the
   // polygon union well inside double precision.
   double max_coordinate = 1e4;
+  // Polygon vertices of one node closer than this are one vertex, shared bit
+  // for bit by the junction polygon and the corridor rectangles (metres).
+  double vertex_snap_tolerance = 1e-9;
   bool IsValid(std::string* why) const;
 };
 

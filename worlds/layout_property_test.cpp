@@ -237,7 +237,10 @@ TEST(WorldsLayout, CentrelinesTrimmedToTheMouths) {
 TEST(WorldsLayout, SampledNetwork59060Generates) {
   const World w = GenerateLayout(SampleSpec("network", 59060));
   EXPECT_NEAR(Area(w.free_space), 235.8308, 1e-3);
-  EXPECT_EQ(w.truth.walls.size(), 19u);
+  // 18 walls: Boost.Geometry's union moved two vertices of one straight wall
+  // across a side opening by 1e-7 m and the truth split it into two walls
+  // (19); the exact union of the tiling keeps it one wall of two segments.
+  EXPECT_EQ(w.truth.walls.size(), 18u);
 }
 
 }  // namespace
