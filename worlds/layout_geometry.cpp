@@ -105,9 +105,9 @@ NodeKind KindOfArms(const LayoutGraph& graph, const std::vector<ArmGeometry>& ar
   auto other_id = [&](std::size_t k) { return std::to_string(graph.nodes[static_cast<std::size_t>(arms[k].other)].id); };
   for (std::size_t k = 0; k < n && n > 1; ++k) {
     const double gap = Gap(arms, k);
-    if (gap < o.min_branch_angle)
+    if (gap < o.min_branch_angle - o.angle_tolerance)
       ThrowInputError(where, "the edges to nodes " + other_id(k) + " and " + other_id((k + 1) % n) + " overlap (branch angle " +
-                                 Deg(gap) + " < " + Deg(o.min_branch_angle) + ")");
+                                 Deg(gap) + "; at least " + Deg(o.min_branch_angle) + " allowed)");
   }
   int collinear = 0;
   for (std::size_t k = 0; k < n; ++k)
@@ -115,7 +115,7 @@ NodeKind KindOfArms(const LayoutGraph& graph, const std::vector<ArmGeometry>& ar
       const double dev = StraightDeviation(arms[k].u, arms[m].u);
       if (dev <= o.collinear_tolerance) {
         ++collinear;
-      } else if (dev < o.min_turn) {
+      } else if (dev < o.min_turn - o.angle_tolerance) {
         ThrowInputError(where, "the edges to nodes " + other_id(k) + " and " + other_id(m) + " are nearly collinear (" + Deg(dev) +
                                    " from straight; make them straight or turn by at least " + Deg(o.min_turn) + ")");
       }
@@ -194,6 +194,19 @@ void BuildJunction(const Vec2& p, NodeGeometry& node, const LayoutOptions& o) {
   while (node.junction.size() > 1 && (node.junction.back() - node.junction.front()).norm() <= snap) node.junction.pop_back();
 }
 
+// True when an edge whose mouths meet (no corridor left between them, a
+// jog) joins a node of `p` to a node of `q`.
+bool JoinedAtMouths(const Graph& g, const LayoutGeometry& geo, const std::vector<std::size_t>& p, const std::vector<std::size_t>& q,
+                    const LayoutOptions& o) {
+  for (std::size_t e = 0; e < g.a.size(); ++e) {
+    if (geo.trimmed_centrelines[e].length() > o.length_tolerance) continue;
+    for (std::size_t i : p)
+      for (std::size_t j : q)
+        if ((g.a[e] == i && g.b[e] == j) || (g.a[e] == j && g.b[e] == i)) return true;
+  }
+  return false;
+}
+
 void CheckSeparation(const LayoutGraph& graph, const Graph& g, const LayoutGeometry& geo, const LayoutOptions& o) {
   using detail::BPolygon;
   struct Piece {
@@ -222,6 +235,18 @@ void CheckSeparation(const LayoutGraph& graph, const Graph& g, const LayoutGeome
       for (std::size_t a : pieces[x].nodes)
         for (std::size_t b : pieces[y].nodes) shared = shared || a == b;
       if (shared || far_apart(pieces[x], pieces[y])) continue;
+      // The pieces of two junctions whose mouths meet (a jog) touch at that
+      // mouth and its corners; they must not overlap.
+      if (JoinedAtMouths(g, geo, pieces[x].nodes, pieces[y].nodes, o)) {
+        std::vector<BPolygon> overlap;
+        detail::bg::intersection(pieces[x].poly, pieces[y].poly, overlap);
+        double area = 0;
+        for (const BPolygon& q : overlap) area += detail::bg::area(q);
+        if (area > o.length_tolerance)
+          ThrowInputError(pieces[x].name.rfind("the junction", 0) == 0 ? NodePath(pieces[x].nodes[0]) : pieces[x].name,
+                          "overlaps " + pieces[y].name + " (junctions whose mouths meet may touch, not overlap)");
+        continue;
+      }
       const double dist = detail::bg::distance(pieces[x].poly, pieces[y].poly);
       if (dist < o.min_wall_thickness) {
         // Name the later piece: edges come after junctions, so an edge is named first.
@@ -250,6 +275,8 @@ bool LayoutOptions::IsValid(std::string* why) const {
   if (!(max_size > 0)) return fail("max_size must be > 0");
   if (!(min_width > 0 && min_width < max_size)) return fail("min_width must be in (0, max_size)");
   if (!(max_coordinate > 0)) return fail("max_coordinate must be > 0");
+  if (!(angle_tolerance >= 0 && angle_tolerance < min_turn)) return fail("angle_tolerance must be in [0, min_turn)");
+  if (!(length_tolerance >= 0 && length_tolerance < min_corridor_length)) return fail("length_tolerance must be in [0, min_corridor_length)");
   if (!(vertex_snap_tolerance >= 0 && vertex_snap_tolerance < min_wall_thickness)) return fail("vertex_snap_tolerance must be in [0, min_wall_thickness)");
   return true;
 }
@@ -315,10 +342,14 @@ LayoutGeometry ComputeLayoutGeometry(const WorldSpec& spec, const LayoutOptions&
     HALLWAY_CHECK(at_a && at_b) << "edge " << e << " lost its arms";
     const double length = (graph.nodes[g.b[e]].p - graph.nodes[g.a[e]].p).norm();
     const double left = length - at_a->mouth - at_b->mouth;
-    if (left < options.min_corridor_length)
+    // Two junctions' mouths may meet (a jog); a junction and a dead end keep
+    // a stub of corridor between them.
+    const bool two_junctions = geo.nodes[g.a[e]].kind != NodeKind::kDeadEnd && geo.nodes[g.b[e]].kind != NodeKind::kDeadEnd;
+    const double need = two_junctions ? 0.0 : options.min_corridor_length;
+    if (left < need - options.length_tolerance)
       ThrowInputError(EdgePath(e), "too short for its junctions (" + Num(length) + " m long; the junctions at its ends take " +
-                                       Num(at_a->mouth) + " m and " + Num(at_b->mouth) + " m, and at least " +
-                                       Num(options.min_corridor_length) + " m must remain)");
+                                       Num(at_a->mouth) + " m and " + Num(at_b->mouth) + " m, and at least " + Num(need) +
+                                       " m must remain" + (two_junctions ? ": the mouths may meet, not overlap)" : ")"));
     geo.corridors[e] = {at_a->mouth_right, at_b->mouth_left, at_b->mouth_right, at_a->mouth_left};
     const Vec2 pa = graph.nodes[g.a[e]].p, pb = graph.nodes[g.b[e]].p;
     geo.trimmed_centrelines[e] = {pa + at_a->mouth * at_a->u, pb + at_b->mouth * at_b->u};

@@ -25,9 +25,15 @@ struct LayoutOptions {
   // Arms that are not collinear must turn by at least this from straight
   // (radians); in between, the kind of the node would be ambiguous.
   double min_turn = 10.0 * 3.14159265358979323846 / 180.0;
-  // At least this much plain corridor must remain between the junction
-  // regions at the two ends of an edge (metres).
+  // At least this much plain corridor must remain between a junction region
+  // and the dead end at the other end of its edge (metres). Between two
+  // junctions none need remain: their mouths may meet (a jog), but not pass.
   double min_corridor_length = 0.5;
+  // The angle limits above (min_branch_angle, min_turn) and the lengths
+  // (min_corridor_length, and mouths meeting) hold within these tolerances:
+  // a Y built at exactly 30 degrees computes its gap as 29.999999999999996.
+  double angle_tolerance = 1e-9;   // radians
+  double length_tolerance = 1e-9;  // metres
   // Pieces of the layout that share no node must stay this far apart, so
   // every wall between them is at least this thick (metres).
   double min_wall_thickness = 0.1;

@@ -137,7 +137,7 @@ bool SameLine(const Line2& a, const Line2& b, double tol) {
 
 RC_GTEST_PROP(WorldsLayoutProperty, RigidMotionMovesTheTruth, ()) {
   const Rigid2 T{*rc::gen::inRange(-100, 100) * 0.37, *rc::gen::inRange(-100, 100) * 0.41,
-                 *rc::gen::inRange(-180, 180) * std::numbers::pi / 180.0 + 0.001};
+                 *rc::gen::inRange(-1800, 1800) * std::numbers::pi / 1800.0};  // 0.1 deg steps, right angles included
   for (const WorldSpec& spec : SpecsOfEveryKind()) {
     WorldSpec moved = spec;
     for (GraphNode& n : moved.graph.nodes) n.p = T * n.p;

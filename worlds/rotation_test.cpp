@@ -5,7 +5,9 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include "engine/model/psm.h"
 #include "worlds/floorplan.h"
 #include "worlds/generate.h"
 #include "worlds/layout_test_util.h"
@@ -111,6 +113,35 @@ TEST(WorldsRotation, LongChainKeepsItsArea) {
   const World w = GenerateLayout(Zigzag(721, 6.0));
   EXPECT_EQ(w.truth.walls.size(), static_cast<std::size_t>(4 + 2 * 719));
   EXPECT_GT(ThinnestCorner(w.free_space), 1e-3);
+}
+
+// A world and its rigid motions give the same truth up to that motion: the
+// same walls (by id), segments and endpoint types, for right-angled layouts
+// (where Boost's union failed) and a zigzag, at any rotation in 0.1-degree
+// steps and any translation.
+RC_GTEST_PROP(WorldsRotationProperty, RigidMotionOfRightAngledLayoutsMovesTheTruth, ()) {
+  const Rigid2 T{*rc::gen::inRange(-1000, 1000) * 0.37, *rc::gen::inRange(-1000, 1000) * 0.41,
+                 *rc::gen::inRange(-1800, 1800) * kPi / 1800.0};
+  for (const WorldSpec& spec : {L10(), T10(), Plus10(), Zigzag(7, 6.0)}) {
+    WorldSpec moved = spec;
+    for (GraphNode& n : moved.graph.nodes) n.p = T * n.p;
+    const Psm expected = Transform(GenerateLayout(spec).truth, T);
+    const World w = GenerateLayout(moved);
+    const Psm& actual = w.truth;
+    RC_ASSERT(ThinnestCorner(w.free_space) > 1e-3);
+    RC_ASSERT(actual.walls.size() == expected.walls.size());
+    for (std::size_t i = 0; i < actual.walls.size(); ++i) {
+      const Wall& a = actual.walls[i];
+      const Wall& e = expected.walls[i];
+      RC_ASSERT(a.segments.size() == e.segments.size());
+      for (std::size_t j = 0; j < a.segments.size(); ++j) {
+        RC_ASSERT((a.segments[j].first.p - e.segments[j].first.p).norm() <= 1e-6);
+        RC_ASSERT((a.segments[j].second.p - e.segments[j].second.p).norm() <= 1e-6);
+        RC_ASSERT(a.segments[j].first.type == e.segments[j].first.type);
+        RC_ASSERT(a.segments[j].second.type == e.segments[j].second.type);
+      }
+    }
+  }
 }
 
 }  // namespace

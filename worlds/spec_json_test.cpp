@@ -174,7 +174,7 @@ TEST(WorldsSpecJson, RejectsBranchesAtTooSmallAnAngle) {
   const WorldSpec spec = MakeSpec(
       "T", {{0, NodeKind::kT, 0, 0}, {1, kDE, 10, 0}, {2, kDE, -10, 0}, {3, kDE, 10 * std::cos(a), 10 * std::sin(a)}},
       {{0, 1, 2.0}, {0, 2, 2.0}, {0, 3, 2.0}});
-  EXPECT_EQ(ErrorOf(spec), "graph.nodes[0]: the edges to nodes 1 and 3 overlap (branch angle 20 deg < 30 deg)");
+  EXPECT_EQ(ErrorOf(spec), "graph.nodes[0]: the edges to nodes 1 and 3 overlap (branch angle 20 deg; at least 30 deg allowed)");
 }
 
 TEST(WorldsSpecJson, RejectsNearlyCollinearArms) {
