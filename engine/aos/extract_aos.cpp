@@ -383,10 +383,37 @@ class Extractor {
 
   // True when a and b travel within similar_gateway_angle of each other and
   // come within similar_gateway_offset: one mouth found twice.
+  //
+  // Two determined gateways of full knowledge (observed mouths; frontiers
+  // keep the distance rule) that share one end and no other are two gaps
+  // side by side (the mouths of the two arms of an acute fork, 30 - 50 deg
+  // apart, meet at the corner between the arms) unless their other ends lie
+  // on one wall segment (a skew branch cut along the main wall and across
+  // the branch: one gap). Touching is not "the same gap".
   bool Close(const Cand& a, const Cand& b) const {
     const double nominal = o_.robot_width;
-    return a.psi_v.dot(b.psi_v) >= cos_similar_ &&
-           SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
+    if (a.psi_v.dot(b.psi_v) < cos_similar_) return false;
+    if (a.has_p2 && b.has_p2 && a.full_knowledge && b.full_knowledge) {
+      const double tol = o_.corner_tolerance;
+      const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+          if ((ea[i] - eb[j]).norm() >= tol) continue;
+          const Vec2& x = ea[1 - i];
+          const Vec2& y = eb[1 - j];
+          if ((x - y).norm() < tol) return true;  // the same segment
+          return OnOneSegment(x, y);
+        }
+    }
+    return SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
+  }
+
+  // True when x and y lie on one wall segment.
+  bool OnOneSegment(const Vec2& x, const Vec2& y) const {
+    const double tol = o_.corner_tolerance;
+    for (const Seg& s : segs_)
+      if (DistanceToSegment(x, {s.a, s.b}) < tol && DistanceToSegment(y, {s.a, s.b}) < tol) return true;
+    return false;
   }
 
   // True when one of a and b is undetermined, anchored at an end of a wall

@@ -159,6 +159,34 @@ TEST(AosExtract, SymmetricYHasThreePaths) {
     }
 }
 
+// Issue 11: at a Y whose two branches are 30 - 50 deg apart the two mouths
+// meet at the corner between the branches, and the similar-gateway rule took
+// the touching mouths for one gap (30 - 32 deg: a branch missing; 35 - 45:
+// one branch typed exiting). Each is its own gap: 3 observed, and the star of
+// the mirror-symmetric fork is mirror-symmetric about the fork's bisector.
+TEST(AosExtract, AcuteYHasBothBranchesObserved) {
+  for (double deg : {30.0, 31.0, 32.0, 35.0, 40.0, 45.0, 49.0}) {
+    const double g = deg * kPi / 180;
+    const Aos aos = Extract(Junction({0, g, kPi + g / 2}), {0, 0, 0});
+    std::vector<double> observed;
+    for (const auto& o : aos.opportunities)
+      if (o.type == OT::kObserved) observed.push_back(o.gateway.psi);
+    ASSERT_EQ(observed.size(), 3u) << deg << " deg: " << DumpJson(ToJson(aos));
+    for (double want : {0.0, g, WrapAngle(kPi + g / 2)}) {
+      bool found = false;
+      for (double psi : observed) found = found || std::abs(WrapAngle(psi - want)) < 1e-6;
+      EXPECT_TRUE(found) << deg << " deg: no observed opportunity along " << want;
+    }
+    // Mirror symmetry about the bisector at g / 2: psi -> g - psi.
+    for (const auto& o : aos.opportunities) {
+      bool mirrored = false;
+      for (const auto& m : aos.opportunities)
+        mirrored = mirrored || (m.type == o.type && std::abs(WrapAngle(g - o.gateway.psi - m.gateway.psi)) < 1e-6);
+      EXPECT_TRUE(mirrored) << deg << " deg: psi " << o.gateway.psi << " has no mirror image";
+    }
+  }
+}
+
 TEST(AosExtract, SkewBranchGivesOneOpportunityAlongTheBranch) {
   // A straight corridor (0 and 180 deg) with a branch at 60 deg.
   const Aos aos = Extract(Junction({0, kPi / 3, kPi}), {0, 0, 0});
@@ -329,10 +357,23 @@ TEST(AosExtract, HeadingDoesNotMatter) {
   EXPECT_EQ(Types(a), Types(b));
 }
 
+// The star of an empty Psm (nothing observed yet: a sequence starting close
+// to a wall whose foot is below the image) is empty: no opportunity, no path,
+// at a place (not on a path). So is the star of a robot whose field holds no
+// wall and no unexplained arc crossing an element (every wall far away).
 TEST(AosExtract, EmptyModelGivesEmptyStar) {
-  const Aos aos = ExtractAos(Psm{}, {0, 0, 0});
+  for (const Pose2& at : {Pose2{0, 0, 0}, Pose2{12.5, -3, 2}}) {
+    const Aos aos = ExtractAos(Psm{}, at);
+    EXPECT_TRUE(aos.opportunities.empty());
+    EXPECT_EQ(aos.paths, 0);
+    EXPECT_TRUE(aos.AtPlace());
+    EXPECT_TRUE(ExpectAosInvariants(Psm{}, at, aos));
+  }
+  // Only a wall far outside the field: nothing anchors or bounds an arc.
+  const Psm far = Corridor(30, 40);
+  const Aos aos = ExtractAos(far, {0, 0, 0});
   EXPECT_TRUE(aos.opportunities.empty());
-  EXPECT_EQ(aos.paths, 0);
+  EXPECT_TRUE(aos.AtPlace());
 }
 
 TEST(AosExtract, InvalidOptionsAreInputErrors) {
