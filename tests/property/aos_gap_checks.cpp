@@ -1,0 +1,97 @@
+#include "tests/property/aos_gap_checks.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "engine/geometry/line2.h"
+
+namespace hallway::aos_testing {
+namespace {
+
+constexpr double kTol = 1e-4;  // the AOS corner tolerance: touching at a corner is not crossing
+constexpr double kSameAngle = std::numbers::pi / 180.0;
+constexpr double kSameGap = 0.5;
+
+bool Navigable(const Opportunity& o) { return o.type != OpportunityType::kUnnavigable; }
+
+bool ProperlyCrosses(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
+  const Vec2 d = q - p, e = b - a;
+  const double den = Cross(d, e);
+  const double dl = d.norm(), el = e.norm();
+  if (std::abs(den) <= 1e-12 * dl * el) return false;
+  const double t = Cross(a - p, e) / den, s = Cross(a - p, d) / den;
+  return t * dl > kTol && (1 - t) * dl > kTol && s * el > kTol && (1 - s) * el > kTol;
+}
+
+bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
+  for (const Wall& w : psm.walls)
+    for (const WallSegment& s : w.segments)
+      if (ProperlyCrosses(p, q, s.first.p, s.second.p)) return true;
+  return false;
+}
+
+double GapDistance(const Gateway& a, const Gateway& b) {
+  const Vec2 a2 = a.p2.value_or(a.p1), b2 = b.p2.value_or(b.p1);
+  return std::min({DistanceToSegment(a.p1, {b.p1, b2}), DistanceToSegment(a2, {b.p1, b2}), DistanceToSegment(b.p1, {a.p1, a2}),
+                   DistanceToSegment(b2, {a.p1, a2})});
+}
+
+std::string Describe(const char* what, const Opportunity& o) {
+  std::ostringstream s;
+  s.precision(6);
+  s << what << ": " << ToString(o.type) << " psi " << o.gateway.psi << " p1 " << o.gateway.p1.transpose();
+  if (o.gateway.p2) s << " p2 " << o.gateway.p2->transpose();
+  return s.str();
+}
+
+}  // namespace
+
+void GapViolations::Add(const GapViolations& o) {
+  wall_crossings += o.wall_crossings;
+  behind_wall += o.behind_wall;
+  duplicates += o.duplicates;
+  same_direction += o.same_direction;
+  if (first.empty()) first = o.first;
+}
+
+GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos) {
+  GapViolations v;
+  const Vec2 r = robot.position();
+  const auto& ops = aos.opportunities;
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const Opportunity& o = ops[i];
+    if (!Navigable(o)) continue;
+    const Gateway& g = o.gateway;
+    if (g.p2 && CrossesAWall(knowledge, g.p1, *g.p2)) {
+      ++v.wall_crossings;
+      if (v.first.empty()) v.first = Describe("crosses an observed wall", o);
+    }
+    // The centre of a determined gateway; just past p1 along it otherwise
+    // (the undetermined gateway runs perpendicular to psi).
+    const Vec2 along = UnitVector(g.psi + std::numbers::pi / 2);
+    Vec2 centre = g.p2 ? Vec2(0.5 * (g.p1 + *g.p2)) : Vec2(g.p1);
+    if (!g.p2) {
+      // Of the two sides of p1 the one that is not behind a wall.
+      const Vec2 c1 = g.p1 + 0.3 * along, c2 = g.p1 - 0.3 * along;
+      centre = CrossesAWall(knowledge, r, c1) ? c2 : c1;
+    }
+    if (CrossesAWall(knowledge, r, centre)) {
+      ++v.behind_wall;
+      if (v.first.empty()) v.first = Describe("behind an observed wall", o);
+    }
+    for (std::size_t j = i + 1; j < ops.size(); ++j) {
+      const Opportunity& p = ops[j];
+      if (!Navigable(p) || p.path == o.path) continue;
+      if (std::abs(WrapAngle(p.gateway.psi - g.psi)) >= kSameAngle) continue;
+      ++v.same_direction;
+      if (GapDistance(g, p.gateway) <= kSameGap) {
+        ++v.duplicates;
+        if (v.first.empty()) v.first = Describe("duplicate", o) + " / " + Describe("and", p);
+      }
+    }
+  }
+  return v;
+}
+
+}  // namespace hallway::aos_testing

@@ -1,0 +1,35 @@
+#pragma once
+// Checks of a star against the knowledge it was extracted from (issue 11),
+// counted rather than asserted so that one sweep can report every kind:
+//  - wall_crossings: a navigable gateway with both ends that properly crosses
+//    an observed wall segment (a gateway lies in free space);
+//  - behind_wall: a navigable gateway whose centre the robot cannot see
+//    without properly crossing an observed wall (an exiting gateway in solid
+//    space behind a wall that has been observed);
+//  - duplicates: two navigable opportunities on different paths whose
+//    directions are within 1 degree and whose gateways come within 0.5 m:
+//    one way through one gap given twice;
+//  - same_direction: two navigable opportunities on different paths within
+//    1 degree of each other, however far apart (reported, not a property:
+//    two parallel side openings legitimately point the same way).
+#include <string>
+
+#include "engine/geometry/pose2.h"
+#include "engine/model/aos.h"
+#include "engine/model/psm.h"
+
+namespace hallway::aos_testing {
+
+struct GapViolations {
+  long wall_crossings = 0;
+  long behind_wall = 0;
+  long duplicates = 0;
+  long same_direction = 0;
+  std::string first;  // a description of the first violation (not same_direction)
+  long Properties() const { return wall_crossings + behind_wall + duplicates; }
+  void Add(const GapViolations& o);
+};
+
+GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos);
+
+}  // namespace hallway::aos_testing
