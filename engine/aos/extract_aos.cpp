@@ -664,8 +664,10 @@ class Extractor {
     // direction met before any wall: the arc only leads up to that mouth
     // (the part of the robot's region between the circle and a mouth whose
     // far end lies outside the field), so it is that way again.
-    auto leads_to_gateway = [&](const Cand& e) {
-      const Vec2 from = e.Centre(nominal);
+    // The rays start at the gateway's centre and, for a determined one, at
+    // its quarter points: an exiting gateway that overlaps a mouth only in
+    // part (its centre beside the mouth) leads that way too.
+    auto leads_from = [&](const Cand& e, const Vec2& from) {
       double wall = std::numeric_limits<double>::infinity();
       for (const Seg& s : segs_)
         if (auto t = RayHit(from, e.psi_v, s.a, s.b, o_.corner_tolerance); t && *t < wall) wall = *t;
@@ -673,6 +675,11 @@ class Extractor {
         if (c.psi_v.dot(e.psi_v) >= cos_similar_)
           if (auto t = RayHit(from, e.psi_v, c.p1, c.FarEnd(nominal), o_.corner_tolerance); t && *t < wall) return true;
       return false;
+    };
+    auto leads_to_gateway = [&](const Cand& e) {
+      if (leads_from(e, e.Centre(nominal))) return true;
+      if (!e.has_p2) return false;
+      return leads_from(e, 0.75 * e.p1 + 0.25 * e.p2) || leads_from(e, 0.25 * e.p1 + 0.75 * e.p2);
     };
     std::size_t out = 0;
     for (std::size_t i = 0; i < exiting_.size(); ++i) {

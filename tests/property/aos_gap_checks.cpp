@@ -53,6 +53,7 @@ void GapViolations::Add(const GapViolations& o) {
   duplicates += o.duplicates;
   same_direction += o.same_direction;
   if (first.empty()) first = o.first;
+  if (first_same.empty()) first_same = o.first_same;
 }
 
 GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos) {
@@ -85,6 +86,7 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
       if (!Navigable(p) || p.path == o.path) continue;
       if (std::abs(WrapAngle(p.gateway.psi - g.psi)) >= kSameAngle) continue;
       ++v.same_direction;
+      if (v.first_same.empty()) v.first_same = Describe("same direction", o) + " / " + Describe("and", p);
       if (GapDistance(g, p.gateway) <= kSameGap) {
         ++v.duplicates;
         if (v.first.empty()) v.first = Describe("duplicate", o) + " / " + Describe("and", p);

@@ -25,7 +25,8 @@ struct GapViolations {
   long behind_wall = 0;
   long duplicates = 0;
   long same_direction = 0;
-  std::string first;  // a description of the first violation (not same_direction)
+  std::string first;       // a description of the first violation (not same_direction)
+  std::string first_same;  // and of the first same_direction pair
   long Properties() const { return wall_crossings + behind_wall + duplicates; }
   void Add(const GapViolations& o);
 };

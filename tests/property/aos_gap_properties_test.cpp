@@ -129,6 +129,8 @@ void CheckWorldStars(const World& world, std::uint64_t seed, SweepResult& out) {
     const GapViolations v = CheckGaps(world.truth, at, ExtractAos(world.truth, at, o));
     if (v.Properties() > 0 && out.v.first.empty())
       out.v.first = v.first + "\n  at " + std::to_string(at.x) + "," + std::to_string(at.y) + " in\n" + DumpJson(ToJson(world.spec));
+    if (v.same_direction > 0 && out.v.first_same.empty())
+      out.v.first_same = v.first_same + "\n  at " + std::to_string(at.x) + "," + std::to_string(at.y) + " in " + DumpJson(ToJson(world.spec));
     out.v.Add(v);
     ++out.stars;
   }
@@ -147,6 +149,9 @@ void CheckSequence(const World& world, std::uint64_t seed, int max_frames, Sweep
     if (v.Properties() > 0 && out.v.first.empty())
       out.v.first = v.first + "\n  frame " + std::to_string(i) + " of the sequence (route auto, seed " + std::to_string(seed) + ") of\n" +
                     DumpJson(ToJson(world.spec));
+    if (v.same_direction > 0 && out.v.first_same.empty())
+      out.v.first_same = v.first_same + "\n  frame " + std::to_string(i) + " (route auto, seed " + std::to_string(seed) + ") of " +
+                         DumpJson(ToJson(world.spec));
     out.v.Add(v);
     ++out.frames;
   }
@@ -202,6 +207,7 @@ TEST(AosGapSweep, NavigableGatewaysInFreeSpaceAndOneGapOneOpportunity) {
               "  wall crossings %ld, behind an observed wall %ld, duplicates %ld (same direction on different paths, any distance: %ld)\n",
               r.worlds, r.refused, r.stars, r.sequences, r.frames, s, r.v.wall_crossings, r.v.behind_wall, r.v.duplicates,
               r.v.same_direction);
+  if (std::getenv("HALLWAY_SWEEP_SHOW_SAME")) std::printf("first same-direction pair: %s\n", r.v.first_same.c_str());
   EXPECT_EQ(r.v.wall_crossings, 0) << r.v.first;
   EXPECT_EQ(r.v.behind_wall, 0) << r.v.first;
   EXPECT_EQ(r.v.duplicates, 0) << r.v.first;
@@ -215,10 +221,15 @@ RC_GTEST_PROP(AosGapProperty, YSignatureAtEveryAcceptedBranchAngle, ()) {
   const int d0 = *rc::gen::inRange(300, 1651);
   const int d1 = *rc::gen::inRange(std::max(300, 1950 - d0), std::min(1650, 3300 - d0) + 1);
   const double g0 = d0 * kPi / 1800, g1 = d1 * kPi / 1800;
-  const double w = *rc::gen::inRange(90, 250) * 0.01;
+  const double w = *rc::gen::inRange(90, 190) * 0.01;
   // Off the +-pi seam, where the expected star orders an arm at -pi first
   // and the extraction (psi in (-pi, pi]) last.
   const Rigid2 T{0, 0, *rc::gen::inRange(-1800, 1800) * kPi / 1800 + 0.0123};
+  // The junction must fit in the field with the expected star's 0.3 m
+  // margin: the corner of a gap g lies h / sin(g / 2) from the node. Beyond,
+  // the mouths of two acute arms are rightly one exiting arc.
+  const AosOptions field;
+  for (double g : {g0, g1, 2 * kPi - g0 - g1}) RC_PRE(0.5 * w / std::sin(g / 2) <= field.field_radius - 0.3);
   const WorldSpec spec = Star("Y", NodeKind::kY, {0, g0, g0 + g1}, {w, w, w}, 12, T);
   RC_LOG() << DumpJson(ToJson(spec));
   const World world = GenerateLayout(spec);
