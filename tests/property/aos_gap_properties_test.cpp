@@ -65,11 +65,13 @@ WorldSpec Star(const std::string& layout, NodeKind kind, const std::vector<doubl
   return spec;
 }
 
-// Layouts outside the sampler's ranges (issue 11). Throws InputError for a
+// Layouts outside the sampler's ranges (issue 11): acute or wide Y, rotated
+// right-angled plus of mixed widths, T stems at 30 - 150 deg, L from 30 to
+// 170 deg, two L turns joined by a short connector, jogs. Throws InputError for a
 // draw the worlds refuse.
 WorldSpec StressSpec(std::uint64_t seed) {
   std::uint64_t s = seed * 7919 + 17;
-  const int kind = static_cast<int>(seed % 5);
+  const int kind = static_cast<int>(seed % 6);
   const Rigid2 T{Uniform(s, -20, 20), Uniform(s, -20, 20), Uniform(s, -kPi, kPi)};
   const double len = Uniform(s, 8, 14);
   auto width = [&] { return Uniform(s, 0.9, 5.0); };
@@ -90,6 +92,16 @@ WorldSpec StressSpec(std::uint64_t seed) {
     case 3: {  // L from a sharp turn to a 10-degree bend
       const double a = Uniform(s, 30, 170) * kPi / 180;
       return Star("L", NodeKind::kL, {0, a}, {width(), width()}, len + 3, T);
+    }
+    case 5: {  // two adjacent L turns joined by a short connector (a Z or a U)
+      const double w = Uniform(s, 0.9, 3), c = w + Uniform(s, 0.5, 4), side = Uniform(s, 0, 1) < 0.5 ? 1.0 : -1.0;
+      WorldSpec spec;
+      spec.layout = "network";
+      spec.ceiling_height = 2.5;
+      spec.graph.nodes = {Node(0, NodeKind::kL, T * Vec2(0, 0)), Node(1, NodeKind::kL, T * Vec2(0, c)),
+                          Node(2, NodeKind::kDeadEnd, T * Vec2(-len, 0)), Node(3, NodeKind::kDeadEnd, T * Vec2(side * len, c))};
+      spec.graph.edges = {{0, 1, w}, {0, 2, w}, {1, 3, Uniform(s, 0.9, 3)}};
+      return spec;
     }
     default: {  // a jog: two T junctions on opposite sides whose mouths meet
       const double w = Uniform(s, 0.9, 3), ws = Uniform(s, 0.9, 3), gap = ws;
