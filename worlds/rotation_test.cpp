@@ -97,6 +97,34 @@ WorldSpec Zigzag(int nodes, double step) {
   return MakeSpec("network", ns, es);
 }
 
+// A zigzag of 6 m steps: nodes at (6 i, 6 (i mod 2)), turning 90 degrees at
+// each L with its arms at 45 degrees to the axes (issue 11: with Boost's
+// union, 9 nodes gave 19 walls instead of 18, and 721 nodes were refused
+// with "the union of the layout pieces lost area").
+WorldSpec ZigzagAt45(int nodes) {
+  std::vector<NodeIn> ns;
+  std::vector<std::tuple<int, int, double>> es;
+  for (int i = 0; i < nodes; ++i) {
+    ns.push_back({i, i == 0 || i + 1 == nodes ? kDE : NodeKind::kL, 6.0 * i, 6.0 * (i % 2)});
+    if (i > 0) es.emplace_back(i - 1, i, 2.0);
+  }
+  return MakeSpec("network", ns, es);
+}
+
+TEST(WorldsRotation, ZigzagAt45DegreesHasTwoWallsPerTurn) {
+  for (int n = 3; n <= 11; ++n) {
+    const World w = GenerateLayout(ZigzagAt45(n));
+    EXPECT_EQ(w.truth.walls.size(), static_cast<std::size_t>(4 + 2 * (n - 2))) << n << " nodes";
+    EXPECT_GT(ThinnestCorner(w.free_space), 1e-3) << n << " nodes";
+  }
+}
+
+TEST(WorldsRotation, LongZigzagAt45DegreesGenerates) {
+  const World w = GenerateLayout(ZigzagAt45(721));
+  EXPECT_EQ(w.truth.walls.size(), static_cast<std::size_t>(4 + 2 * 719));
+  EXPECT_EQ(w.free_space.regions.size(), 1u);
+}
+
 TEST(WorldsRotation, ZigzagChainHasTwoWallsPerTurnMore) {
   // n nodes: n - 2 L turns; each turn adds one inner and one outer wall to
   // the two long walls and two end walls of a corridor.
