@@ -137,7 +137,7 @@ bool SameLine(const Line2& a, const Line2& b, double tol) {
 
 RC_GTEST_PROP(WorldsLayoutProperty, RigidMotionMovesTheTruth, ()) {
   const Rigid2 T{*rc::gen::inRange(-100, 100) * 0.37, *rc::gen::inRange(-100, 100) * 0.41,
-                 *rc::gen::inRange(-180, 180) * std::numbers::pi / 180.0 + 0.001};
+                 *rc::gen::inRange(-1800, 1800) * std::numbers::pi / 1800.0};  // 0.1 deg steps, right angles included
   for (const WorldSpec& spec : SpecsOfEveryKind()) {
     WorldSpec moved = spec;
     for (GraphNode& n : moved.graph.nodes) n.p = T * n.p;
@@ -237,7 +237,10 @@ TEST(WorldsLayout, CentrelinesTrimmedToTheMouths) {
 TEST(WorldsLayout, SampledNetwork59060Generates) {
   const World w = GenerateLayout(SampleSpec("network", 59060));
   EXPECT_NEAR(Area(w.free_space), 235.8308, 1e-3);
-  EXPECT_EQ(w.truth.walls.size(), 19u);
+  // 18 walls: Boost.Geometry's union moved two vertices of one straight wall
+  // across a side opening by 1e-7 m and the truth split it into two walls
+  // (19); the exact union of the tiling keeps it one wall of two segments.
+  EXPECT_EQ(w.truth.walls.size(), 18u);
 }
 
 }  // namespace

@@ -383,10 +383,37 @@ class Extractor {
 
   // True when a and b travel within similar_gateway_angle of each other and
   // come within similar_gateway_offset: one mouth found twice.
+  //
+  // Two determined gateways of full knowledge (observed mouths; frontiers
+  // keep the distance rule) that share one end and no other are two gaps
+  // side by side (the mouths of the two arms of an acute fork, 30 - 50 deg
+  // apart, meet at the corner between the arms) unless their other ends lie
+  // on one wall segment (a skew branch cut along the main wall and across
+  // the branch: one gap). Touching is not "the same gap".
   bool Close(const Cand& a, const Cand& b) const {
     const double nominal = o_.robot_width;
-    return a.psi_v.dot(b.psi_v) >= cos_similar_ &&
-           SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
+    if (a.psi_v.dot(b.psi_v) < cos_similar_) return false;
+    if (a.has_p2 && b.has_p2 && a.full_knowledge && b.full_knowledge) {
+      const double tol = o_.corner_tolerance;
+      const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+          if ((ea[i] - eb[j]).norm() >= tol) continue;
+          const Vec2& x = ea[1 - i];
+          const Vec2& y = eb[1 - j];
+          if ((x - y).norm() < tol) return true;  // the same segment
+          return OnOneSegment(x, y);
+        }
+    }
+    return SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
+  }
+
+  // True when x and y lie on one wall segment.
+  bool OnOneSegment(const Vec2& x, const Vec2& y) const {
+    const double tol = o_.corner_tolerance;
+    for (const Seg& s : segs_)
+      if (DistanceToSegment(x, {s.a, s.b}) < tol && DistanceToSegment(y, {s.a, s.b}) < tol) return true;
+    return false;
   }
 
   // True when one of a and b is undetermined, anchored at an end of a wall
@@ -637,8 +664,10 @@ class Extractor {
     // direction met before any wall: the arc only leads up to that mouth
     // (the part of the robot's region between the circle and a mouth whose
     // far end lies outside the field), so it is that way again.
-    auto leads_to_gateway = [&](const Cand& e) {
-      const Vec2 from = e.Centre(nominal);
+    // The rays start at the gateway's centre and, for a determined one, at
+    // its quarter points: an exiting gateway that overlaps a mouth only in
+    // part (its centre beside the mouth) leads that way too.
+    auto leads_from = [&](const Cand& e, const Vec2& from) {
       double wall = std::numeric_limits<double>::infinity();
       for (const Seg& s : segs_)
         if (auto t = RayHit(from, e.psi_v, s.a, s.b, o_.corner_tolerance); t && *t < wall) wall = *t;
@@ -646,6 +675,11 @@ class Extractor {
         if (c.psi_v.dot(e.psi_v) >= cos_similar_)
           if (auto t = RayHit(from, e.psi_v, c.p1, c.FarEnd(nominal), o_.corner_tolerance); t && *t < wall) return true;
       return false;
+    };
+    auto leads_to_gateway = [&](const Cand& e) {
+      if (leads_from(e, e.Centre(nominal))) return true;
+      if (!e.has_p2) return false;
+      return leads_from(e, 0.75 * e.p1 + 0.25 * e.p2) || leads_from(e, 0.25 * e.p1 + 0.75 * e.p2);
     };
     std::size_t out = 0;
     for (std::size_t i = 0; i < exiting_.size(); ++i) {
