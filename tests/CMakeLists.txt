@@ -3,11 +3,13 @@
 #   property/  RapidCheck properties over generated worlds (default run)
 #   e2e/       render -> sim -> engine end-to-end checks (*_slowtest.cpp: label "slow")
 #   cli/       the built `hallway` binary run as a child process (label "unit-cli")
+# (testing/invariants.cpp is hallway::checks, built in tools/sweep: no GoogleTest.)
 file(GLOB_RECURSE testing_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cpp)
+list(FILTER testing_sources EXCLUDE REGEX "/testing/invariants\\.cpp$")
 add_library(hallway_testing STATIC ${testing_sources})
 add_library(hallway::testing ALIAS hallway_testing)
 target_include_directories(hallway_testing PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hallway_testing PUBLIC hallway::engine GTest::gtest rapidcheck PRIVATE hallway::flags)
+target_link_libraries(hallway_testing PUBLIC hallway::checks hallway::engine GTest::gtest rapidcheck PRIVATE hallway::flags)
 
 # Every .cpp under property/ (tests and their helpers, such as the expected
 # AOS signatures derived from layout graphs).

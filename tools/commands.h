@@ -15,5 +15,6 @@ void AddBenchCommand(CLI::App& app);   // cmd_bench.cpp:  hallway bench NAME
 void AddRunCommand(CLI::App& app);     // cmd_run.cpp:    the engine over a sequence
 void AddEvalCommand(CLI::App& app);    // cmd_eval.cpp:   a run scored against the truth
 void AddVizCommand(CLI::App& app);     // cmd_viz.cpp:    pictures of an engine run
+void AddSweepCommand(CLI::App& app);   // cmd_sweep.cpp:  sweeps of sampled worlds, shards, shrinking
 
 }  // namespace hallway::tools

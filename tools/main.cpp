@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   hallway::tools::AddRunCommand(app);
   hallway::tools::AddEvalCommand(app);
   hallway::tools::AddVizCommand(app);
+  hallway::tools::AddSweepCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/testing/invariants.h"
+
 namespace hallway::testing {
 
 bool ExpectValidPsm(const Psm& psm) {
-  const auto why = ValidatePsm(psm);
-  EXPECT_FALSE(why.has_value()) << *why;
-  return !why.has_value();
+  const std::vector<Violation> violations = PsmViolations(psm);
+  for (const Violation& v : violations) ADD_FAILURE() << v.detail;
+  return violations.empty();
 }
 
 bool ExpectPsmNear(const Psm& actual, const Psm& expected, double tolerance) {

@@ -1,0 +1,224 @@
+#include "tools/sweep/case_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <thread>
+
+#include "engine/core/error.h"
+#include "engine/model/model_json.h"
+#include "sim/route.h"
+#include "sim/sequence_reader.h"
+#include "sim/sequence_writer.h"
+#include "sim/trajectory.h"
+#include "tests/testing/invariants.h"
+#include "worlds/generate.h"
+
+namespace hallway::sweep {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// What the truth of one frame holds, for people reading a failure.
+Json TruthFigures(const FrameTruth& truth, const Pose2& pose) {
+  int segments = 0;
+  for (const Wall& w : truth.psm.walls) segments += static_cast<int>(w.segments.size());
+  std::map<std::string, int> types;
+  for (const Opportunity& o : truth.aos.opportunities) ++types[ToString(o.type)];
+  return {{"pose", {pose.x, pose.y, pose.theta}},
+          {"walls", truth.psm.walls.size()},
+          {"segments", segments},
+          {"opportunities", truth.aos.opportunities.size()},
+          {"paths", truth.aos.paths},
+          {"at_place", truth.aos.AtPlace()},
+          {"types", types}};
+}
+
+Json FailureJson(const Failure& f) {
+  return {{"stage", f.stage}, {"rule", f.rule}, {"frame", f.frame}, {"detail", f.detail}};
+}
+
+}  // namespace
+
+StageOutcome TruthChecks::Run(const std::filesystem::path& sequence_dir, const World& /*world*/) const {
+  StageOutcome out;
+  const SequenceReader reader = SequenceReader::Open(sequence_dir);
+  int walls_last = 0, opportunities = 0;
+  for (int i = 0; i < reader.size(); ++i) {
+    const std::optional<FrameTruth> truth = reader.ReadTruth(i);
+    if (!truth) {
+      out.failures.push_back({"truth", "missing", i, "truth of frame " + std::to_string(i) + " missing"});
+      continue;
+    }
+    const Pose2 pose = reader.RobotPose(i);
+    std::vector<testing::Violation> found = testing::PsmViolations(truth->psm);
+    // The star's invariants assume a valid model (ExtractAos's precondition).
+    if (found.empty()) found = testing::AosInvariantViolations(truth->psm, pose, truth->aos);
+    for (testing::Violation& v : found) out.failures.push_back({"truth", v.rule, i, std::move(v.detail)});
+    if (!found.empty() && out.frame_figures.size() < 4) out.frame_figures[i] = TruthFigures(*truth, pose);
+    walls_last = static_cast<int>(truth->psm.walls.size());
+    opportunities += static_cast<int>(truth->aos.opportunities.size());
+  }
+  out.figures["truth_frames"] = reader.size();
+  out.figures["observed_walls"] = walls_last;
+  out.figures["mean_opportunities"] = reader.size() > 0 ? static_cast<double>(opportunities) / reader.size() : 0.0;
+  return out;
+}
+
+std::vector<std::unique_ptr<SequenceStage>> DefaultStages() {
+  std::vector<std::unique_ptr<SequenceStage>> stages;
+  stages.push_back(std::make_unique<TruthChecks>());
+  // The engine stage goes here once `hallway run` / `hallway eval` exist:
+  // stages.push_back(std::make_unique<EngineStage>());
+  return stages;
+}
+
+void AddFailure(CaseResult& result, Failure failure) {
+  if (result.passed) result.reason = failure.reason();
+  result.passed = false;
+  ++result.failure_counts[failure.reason()];
+  if (failure.frame >= 0 && !std::binary_search(result.failing_frames.begin(), result.failing_frames.end(), failure.frame))
+    result.failing_frames.insert(std::lower_bound(result.failing_frames.begin(), result.failing_frames.end(), failure.frame), failure.frame);
+  if (result.failures.size() < kMaxFailureDetails) result.failures.push_back(std::move(failure));
+}
+
+Json ToJson(const CaseResult& r) {
+  Json failures = Json::array();
+  for (const Failure& f : r.failures) failures.push_back(FailureJson(f));
+  return {{"schema", kResultSchema},
+          {"case", r.index},
+          {"family", r.family},
+          {"params", r.params},
+          {"bins", r.bins},
+          {"verdict", r.passed ? "pass" : "fail"},
+          {"reason", r.reason},
+          {"failures", failures},
+          {"failure_counts", r.failure_counts},
+          {"failing_frames", r.failing_frames},
+          {"first_failing_frame", r.first_failing_frame},
+          {"figures", r.figures},
+          {"times", r.times},
+          {"route", r.route}};
+}
+
+CaseResult CaseResultFromJson(const JsonReader& j) {
+  j.ExpectSchema(kResultSchema);
+  CaseResult r;
+  r.index = static_cast<int>(j.At("case").Int());
+  r.family = j.At("family").String();
+  for (const auto& [k, v] : j.At("params").value().items()) r.params[k] = j.At("params").At(k).Number();
+  for (const auto& [k, v] : j.At("bins").value().items()) r.bins[k] = static_cast<int>(j.At("bins").At(k).Int());
+  const std::string verdict = j.At("verdict").String();
+  if (verdict != "pass" && verdict != "fail") j.At("verdict").Fail("must be pass or fail");
+  r.passed = verdict == "pass";
+  r.reason = j.At("reason").String();
+  const JsonReader fs = j.At("failures");
+  for (std::size_t i = 0; i < fs.ArraySize(); ++i) {
+    const JsonReader f = fs.At(i);
+    r.failures.push_back({f.At("stage").String(), f.At("rule").String(), static_cast<int>(f.At("frame").Int()), f.At("detail").String()});
+  }
+  for (const auto& [k, v] : j.At("failure_counts").value().items()) r.failure_counts[k] = static_cast<int>(j.At("failure_counts").At(k).Int());
+  const JsonReader ff = j.At("failing_frames");
+  for (std::size_t i = 0; i < ff.ArraySize(); ++i) r.failing_frames.push_back(static_cast<int>(ff.At(i).Int()));
+  r.first_failing_frame = j.At("first_failing_frame").value();
+  for (const auto& [k, v] : j.At("figures").value().items()) r.figures[k] = j.At("figures").At(k).Number();
+  for (const auto& [k, v] : j.At("times").value().items()) r.times[k] = j.At("times").At(k).Number();
+  r.route = j.At("route").String();
+  return r;
+}
+
+CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, const std::vector<std::unique_ptr<SequenceStage>>& stages) {
+  const auto t_case = Clock::now();
+  CaseResult result;
+  result.index = c.index;
+  result.family = c.family;
+  result.params = c.params;
+  result.bins = c.bins;
+  if (c.testing.crash) std::abort();
+  if (c.testing.hang)
+    for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+  const auto finish = [&]() -> CaseResult {
+    result.times["total"] = Since(t_case);
+    return result;
+  };
+  try {
+    // gen
+    auto t0 = Clock::now();
+    World world;
+    try {
+      world = GenerateWorld(c.world);
+    } catch (const InputError& e) {
+      AddFailure(result, {"gen", "invalid", -1, e.what()});
+      return finish();
+    }
+    result.times["gen"] = Since(t0);
+    for (const auto& [k, v] : WorldFigures(c.world)) result.figures[k] = v;
+    result.figures["walls"] = static_cast<double>(world.truth.walls.size());
+    for (testing::Violation& v : testing::PsmViolations(world.truth)) AddFailure(result, {"world", v.rule, -1, v.detail});
+    if (c.testing.fail_above_nodes > 0 && static_cast<int>(c.world.graph.nodes.size()) > c.testing.fail_above_nodes)
+      AddFailure(result, {"inject", "nodes", -1,
+                          "injected check: " + std::to_string(c.world.graph.nodes.size()) + " nodes > " + std::to_string(c.testing.fail_above_nodes)});
+
+    // route
+    t0 = Clock::now();
+    const SequenceRequest request = c.Request();
+    try {
+      const Route route = RouteFromText(request.route, world.spec.graph, request.seed, "route");
+      result.route = route.ToString();
+      const Trajectory trajectory = PlanTrajectory(world.spec.graph, route, request.trajectory);
+      result.figures["route_nodes"] = static_cast<double>(route.nodes.size());
+      result.figures["route_frames"] = static_cast<double>(trajectory.frames().size());
+      if (const auto v = FindFreeSpaceViolation(trajectory, world.free_space, route, request.trajectory.margin)) {
+        const int frame = static_cast<int>(std::floor(v->t * request.trajectory.fps));
+        AddFailure(result, {"route", v->inside ? "margin" : "outside", frame < static_cast<int>(trajectory.frames().size()) ? frame : -1, v->message});
+        result.times["route"] = Since(t0);
+        return finish();
+      }
+    } catch (const NoRouteError& e) {
+      AddFailure(result, {"route", "no-route", -1, e.what()});
+      return finish();
+    } catch (const InputError& e) {
+      AddFailure(result, {"route", "invalid", -1, e.what()});
+      return finish();
+    }
+    result.times["route"] = Since(t0);
+
+    // sequence
+    t0 = Clock::now();
+    const std::filesystem::path seq = out_dir / "sequence";
+    try {
+      const SequenceSummary s = WriteSequence(world, request, seq);
+      result.figures["frames"] = s.frames;
+      result.times["render"] = s.seconds_render;
+      result.times["truth_track"] = s.seconds_truth;
+      result.times["encode"] = s.seconds_encode;
+    } catch (const InputError& e) {
+      AddFailure(result, {"sequence", "error", -1, e.what()});
+      return finish();
+    }
+    result.times["sequence"] = Since(t0);
+
+    // the stages on the written folder
+    std::map<int, Json> frame_figures;
+    for (const auto& stage : stages) {
+      t0 = Clock::now();
+      StageOutcome o = stage->Run(seq, world);
+      result.times[stage->name()] = Since(t0);
+      for (const auto& [k, v] : o.figures) result.figures[k] = v;
+      for (Failure& f : o.failures) AddFailure(result, std::move(f));
+      for (auto& [frame, figures] : o.frame_figures) frame_figures[frame][stage->name()] = std::move(figures);
+    }
+    if (!frame_figures.empty()) {
+      result.first_failing_frame = frame_figures.begin()->second;
+      result.first_failing_frame["frame"] = frame_figures.begin()->first;
+    }
+  } catch (const std::exception& e) {
+    AddFailure(result, {"error", "exception", -1, e.what()});
+  }
+  return finish();
+}
+
+}  // namespace hallway::sweep

@@ -1,0 +1,88 @@
+#pragma once
+// One case of a sweep, run in this process: gen -> route -> sequence ->
+// the stages that check the written sequence (the truth checks today; the
+// engine's `run` + `eval` plug in as another SequenceStage). Every failure
+// is recorded with its stage, rule and frame; the pipeline stops only where
+// a later stage cannot run (no world, no route, no sequence).
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/json_reader.h"
+#include "tools/sweep/sweep_spec.h"
+#include "worlds/world.h"
+
+namespace hallway::sweep {
+
+inline constexpr std::string_view kResultSchema = "hallway.sweep-result/1";
+
+struct Failure {
+  std::string stage;   // gen, world, inject, route, sequence, truth, engine, error, crash, timeout
+  std::string rule;    // e.g. "found-twice", "margin", "psm-invalid"
+  int frame = -1;      // -1: not tied to a frame
+  std::string detail;  // for people
+  std::string reason() const { return stage + "/" + rule; }
+};
+
+// What a stage found in a written sequence.
+struct StageOutcome {
+  std::vector<Failure> failures;
+  std::map<std::string, double> figures;
+  // The stage's figures of each failing frame (its first few).
+  std::map<int, Json> frame_figures;
+};
+
+// A check of a written sequence folder. The engine stage (engine issue:
+// `hallway run` then `hallway eval` on the folder, its verdicts and
+// accuracy figures) implements this interface next to TruthChecks.
+class SequenceStage {
+ public:
+  virtual ~SequenceStage() = default;
+  virtual std::string name() const = 0;
+  virtual StageOutcome Run(const std::filesystem::path& sequence_dir, const World& world) const = 0;
+};
+
+// The invariants of tests/testing on every frame's truth: the knowledge Psm
+// is valid and the truth Aos at the frame's pose keeps every AOS invariant.
+class TruthChecks final : public SequenceStage {
+ public:
+  std::string name() const override { return "truth"; }
+  StageOutcome Run(const std::filesystem::path& sequence_dir, const World& world) const override;
+};
+
+// The stages a case runs after its sequence is written, in order.
+std::vector<std::unique_ptr<SequenceStage>> DefaultStages();
+
+struct CaseResult {
+  int index = -1;
+  std::string family;
+  std::map<std::string, double> params;
+  std::map<std::string, int> bins;
+  bool passed = true;
+  std::string reason;                      // the first failure's stage/rule ("" when passed)
+  std::vector<Failure> failures;           // the first kMaxFailureDetails
+  std::map<std::string, int> failure_counts;  // every failure, by reason
+  std::vector<int> failing_frames;         // sorted
+  Json first_failing_frame;                // figures of the earliest failing frame, or null
+  std::map<std::string, double> figures;   // nodes, edges, frames, walls, ...
+  std::map<std::string, double> times;     // seconds per stage, and "total"
+  std::string route;                       // the node ids driven
+};
+
+inline constexpr std::size_t kMaxFailureDetails = 8;
+
+// Adds a failure (counts it; keeps its detail while fewer than kMaxFailureDetails).
+void AddFailure(CaseResult& result, Failure failure);
+
+Json ToJson(const CaseResult& result);
+CaseResult CaseResultFromJson(const JsonReader& reader);
+
+// Runs the case, writing its sequence to out_dir/sequence. Never throws
+// for a failing case: every error becomes a Failure.
+CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir,
+                   const std::vector<std::unique_ptr<SequenceStage>>& stages);
+
+}  // namespace hallway::sweep

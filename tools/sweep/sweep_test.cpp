@@ -1,0 +1,164 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "tools/sweep/case_run.h"
+#include "tools/sweep/shrink.h"
+#include "tools/sweep/summary.h"
+#include "tools/sweep/sweep_run.h"
+#include "tools/sweep/sweep_spec.h"
+#include "worlds/layout_geometry.h"
+
+namespace hallway::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+Sweep ExampleSweep(const char* name) { return ReadSweepFile(fs::path(HALLWAY_SOURCE_DIR) / "tools/sweep/examples" / name); }
+
+TEST(SweepSpec, CaseIsAPureFunctionOfSweepAndIndex) {
+  const Sweep s = ExampleSweep("rare-layouts.json");
+  for (int i : {0, 1, 17, 2099}) EXPECT_EQ(ToJson(SampleCase(s, i)).dump(), ToJson(SampleCase(s, i)).dump()) << i;
+  EXPECT_NE(ToJson(SampleCase(s, 0)).dump(), ToJson(SampleCase(s, 10)).dump());  // same family, other seed
+  Sweep other = s;
+  other.base_seed += 1;
+  EXPECT_NE(ToJson(SampleCase(s, 3)).dump(), ToJson(SampleCase(other, 3)).dump());
+}
+
+TEST(SweepSpec, EveryFamilyGivesValidWorldsWithinItsRanges) {
+  const Sweep s = ExampleSweep("rare-layouts.json");
+  const std::size_t f = s.families.size();
+  for (int i = 0; i < static_cast<int>(20 * f); ++i) {
+    const CaseSpec c = SampleCase(s, i);
+    const Family& fam = s.families[static_cast<std::size_t>(i) % f];
+    EXPECT_EQ(c.family, fam.name);
+    EXPECT_EQ(c.world.layout, fam.layout);
+    EXPECT_NO_THROW((void)ComputeLayoutGeometry(c.world)) << i;
+    for (const GraphEdge& e : c.world.graph.edges) {
+      EXPECT_GE(e.width, fam.width.lo);
+      EXPECT_LE(e.width, fam.width.hi);
+    }
+    EXPECT_GE(c.trajectory.max_frames, fam.frames.lo);
+    EXPECT_LE(c.trajectory.max_frames, fam.frames.hi);
+    for (const auto& [k, b] : c.bins) {
+      EXPECT_GE(b, 0) << k;
+      EXPECT_LT(b, kBins) << k;
+    }
+  }
+}
+
+TEST(SweepSpec, NetworkSizeFollowsRowsAndCols) {
+  Sweep s = ExampleSweep("small.json");
+  s.families = {s.families.back()};
+  s.families[0].rows = {3, 3};
+  s.families[0].cols = {4, 4};
+  s.cases = 5;
+  for (int i = 0; i < 5; ++i) EXPECT_GE(SampleCase(s, i).world.graph.nodes.size(), 12u);
+}
+
+TEST(SweepSpec, CaseFileRoundTrips) {
+  const CaseSpec c = SampleCase(ExampleSweep("rare-layouts.json"), 42);
+  const Json j = ToJson(c);
+  EXPECT_EQ(ToJson(CaseSpecFromJson(JsonReader(j, ""))).dump(), j.dump());
+}
+
+TEST(SweepSpec, BadSweepFilesAreRefusedNamingTheField) {
+  auto refuse = [](const std::string& text, const std::string& where) {
+    const Json j = Json::parse(text);
+    try {
+      (void)SweepFromJson(JsonReader(j, ""));
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = R"({"schema": "hallway.sweep/1", "name": "x", "base_seed": 1, "cases": 3, )";
+  refuse(head + R"("families": []})", "families");
+  refuse(head + R"("families": [{"name": "a", "layout": "star"}]})", "families[0].layout");
+  refuse(head + R"("families": [{"name": "a", "layout": "L", "width": [3, 1]}]})", "families[0].width");
+  refuse(head + R"("families": [{"name": "a", "layout": "L", "widht": 2}]})", "widht");
+  refuse(head + R"("families": [{"name": "a", "layout": "L", "rows": 1.5}]})", "rows");
+  refuse(head + R"("families": [{"name": "a", "layout": "L"}, {"name": "a", "layout": "T"}]})", "families[1].name");
+}
+
+TEST(SweepCase, ASmallCasePassesItsTruthChecks) {
+  const Sweep s = ExampleSweep("small.json");
+  const fs::path dir = fs::temp_directory_path() / "hallway_sweep_case_test";
+  fs::remove_all(dir);
+  const CaseResult r = RunCase(SampleCase(s, 2), dir, DefaultStages());  // an L
+  EXPECT_TRUE(r.passed) << r.reason << (r.failures.empty() ? "" : ": " + r.failures[0].detail);
+  EXPECT_GT(r.figures.at("frames"), 0);
+  EXPECT_EQ(r.figures.at("frames"), r.figures.at("truth_frames"));
+  for (const char* stage : {"gen", "route", "sequence", "truth", "total"}) EXPECT_GT(r.times.count(stage), 0u) << stage;
+  const Json j = ToJson(r);
+  EXPECT_EQ(ToJson(CaseResultFromJson(JsonReader(j, ""))).dump(), j.dump());
+  fs::remove_all(dir);
+}
+
+TEST(SweepCase, TheInjectedCheckFailsOnLargeWorldsOnly) {
+  Sweep s = ExampleSweep("small.json");
+  s.testing.fail_above_nodes = 3;
+  const fs::path dir = fs::temp_directory_path() / "hallway_sweep_inject_test";
+  const CaseResult corridor = RunCase(SampleCase(s, 0), dir / "a", DefaultStages());
+  const CaseResult plus = RunCase(SampleCase(s, 4), dir / "b", DefaultStages());
+  EXPECT_TRUE(corridor.passed) << corridor.reason;
+  EXPECT_FALSE(plus.passed);
+  EXPECT_EQ(plus.reason, "inject/nodes");
+  EXPECT_EQ(plus.failure_counts.at("inject/nodes"), 1);
+  fs::remove_all(dir);
+}
+
+TEST(SweepShrink, CandidatesAreValidAndSmaller) {
+  const Sweep s = ExampleSweep("rare-layouts.json");
+  for (int i : {7, 8, 17, 18}) {  // networks
+    CaseSpec c = SampleCase(s, i);
+    CaseResult failure;
+    AddFailure(failure, {"truth", "found-twice", 5, ""});
+    const auto cands = ShrinkCandidates(c, failure);
+    ASSERT_FALSE(cands.empty());
+    bool removes = false;
+    for (const ShrinkCandidate& k : cands) {
+      EXPECT_NO_THROW((void)ComputeLayoutGeometry(k.spec.world)) << k.step;
+      EXPECT_LE(k.spec.world.graph.nodes.size(), c.world.graph.nodes.size()) << k.step;
+      EXPECT_LE(k.spec.trajectory.max_frames, c.trajectory.max_frames) << k.step;
+      removes = removes || k.spec.world.graph.nodes.size() < c.world.graph.nodes.size();
+    }
+    EXPECT_TRUE(removes) << i;
+    EXPECT_EQ(cands.front().spec.trajectory.max_frames, 6);  // up to the first failing frame
+  }
+}
+
+TEST(SweepRun, ShardsAndCaseNames) {
+  EXPECT_EQ(ParseShard("2/4"), std::make_pair(2, 4));
+  EXPECT_THROW(ParseShard("4/4"), InputError);
+  EXPECT_THROW(ParseShard("1"), InputError);
+  EXPECT_THROW(ParseShard("1/2x"), InputError);
+  EXPECT_EQ(CaseName(42), "c0000042");
+}
+
+TEST(SweepSummary, DependsOnTheSetOfResultsNotTheirOrder) {
+  std::vector<CaseResult> a;
+  for (int i = 0; i < 6; ++i) {
+    CaseResult r;
+    r.index = i;
+    r.family = i % 2 ? "odd" : "even";
+    r.params["width"] = 1.0 + i;
+    r.bins["width"] = i % 4;
+    if (i % 3 == 0) AddFailure(r, {"truth", "found-twice", i, "x"});
+    a.push_back(r);
+  }
+  const Json s = Summarize(a, {}, {.timing = false});
+  EXPECT_EQ(s["cases"], 6);
+  EXPECT_EQ(s["passed"], 4);
+  EXPECT_EQ(s["failures"]["truth/found-twice"]["count"], 2);
+  EXPECT_EQ(s["families"]["even"]["passed"], 2);  // 0 failed; 2, 4 passed
+  EXPECT_EQ(s["bins"]["odd"]["width"][0]["values"], Json::array({2.0, 6.0}));  // cases 1 and 5 in bin 1
+  EXPECT_FALSE(s.contains("timing"));
+  std::vector<CaseResult> reversed(a.rbegin(), a.rend());
+  EXPECT_EQ(Summarize(reversed, {}, {.timing = false}).dump(), s.dump());
+  EXPECT_FALSE(SummaryTable(s).empty());
+}
+
+}  // namespace
+}  // namespace hallway::sweep
