@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "engine/core/error.h"
+#include "worlds/generate.h"
 
 namespace hallway {
 namespace {
@@ -124,7 +125,40 @@ const GraphNode& NodeOf(const LayoutGraph& graph, int id) {
   return graph.nodes.front();
 }
 
+// Smallest distance to the free space's boundary along an arc, at the
+// points Builder::Arc samples (0 where one is outside).
+double ArcClearance(const FloorPlan& free_space, const Vec2& start, const Vec2& centre, double r, double sweep) {
+  const double phi0 = std::atan2(start.y() - centre.y(), start.x() - centre.x());
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) * r / kDs)));
+  double clearance = 1e300;
+  for (int i = 1; i <= n; ++i) {
+    const Vec2 p = centre + r * UnitVector(phi0 + sweep * (static_cast<double>(i) / n));
+    clearance = std::min(clearance, free_space.Contains(p) ? free_space.DistanceToBoundary(p) : 0.0);
+  }
+  return clearance;
+}
+
+// The free space of a graph alone, as the worlds build it.
+FloorPlan FreeSpaceOf(const LayoutGraph& graph) {
+  WorldSpec spec;
+  spec.layout = "network";
+  spec.graph = graph;
+  return GenerateLayout(spec).free_space;
+}
+
 }  // namespace
+
+std::string ClearanceText(double clearance, double margin) {
+  // Two decimals unless they would print a clearance below the margin as
+  // equal to it (0.2496 vs 0.25): then as many more as tell them apart.
+  char a[32], b[32];
+  for (int digits = 2; digits <= 6; ++digits) {
+    std::snprintf(a, sizeof a, "%.*f", digits, clearance);
+    std::snprintf(b, sizeof b, "%.*f", digits, margin);
+    if (std::string(a) != b || clearance == margin) break;
+  }
+  return std::string(a) + " m from a wall (margin " + b + " m)";
+}
 
 bool TrajectoryOptions::IsValid(std::string* why) const {
   if (!PositiveFinite(fps) || fps > 1000) return Fail(why, "fps must be in (0, 1000]");
@@ -167,6 +201,17 @@ Trajectory PlanTrajectory(const LayoutGraph& graph, const Route& route, const Tr
   std::string why;
   if (!options.IsValid(&why)) ThrowInputError("trajectory", why);
   ValidateRoute(route, graph);
+  // A corridor narrower than twice the margin: no route keeps it.
+  for (std::size_t i = 0; i + 1 < route.nodes.size(); ++i)
+    for (const GraphEdge& e : graph.edges)
+      if (((e.a == route.nodes[i] && e.b == route.nodes[i + 1]) || (e.b == route.nodes[i] && e.a == route.nodes[i + 1])) && e.width / 2 < options.margin) {
+        char width[32];
+        std::snprintf(width, sizeof width, "%.2f", e.width);
+        throw NoRouteError("route " + route.ToString() + ": no route keeps the margin on leg " + std::to_string(route.nodes[i]) + " -> " +
+                           std::to_string(route.nodes[i + 1]) + ": the corridor is " + width + " m wide, its centreline " +
+                           ClearanceText(e.width / 2, options.margin));
+      }
+  std::optional<FloorPlan> free_space;  // built at the first turn
   const std::size_t k = route.nodes.size();
   // Via points: node centres, pulled back from dead ends where the robot
   // starts, stops or turns around.
@@ -215,7 +260,31 @@ Trajectory PlanTrajectory(const LayoutGraph& graph, const Route& route, const Tr
     const double len_in = (via[i] - via[i - 1]).norm() * ((i - 1 == 0) ? 1.0 : 0.5);
     const double len_out = (via[i + 1] - via[i]).norm() * ((i + 1 == k - 1) ? 1.0 : 0.5);
     const double half = std::tan(std::abs(phi) / 2);
-    const double t = std::min({options.turn_radius * half, 0.95 * len_in, 0.95 * len_out});
+    double t = std::min({options.turn_radius * half, 0.95 * len_in, 0.95 * len_out});
+    // Fit the arc to the corridor: where the turn radius would cut the
+    // inner corner closer than the margin, the largest tangent length (and
+    // so radius) that keeps it (bisection; the clearance grows as the arc
+    // shrinks towards the junction centre).
+    const auto arc_clearance = [&](double tt) {
+      if (!free_space) free_space = FreeSpaceOf(graph);
+      const Vec2 start = via[i] - tt * d_in;
+      return ArcClearance(*free_space, start, start + (tt / half) * (phi > 0 ? Perp(d_in) : -Perp(d_in)), tt / half, phi);
+    };
+    // The fit aims 1 mm beyond the margin (rounding of the samples).
+    const double keep = options.margin + 0.001;
+    if (options.margin > 0 && arc_clearance(t) < options.margin) {
+      double lo = 1e-3 * t, hi = t;
+      const double best = arc_clearance(lo);
+      if (best < options.margin)
+        throw NoRouteError("route " + route.ToString() + ": no route keeps the margin through node " + std::to_string(route.nodes[i]) +
+                           ": the tightest turn passes " + ClearanceText(best, options.margin));
+      if (best >= keep)
+        for (int it = 0; it < 30; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (arc_clearance(mid) >= keep ? lo : hi) = mid;
+        }
+      t = lo;
+    }
     const double r = t / half;
     const Vec2 a = via[i] - t * d_in;
     const Vec2 centre = a + r * (phi > 0 ? Perp(d_in) : -Perp(d_in));
@@ -225,7 +294,8 @@ Trajectory PlanTrajectory(const LayoutGraph& graph, const Route& route, const Tr
   return Trajectory(b.Finish(), options.fps, options.max_frames);
 }
 
-void CheckInFreeSpace(const Trajectory& trajectory, const FloorPlan& free_space, const Route& route, double margin) {
+std::optional<FreeSpaceViolation> FindFreeSpaceViolation(const Trajectory& trajectory, const FloorPlan& free_space, const Route& route,
+                                                         double margin) {
   for (const TimedPose& s : trajectory.dense()) {
     const Vec2 p = s.pose.position();
     const bool inside = free_space.Contains(p);
@@ -236,13 +306,14 @@ void CheckInFreeSpace(const Trajectory& trajectory, const FloorPlan& free_space,
     const int to = route.nodes[std::min(leg + 1, route.nodes.size() - 1)];
     char where[160];
     std::snprintf(where, sizeof where, "leg %d -> %d leaves free space at (%.2f, %.2f): ", from, to, p.x(), p.y());
-    char detail[120];
-    if (inside)
-      std::snprintf(detail, sizeof detail, "%.2f m from a wall (margin %.2f m)", dist, margin);
-    else
-      std::snprintf(detail, sizeof detail, "outside the free space");
-    ThrowInputError("route " + route.ToString(), std::string(where) + detail);
+    const std::string detail = inside ? ClearanceText(dist, margin) : "outside the free space";
+    return FreeSpaceViolation{s.t, s.leg, p, inside, dist, "route " + route.ToString() + ": " + where + detail};
   }
+  return std::nullopt;
+}
+
+void CheckInFreeSpace(const Trajectory& trajectory, const FloorPlan& free_space, const Route& route, double margin) {
+  if (const auto v = FindFreeSpaceViolation(trajectory, free_space, route, margin)) throw InputError(v->message);
 }
 
 }  // namespace hallway

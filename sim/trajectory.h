@@ -8,9 +8,11 @@
 // to rest before U-turns and at the end) and is limited on arcs so that the
 // yaw rate never exceeds `turn_rate`.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/core/error.h"
 #include "engine/geometry/pose2.h"
 #include "sim/route.h"
 #include "worlds/world.h"
@@ -67,9 +69,39 @@ class Trajectory {
   double fps_ = 10.0;
 };
 
-// Plans the trajectory of `route` over `graph`. Throws InputError for
-// invalid options or route.
+// A route no trajectory can drive keeping the margin (a corridor narrower
+// than twice the margin, or a turn whose tightest arc comes closer).
+class NoRouteError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// Plans the trajectory of `route` over `graph`. Each turn is an arc of
+// `turn_radius`, or where that would come closer than the margin to the
+// inner corner of the junction, the largest arc that keeps it (fitted to the
+// free space the graph describes). Throws InputError for invalid options or
+// route, NoRouteError when no trajectory keeps the margin, in one line:
+// "route 0,1,2: no route keeps the margin through node 1: the tightest turn
+// passes 0.21 m from a wall (margin 0.25 m)".
 Trajectory PlanTrajectory(const LayoutGraph& graph, const Route& route, const TrajectoryOptions& options);
+
+// "0.21 m from a wall (margin 0.25 m)": two decimals, more where two would
+// print a clearance below the margin as equal to it.
+std::string ClearanceText(double clearance, double margin);
+
+// Where a trajectory first comes closer than `margin` to the free space's
+// boundary (or leaves it): the dense sample's time, leg and place, and the
+// message CheckInFreeSpace throws.
+struct FreeSpaceViolation {
+  double t = 0.0;
+  int leg = 0;
+  Vec2 p = Vec2::Zero();
+  bool inside = true;     // false: outside the free space
+  double distance = 0.0;  // to the boundary (0 when outside)
+  std::string message;    // "route 0,1,2: leg 1 -> 2 leaves free space at ..."
+};
+std::optional<FreeSpaceViolation> FindFreeSpaceViolation(const Trajectory& trajectory, const FloorPlan& free_space, const Route& route,
+                                                         double margin);
 
 // Throws InputError unless every pose of the trajectory lies in free space
 // at least `margin` from its boundary; the message names the route leg and

@@ -8,6 +8,7 @@
 #include "sim/route.h"
 #include "sim/sim_testing.h"
 #include "sim/trajectory.h"
+#include "worlds/generate.h"
 
 namespace hallway {
 namespace {
@@ -95,6 +96,54 @@ TEST(SimTrajectory, LeavingFreeSpaceIsAClearInputError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("route 1,0,3: leg 0 -> 3 leaves free space"), std::string::npos) << e.what();
   }
+}
+
+// An L of two 8 m arms of the given width meeting at `angle_deg`.
+World NarrowL(double width, double angle_deg) {
+  WorldSpec spec;
+  spec.layout = "L";
+  const double a = angle_deg * std::numbers::pi / 180;
+  spec.graph.nodes = {{0, NodeKind::kL, {0, 0}}, {1, NodeKind::kDeadEnd, {8, 0}}, {2, NodeKind::kDeadEnd, {8 * std::cos(a), 8 * std::sin(a)}}};
+  spec.graph.edges = {{0, 1, width}, {0, 2, width}};
+  return GenerateLayout(spec);
+}
+
+TEST(SimTrajectory, TurnsInNarrowCorridorsAreFittedToKeepTheMargin) {
+  for (const double angle : {60.0, 90.0, 120.0, 150.0}) {
+    const World w = NarrowL(0.9, angle);
+    const Route r = ParseRoute("1,0,2", w.spec.graph);
+    TrajectoryOptions o;  // 1 m turn radius, 0.25 m margin
+    const Trajectory t = PlanTrajectory(w.spec.graph, r, o);
+    EXPECT_NO_THROW(CheckInFreeSpace(t, w.free_space, r, o.margin)) << angle;
+    // Wide corridors keep the requested radius: the same poses as before.
+    const World wide = NarrowL(3.0, angle);
+    const Trajectory u = PlanTrajectory(wide.spec.graph, r, o);
+    EXPECT_NO_THROW(CheckInFreeSpace(u, wide.free_space, r, o.margin)) << angle;
+    EXPECT_GT(u.duration(), 0);
+  }
+}
+
+TEST(SimTrajectory, WhereNoRouteKeepsTheMarginItSaysSoInOneLine) {
+  const World w = NarrowL(0.4, 90);
+  try {
+    (void)PlanTrajectory(w.spec.graph, ParseRoute("1,0,2", w.spec.graph), {});
+    FAIL() << "expected NoRouteError";
+  } catch (const NoRouteError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("route 1,0,2: no route keeps the margin on leg 1 -> 0: the corridor is 0.40 m wide, its centreline 0.20 m from a wall (margin 0.25 m)"),
+              std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos);
+  }
+  // A sharp turn in a corridor just wide enough to drive straight is fitted.
+  const World sharp = NarrowL(0.55, 35);
+  const Route r = ParseRoute("1,0,2", sharp.spec.graph);
+  EXPECT_NO_THROW(CheckInFreeSpace(PlanTrajectory(sharp.spec.graph, r, {}), sharp.free_space, r, 0.25));
+}
+
+TEST(SimTrajectory, ClearanceAndMarginNeverPrintAsEqualWhenTheyDiffer) {
+  EXPECT_EQ(ClearanceText(0.2, 0.25), "0.20 m from a wall (margin 0.25 m)");
+  EXPECT_EQ(ClearanceText(0.2496, 0.25), "0.2496 m from a wall (margin 0.2500 m)");
+  EXPECT_EQ(ClearanceText(0.249999, 0.25), "0.249999 m from a wall (margin 0.250000 m)");
 }
 
 TEST(SimTrajectory, RejectsInvalidOptions) {

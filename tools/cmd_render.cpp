@@ -32,6 +32,7 @@ struct RenderArgs {
   std::string tilt = "0";
   int threads = 0;
   int supersampling = 1;
+  TrajectoryOptions trajectory;  // --fps, --speed, --turn-radius, --margin, --max-frames
 };
 
 double ParseAngle(const std::string& text, const std::string& flag) {
@@ -55,6 +56,7 @@ int Run(const RenderArgs& a) {
   const RenderOptions options{.threads = a.threads, .supersampling = a.supersampling};
   if (!options.IsValid(&why)) ThrowInputError("--threads/--supersampling", why);
 
+  if (!a.trajectory.IsValid(&why)) ThrowInputError("--fps/--speed/--turn-radius/--margin/--max-frames", why);
   const WorldSpec spec = ReadWorldSpecFile(a.world_file);
   const World world = GenerateWorld(spec);
   if (!a.route.empty()) {
@@ -64,6 +66,7 @@ int Run(const RenderArgs& a) {
     request.seed = spec.seed;
     request.backend = *backend;
     request.render = options;
+    request.trajectory = a.trajectory;
     request.rig.intrinsics = K;
     request.rig.mount = mount;
     const SequenceSummary summary = WriteSequence(world, request, a.out);
@@ -97,6 +100,12 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--tilt", a->tilt, "Camera tilt, positive pitches down (radians, or with a deg suffix)")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Render threads (0: all hardware threads)")->capture_default_str();
   cmd->add_option("--supersampling", a->supersampling, "rgb samples per pixel side (1: none; depth and labels never)")->capture_default_str();
+  TrajectoryOptions& t = a->trajectory;
+  cmd->add_option("--fps", t.fps, "With --route: frames per second")->capture_default_str();
+  cmd->add_option("--speed", t.speed, "With --route: cruise speed on straight runs (m/s)")->capture_default_str();
+  cmd->add_option("--turn-radius", t.turn_radius, "With --route: arc radius through turns (m; smaller where the corridor needs it)")->capture_default_str();
+  cmd->add_option("--margin", t.margin, "With --route: distance every pose keeps from the walls (m)")->capture_default_str();
+  cmd->add_option("--max-frames", t.max_frames, "With --route: at most this many frames (0: the whole route)")->capture_default_str();
   cmd->callback([a] { RunCommand("render", [a] { return Run(*a); }); });
 }
 
