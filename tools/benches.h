@@ -17,5 +17,6 @@ int BenchWorlds(const BenchArgs& args);    // bench_worlds.cpp
 int BenchAos(const BenchArgs& args);       // bench_aos.cpp
 int BenchRender(const BenchArgs& args);    // bench_render.cpp
 int BenchSequence(const BenchArgs& args);  // bench_sequence.cpp
+int BenchEngine(const BenchArgs& args);    // bench_engine.cpp
 
 }  // namespace hallway::tools

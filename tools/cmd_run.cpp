@@ -18,6 +18,7 @@ struct RunArgs {
   std::string out;
   std::string camera;
   int max_frames = 0;
+  int threads = 0;
   std::string detector;
   std::string options;
   bool quiet = false;
@@ -27,6 +28,7 @@ int Run(const RunArgs& a) {
   RunRequest request;
   request.max_frames = a.max_frames;
   request.progress = !a.quiet;
+  request.threads = a.threads;
   if (!a.camera.empty()) request.camera = a.camera;
   if (!a.options.empty()) {
     const Json doc = ReadJsonFile(a.options);
@@ -54,6 +56,7 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--max-frames", args->max_frames, "Frames to run at most (0: all)")->check(CLI::Range(0, 100000000));
   cmd->add_option("--lines", args->detector, "Line detector: lsd or fld (default: the options')");
   cmd->add_option("--options", args->options, "Engine options JSON (any subset of a run's summary.json \"options\")");
+  cmd->add_option("--threads", args->threads, "OpenCV threads (0: its default; the output is the same for any count)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
   cmd->callback([args] { RunCommand("run", [&] { return Run(*args); }); });
 }

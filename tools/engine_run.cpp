@@ -7,6 +7,8 @@
 
 #include "engine/estimator/estimate_json.h"
 #include "engine/estimator/psm_estimator.h"
+
+#include <opencv2/core.hpp>
 #include "sim/frame_truth.h"
 #include "sim/sequence_format.h"
 #include "sim/sequence_reader.h"
@@ -53,6 +55,7 @@ RunSummary RunEngine(const std::filesystem::path& sequence, const std::filesyste
   std::filesystem::create_directories(run, ec);
   if (ec) ThrowInputError(run.string(), "cannot create the run folder: " + ec.message());
   const int n = request.max_frames > 0 ? std::min(request.max_frames, reader.size()) : reader.size();
+  if (request.threads > 0) cv::setNumThreads(request.threads);
   PsmEstimator estimator(request.engine);
   RunSummary summary;
   summary.frames = n;
@@ -78,7 +81,7 @@ RunSummary RunEngine(const std::filesystem::path& sequence, const std::filesyste
     summary.max_hypotheses = std::max(summary.max_hypotheses, e.alternatives);
     WriteJsonFile(run / (FrameStem(i) + ".json"), ToJson(e));
     frames.push_back({{"frame", i}, {"state", ToString(e.state)}, {"walls", e.psm.walls.size()}, {"opportunities", e.aos.opportunities.size()},
-                      {"slots", e.slots}, {"map_probability", e.map_probability}, {"total_ms", e.times.total_ms()}});
+                      {"slots", e.slots}, {"map_probability", e.map_probability}, {"times_ms", TimesToJson(e.times)}});
     if (request.progress && (i + 1) * 10 >= next_report * n) {
       std::fprintf(stderr, "hallway run: %d/%d frames (%.0f%%), %.1f ms a frame\n", i + 1, n, 100.0 * (i + 1) / n, engine_ms / (i + 1));
       while ((i + 1) * 10 >= next_report * n) ++next_report;

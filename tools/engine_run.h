@@ -20,6 +20,8 @@ struct RunRequest {
   EngineOptions engine;
   int max_frames = 0;  // 0: every frame
   bool progress = true;
+  // OpenCV's threads (0: its default); the output is the same for any count.
+  int threads = 0;
   // A camera.json to use instead of the sequence's (dataset folders).
   std::optional<std::filesystem::path> camera;
 };

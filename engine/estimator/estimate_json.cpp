@@ -4,6 +4,11 @@
 
 namespace hallway {
 
+Json TimesToJson(const StageTimes& t) {
+  return {{"tracking", t.tracking_ms}, {"lines", t.lines_ms}, {"boundaries", t.boundaries_ms}, {"filter", t.filter_ms}, {"aos", t.aos_ms},
+          {"total", t.total_ms()}};
+}
+
 Json ToJson(const Estimate& e) {
   Json j;
   j["schema"] = kEstimateSchema;
@@ -19,8 +24,6 @@ Json ToJson(const Estimate& e) {
   j["posterior"] = {{"slots", e.slots}, {"alternatives", e.alternatives}, {"hypotheses", e.hypotheses}, {"map_probability", e.map_probability},
                     {"top", top}};
   j["features"] = {{"tracks", e.tracks}, {"segments", e.segments}, {"boundary_candidates", e.boundary_candidates}, {"clusters", e.clusters}};
-  j["times_ms"] = {{"tracking", e.times.tracking_ms}, {"lines", e.times.lines_ms}, {"boundaries", e.times.boundaries_ms},
-                   {"filter", e.times.filter_ms}, {"aos", e.times.aos_ms}, {"total", e.times.total_ms()}};
   return j;
 }
 

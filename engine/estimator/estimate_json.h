@@ -4,8 +4,10 @@
 //    "posterior": {"slots", "alternatives", "hypotheses",
 //    "map_probability", "top": [{"flipped_cluster", "log_posterior",
 //    "probability", "walls": [ids]}]},
-//    "features": {"tracks", "segments", "boundary_candidates", "clusters"},
-//    "times_ms": {"tracking", "lines", "boundaries", "filter", "aos", "total"}}
+//    "features": {"tracks", "segments", "boundary_candidates", "clusters"}}
+// The same input gives the same bytes. Stage times, which do not repeat,
+// are apart: TimesToJson, {"tracking", "lines", "boundaries", "filter",
+// "aos", "total"} in milliseconds (the run's summary.json holds them per frame).
 
 #include "engine/core/json_reader.h"
 #include "engine/estimator/psm_estimator.h"
@@ -15,6 +17,7 @@ namespace hallway {
 inline constexpr std::string_view kEstimateSchema = "hallway.estimate/1";
 
 Json ToJson(const Estimate& estimate);
+Json TimesToJson(const StageTimes& times);
 // Reads the psm and aos back (the rest is informational); validates the PSM.
 struct EstimateModels {
   int frame = 0;

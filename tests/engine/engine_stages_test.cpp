@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 #include <opencv2/imgproc.hpp>
 
 #include "engine/geometry/back_projection.h"
+#include "engine/hypotheses/hypothesis_filter.h"
 #include "engine/hypotheses/track_likelihood.h"
 #include "engine/vision/boundary_evidence.h"
 #include "engine/vision/line_segments.h"
@@ -103,6 +105,59 @@ TEST(EngineStages, TrackLikelihoodPrefersTheTruthToLessOrMovedWalls) {
   const double shifted = TrackLogLikelihood(moved, run.K, pairs, o);
   EXPECT_GT(truth, empty + 20) << "truth " << truth << " empty " << empty;
   EXPECT_GT(truth, shifted + 20) << "truth " << truth << " walls moved 0.3 m " << shifted;
+}
+
+}  // namespace
+}  // namespace hallway
+
+namespace hallway {
+namespace {
+
+// The filter on a hand-made alternative: a boundary line laid across the
+// corridor 3 m ahead, where the rendered floor runs on. Its prior says
+// "wall" (boundary evidence is evidence of a wall); the tracks on the floor
+// beyond it must overturn that, while the real walls stay.
+TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
+  const testing::RenderedRun run = testing::RenderDefaultWorld("T", 30, 14, 1);
+  const Pose2 start = run.frames.front().frame.T_world_robot;
+  const Vec2 ahead = start.position() + 3.0 * start.heading();
+  const Vec2 across = Perp(start.heading());
+  BoundaryMap map;
+  HypothesisFilter filter;
+  PointTracker tracker;
+  const LikelihoodOptions likelihood;
+  int fake_id = -1;
+  std::deque<std::pair<int, Isometry3>> poses;
+  for (const auto& f : run.frames) {
+    const cv::Mat gray = Gray(f.frame.image);
+    tracker.Update(f.frame.index, gray);
+    FrameBoundaries b = ExtractBoundaries(DetectLineSegments(gray), run.K, f.frame.T_world_camera);
+    BoundaryCandidate fake;
+    fake.map = {ahead - 0.7 * across, ahead + 0.7 * across};
+    if (Cross(fake.map.b - fake.map.a, b.camera - fake.map.a) > 0) std::swap(fake.map.a, fake.map.b);
+    fake.range = DistanceToSegment(b.camera, fake.map);
+    fake.metres_per_pixel = 0.05;
+    b.candidates.push_back(fake);
+    const auto merges = map.Add(f.frame.index, b, run.K.width / 965.0);
+    poses.emplace_back(f.frame.index, f.frame.T_world_camera);
+    TrackPairs pairs;
+    const int before = f.frame.index - likelihood.frame_gap;
+    for (const auto& [i, T] : poses)
+      if (i == before) pairs.frame_before = i, pairs.T_world_before = T;
+    pairs.T_world_now = f.frame.T_world_camera;
+    if (pairs.frame_before >= 0)
+      for (const Track& t : tracker.tracks())
+        for (const TrackObservation& o : t.history)
+          if (o.frame == before) pairs.pairs.push_back({o.uv, t.newest().uv, t.id});
+    filter.Step(map, merges, run.K, pairs);
+  }
+  for (const LineCluster& c : map.clusters())
+    if (c.Distance(ahead) < 0.05 && std::abs(c.direction().dot(across)) > 0.99) fake_id = c.id;
+  ASSERT_GE(fake_id, 0);
+  EXPECT_LT(filter.Evidence(fake_id), -FilterOptions{}.wall_log_prior - FilterOptions{}.foot_log_prior)
+      << "the tracks beyond the line must outweigh its prior";
+  for (const Wall& w : filter.BestPsm().walls) EXPECT_NE(w.id, fake_id);
+  EXPECT_GE(filter.BestPsm().walls.size(), 2u) << "the corridor's walls stay";
 }
 
 }  // namespace

@@ -1,0 +1,112 @@
+// The engine's command line (`hallway run`, `eval`, `viz`) as users run it.
+// The engine reads only images, intrinsics and poses: a copy of a sequence
+// without depth/, labels/, truth/ and world.json gives the same estimates,
+// byte for byte, and so do 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace hallway {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+class EngineCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("hallway_engine_cli_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    ASSERT_EQ(Run("gen --layout T --seed 3 --out " + P("t")), 0);
+    ASSERT_EQ(Run("render " + P("t/world.json") + " --route auto --width 241 --height 100 --max-frames 40 --out " + P("seq")), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string P(const std::string& name) { return (dir_ / name).string(); }
+  static int Run(const std::string& args, std::string* err = nullptr) {
+    const fs::path e = dir_ / "stderr.txt";
+    const std::string cmd = std::string("'") + HALLWAY_CLI + "' " + args + " > /dev/null 2> '" + e.string() + "'";
+    const int raw = std::system(cmd.c_str());
+    if (err) *err = Slurp(e);
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  // Every NNNNNN.json of two runs, equal byte for byte.
+  static void ExpectSameEstimates(const std::string& a, const std::string& b) {
+    int n = 0;
+    for (const auto& entry : fs::directory_iterator(P(a))) {
+      const std::string name = entry.path().filename().string();
+      if (name == "summary.json" || name == "score.json") continue;
+      ++n;
+      EXPECT_EQ(Slurp(entry.path()), Slurp(fs::path(P(b)) / name)) << name;
+    }
+    EXPECT_EQ(n, 40);
+  }
+  static fs::path dir_;
+};
+fs::path EngineCli::dir_;
+
+TEST_F(EngineCli, ReadsNothingButImagesIntrinsicsAndPoses) {
+  fs::copy(P("seq"), P("bare"), fs::copy_options::recursive);
+  for (const char* gone : {"depth", "labels", "truth", "world.json"}) fs::remove_all(fs::path(P("bare")) / gone);
+  ASSERT_EQ(Run("run " + P("seq") + " --out " + P("run_full") + " --quiet"), 0);
+  std::string err;
+  ASSERT_EQ(Run("run " + P("bare") + " --out " + P("run_bare") + " --quiet", &err), 0) << err;
+  ExpectSameEstimates("run_full", "run_bare");
+}
+
+TEST_F(EngineCli, SameBytesForOneAndTwoThreads) {
+  ASSERT_EQ(Run("run " + P("seq") + " --out " + P("run_1") + " --quiet --threads 1"), 0);
+  ASSERT_EQ(Run("run " + P("seq") + " --out " + P("run_2") + " --quiet --threads 2"), 0);
+  ExpectSameEstimates("run_1", "run_2");
+}
+
+TEST_F(EngineCli, DatasetFolderOfImagesAndPosesRuns) {
+  // The seed dataset's style: images + pose.txt (id x y theta), the camera from a flag.
+  fs::create_directories(P("dataset"));
+  fs::copy(fs::path(P("seq")) / "rgb", fs::path(P("dataset")) / "rgb", fs::copy_options::recursive);
+  fs::copy_file(fs::path(P("seq")) / "pose.txt", fs::path(P("dataset")) / "pose.txt");
+  std::string err;
+  ASSERT_EQ(Run("run " + P("dataset") + " --camera " + P("seq/camera.json") + " --out " + P("run_dataset") + " --quiet", &err), 0) << err;
+  ASSERT_EQ(Run("run " + P("seq") + " --out " + P("run_ref") + " --quiet"), 0);
+  ExpectSameEstimates("run_ref", "run_dataset");
+}
+
+TEST_F(EngineCli, EvalScoresAndVizDraws) {
+  ASSERT_EQ(Run("run " + P("seq") + " --out " + P("run_eval") + " --quiet"), 0);
+  ASSERT_EQ(Run("eval " + P("seq") + " " + P("run_eval")), 0);
+  const auto score = nlohmann::json::parse(Slurp(fs::path(P("run_eval")) / "score.json"));
+  EXPECT_EQ(score.at("schema"), "hallway.score/1");
+  EXPECT_EQ(score.at("frames").size(), 40u);
+  EXPECT_TRUE(score.at("headline").contains("psm_correct"));
+  ASSERT_EQ(Run("viz " + P("run_eval") + " --frame 30 --png " + P("f30.png")), 0);
+  EXPECT_GT(fs::file_size(P("f30.png")), 1000u);
+}
+
+TEST_F(EngineCli, BadInputIsOneLineAndExitTwo) {
+  std::string err;
+  EXPECT_EQ(Run("run " + P("nowhere") + " --out " + P("r"), &err), 2);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  std::ofstream(P("bad_options.json")) << R"({"filter": {"wall_log_prior": "high"}})";
+  EXPECT_EQ(Run("run " + P("seq") + " --out " + P("r") + " --options " + P("bad_options.json"), &err), 2);
+  EXPECT_NE(err.find("filter.wall_log_prior"), std::string::npos) << err;
+  std::ofstream(P("typo.json")) << R"({"filter": {"wall_prior": 1}})";
+  EXPECT_EQ(Run("run " + P("seq") + " --out " + P("r") + " --options " + P("typo.json"), &err), 2);
+  EXPECT_NE(err.find("wall_prior"), std::string::npos) << err;
+  EXPECT_EQ(Run("eval " + P("seq") + " " + P("t"), &err), 2);  // no estimates there
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
+}  // namespace
+}  // namespace hallway
