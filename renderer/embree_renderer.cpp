@@ -102,7 +102,7 @@ struct Batch {
 struct EmbreeRenderer::Impl {
   RenderOptions options;
   EmbreeQuery query;
-  World world;  // free space and spec, for the camera checks
+  render_detail::CameraSpace camera_space;  // for the per-view camera checks
   // Triangle t at t + 1; entry 0 stands for "nothing hit" (label 0, valid
   // texel data), so kNoHit + 1, which wraps to 0, needs no branch.
   std::vector<TriangleShading> tri_shading;
@@ -417,8 +417,7 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
   render_detail::CheckWorldForRendering(world);
   impl_->options = options;
   impl_->query = query;
-  impl_->world.spec = world.spec;
-  impl_->world.free_space = world.free_space;
+  impl_->camera_space = render_detail::CameraSpace::Of(world);
   impl_->atlas = TextureAtlas::Build(world.materials, impl_->srgb);
   const Mesh& mesh = world.mesh;
   TriangleShading nothing{{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, kLabelNothing};  // footprint: texels 0 and 1 of the atlas, in bounds
@@ -461,7 +460,7 @@ EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options,
 EmbreeRenderer::~EmbreeRenderer() = default;
 
 RenderedImage EmbreeRenderer::Render(const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
-  render_detail::CheckCamera(impl_->world, K, T_world_camera);
+  render_detail::CheckCamera(impl_->camera_space, K, T_world_camera);
   RenderedImage out;
   out.rgb = cv::Mat(K.height, K.width, CV_8UC3);
   out.depth = cv::Mat(K.height, K.width, CV_32FC1);
@@ -471,7 +470,7 @@ RenderedImage EmbreeRenderer::Render(const PinholeIntrinsics& K, const Isometry3
 }
 
 cv::Mat EmbreeRenderer::CastPrimaryRays(const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
-  render_detail::CheckCamera(impl_->world, K, T_world_camera);
+  render_detail::CheckCamera(impl_->camera_space, K, T_world_camera);
   RenderedImage out;
   out.depth = cv::Mat(K.height, K.width, CV_32FC1);
   impl_->RenderAll(K, T_world_camera, true, out);

@@ -140,7 +140,7 @@ struct Program {
 
 struct OsmesaRenderer::Impl {
   RenderOptions options;
-  World world;  // free space and spec, for the camera checks
+  render_detail::CameraSpace camera_space;  // for the per-view camera checks
   SrgbTables srgb;
 
   // GL state, touched only on the worker thread.
@@ -225,7 +225,15 @@ struct OsmesaRenderer::Impl {
 
   void InitGl(const World& w) {
     if (options.threads > 0) {
-      // Read by llvmpipe when the process's first OSMesa context is created.
+      // Read by llvmpipe when the process's first OSMesa context is created
+      // (later contexts reuse its worker count). setenv is safe here because
+      // nothing else touches the environment meanwhile: this runs on the GL
+      // thread while the thread constructing the renderer waits for it, and
+      // hallway's other threads (Embree tile workers, the sequence writer)
+      // are started after their renderer is built and never read the
+      // environment. A library user with threads of its own that read the
+      // environment should set LP_NUM_THREADS before starting them and pass
+      // threads = 0.
       const std::string n = std::to_string(options.threads == 1 ? 0 : options.threads);
       setenv("LP_NUM_THREADS", n.c_str(), 1);
     }
@@ -429,8 +437,7 @@ OsmesaRenderer::OsmesaRenderer(const World& world, const RenderOptions& options)
   if (!options.IsValid(&why)) ThrowInputError("render options", why);
   render_detail::CheckWorldForRendering(world);
   impl_->options = options;
-  impl_->world.spec = world.spec;
-  impl_->world.free_space = world.free_space;
+  impl_->camera_space = render_detail::CameraSpace::Of(world);
   impl_->worker = std::thread([impl = impl_.get()] { impl->WorkerLoop(); });
   try {
     impl_->OnGlThread([&] { impl_->InitGl(world); });
@@ -455,7 +462,7 @@ OsmesaRenderer::~OsmesaRenderer() {
 }
 
 RenderedImage OsmesaRenderer::Render(const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
-  render_detail::CheckCamera(impl_->world, K, T_world_camera);
+  render_detail::CheckCamera(impl_->camera_space, K, T_world_camera);
   const int ss = impl_->options.supersampling;
   if (static_cast<long>(K.width) * ss > 16384 || static_cast<long>(K.height) * ss > 16384)
     ThrowInputError("render options", "width x supersampling and height x supersampling must be at most 16384 for osmesa");

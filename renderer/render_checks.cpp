@@ -2,22 +2,11 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 
 #include "engine/core/error.h"
 
 namespace hallway::render_detail {
-
-namespace {
-
-std::string Str(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-}  // namespace
 
 void CheckWorldForRendering(const World& world) {
   const Mesh& m = world.mesh;
@@ -40,7 +29,7 @@ void CheckWorldForRendering(const World& world) {
   }
 }
 
-void CheckCamera(const World& world, const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
+void CheckCamera(const CameraSpace& space, const PinholeIntrinsics& K, const Isometry3& T_world_camera) {
   std::string why;
   if (!K.IsValid(&why)) ThrowInputError("camera intrinsics", why);
   const Eigen::Matrix4d& T = T_world_camera.matrix();
@@ -50,14 +39,14 @@ void CheckCamera(const World& world, const PinholeIntrinsics& K, const Isometry3
     ThrowInputError("camera pose", "the rotation of T_world_camera is not a proper rotation");
   const Vec3 c = T_world_camera.translation();
   const Vec2 p(c.x(), c.y());
-  const bool inside = world.free_space.Contains(p);
-  const double clearance = world.free_space.DistanceToBoundary(p);
-  const std::string at = "camera at (" + Str(c.x()) + ", " + Str(c.y()) + ", " + Str(c.z()) + ")";
-  if (world.free_space.regions.empty()) ThrowInputError("world", "the world has no free space");
+  const bool inside = space.free_space.Contains(p);
+  const double clearance = space.free_space.DistanceToBoundary(p);
+  const std::string at = "camera at (" + FormatNumber(c.x()) + ", " + FormatNumber(c.y()) + ", " + FormatNumber(c.z()) + ")";
+  if (space.free_space.regions.empty()) ThrowInputError("world", "the world has no free space");
   if (!inside) ThrowInputError(at, "is outside the world's free space (inside or behind a wall)");
-  if (clearance < kMinWallClearance) ThrowInputError(at, "is within " + Str(kMinWallClearance) + " m of a wall (" + Str(clearance) + " m)");
-  if (c.z() < kMinWallClearance || c.z() > world.spec.ceiling_height - kMinWallClearance)
-    ThrowInputError(at, "height must be between the ground and the ceiling (" + Str(world.spec.ceiling_height) + " m)");
+  if (clearance < kMinWallClearance) ThrowInputError(at, "is within " + FormatNumber(kMinWallClearance) + " m of a wall (" + FormatNumber(clearance) + " m)");
+  if (c.z() < kMinWallClearance || c.z() > space.ceiling_height - kMinWallClearance)
+    ThrowInputError(at, "height must be between the ground and the ceiling (" + FormatNumber(space.ceiling_height) + " m)");
 }
 
 }  // namespace hallway::render_detail

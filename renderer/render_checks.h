@@ -14,7 +14,15 @@ namespace hallway::render_detail {
 // ground and the ceiling (a camera "inside a wall" fails this).
 inline constexpr double kMinWallClearance = 0.02;
 
+// Where a camera may stand: the part of a World the per-view checks need (a
+// renderer keeps this rather than a World with its mesh left out).
+struct CameraSpace {
+  FloorPlan free_space;
+  double ceiling_height = 0.0;  // metres
+  static CameraSpace Of(const World& world) { return {world.free_space, world.spec.ceiling_height}; }
+};
+
 void CheckWorldForRendering(const World& world);
-void CheckCamera(const World& world, const PinholeIntrinsics& K, const Isometry3& T_world_camera);
+void CheckCamera(const CameraSpace& space, const PinholeIntrinsics& K, const Isometry3& T_world_camera);
 
 }  // namespace hallway::render_detail

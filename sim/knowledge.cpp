@@ -110,6 +110,10 @@ Psm KnowledgeAccumulator::KnowledgePsm() const {
     }
     if (!wall.segments.empty()) out.walls.push_back(std::move(wall));
   }
+  // The knowledge Psm goes on to ExtractAos and into truth files: one that
+  // breaks the model's invariants is a bug here, never passed on.
+  const std::optional<std::string> invalid = ValidatePsm(out);
+  HALLWAY_CHECK(!invalid) << "knowledge Psm: " << *invalid;
   return out;
 }
 

@@ -1,8 +1,10 @@
 #include "sim/png_writer.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 
+#include <opencv2/imgcodecs.hpp>
 #include <png.h>
 
 #include "engine/core/error.h"
@@ -65,13 +67,25 @@ void EncodePng(const cv::Mat& image, const PngOptions& options, std::vector<std:
   png_destroy_write_struct(&png, &info);
 }
 
+void WriteImage(const std::filesystem::path& file, const cv::Mat& image) {
+  bool ok = false;
+  errno = 0;
+  try {
+    ok = cv::imwrite(file.string(), image);
+  } catch (const cv::Exception& e) {
+    ThrowOutputError(file, std::string("cannot write: ") + e.what());
+  }
+  if (!ok) ThrowOutputError(file, "cannot write: " + (errno != 0 ? LastOsReason() : "OpenCV refused (check the folder and the extension)"));
+}
+
 void WritePng(const std::filesystem::path& file, const cv::Mat& image, const PngOptions& options) {
   std::vector<std::uint8_t> bytes;
   EncodePng(image, options, &bytes);
+  errno = 0;
   std::FILE* f = std::fopen(file.string().c_str(), "wb");
-  if (!f) ThrowInputError(file.string(), "cannot open for writing");
+  if (!f) ThrowOutputError(file, "cannot write: " + LastOsReason());
   const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  if (std::fclose(f) != 0 || !ok) ThrowInputError(file.string(), "cannot write");
+  if (std::fclose(f) != 0 || !ok) ThrowOutputError(file, "cannot write: " + LastOsReason());
 }
 
 }  // namespace hallway

@@ -3,19 +3,17 @@
 // structure within 4 meters of the vision cone"). Our reading: the vision
 // cone is the camera's horizontal field of view on the map, a circular
 // sector from the camera's ground position between the directions of the
-// image's left and right borders, out to the visibility range; the region
+// image's left and right borders, out to the visibility range (VisionCone,
+// engine/geometry/vision_cone.h); the region
 // is that sector dilated by `margin` (a Minkowski sum with a disk, as a
 // convex polygon). Occlusion does not shrink it: structure hidden behind a
 // near wall but within the cone still counts (the truth Psm simply has
 // nothing there that has not been seen).
 
-#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "engine/geometry/camera.h"
-#include "engine/geometry/line2.h"
 
 namespace hallway {
 
@@ -29,19 +27,7 @@ struct RegionOptions {
   bool IsValid(std::string* why) const;
 };
 
-// The vision cone: the camera's ground position, then the arc from the
-// image's left border direction to its right border, at `range`.
-std::vector<Vec2> VisionCone(const PinholeIntrinsics& K, const Isometry3& T_world_camera, double range, int arc_points);
-
 // The scoring region: a convex polygon, counter-clockwise.
 std::vector<Vec2> ScoringRegion(const PinholeIntrinsics& K, const Isometry3& T_world_camera, double range, const RegionOptions& options = {});
-
-// Convex hull (Andrew's monotone chain), counter-clockwise, no repeated point.
-std::vector<Vec2> ConvexHull(std::vector<Vec2> points);
-// p inside or on the boundary of a counter-clockwise convex polygon.
-bool InConvexPolygon(const Vec2& p, const std::vector<Vec2>& polygon);
-// The parameter range [t0, t1] within [0, 1] of segment a + t (b - a)
-// inside a counter-clockwise convex polygon, or nullopt (Cyrus-Beck).
-std::optional<std::pair<double, double>> ClipToConvex(const Vec2& a, const Vec2& b, const std::vector<Vec2>& polygon);
 
 }  // namespace hallway

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "engine/core/error.h"
+#include "engine/geometry/convex.h"
 #include "sim/region.h"
 
 namespace hallway {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/geometry/convex.h"
 #include "sim/knowledge.h"
 #include "sim/region.h"
 #include "sim/score.h"

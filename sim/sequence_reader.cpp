@@ -186,6 +186,11 @@ std::optional<FrameTruth> SequenceReader::ReadTruth(int i) const {
   return ReadFrameTruthFile(e.truth);
 }
 
+std::filesystem::path SequenceReader::TruthFile(int i) const {
+  CheckIndex(i);
+  return dir_ / "truth" / (FrameStem(i) + ".json");
+}
+
 std::optional<std::filesystem::path> SequenceReader::WorldFile() const {
   if (!hallway_ || !std::filesystem::exists(dir_ / "world.json")) return std::nullopt;
   return dir_ / "world.json";

@@ -54,6 +54,8 @@ class SequenceReader {
   cv::Mat ReadRgb(int i) const;
   // truth/NNNNNN.json (hallway format only; nullopt when absent).
   std::optional<FrameTruth> ReadTruth(int i) const;
+  // The path of frame i's truth file, dir()/truth/NNNNNN.json (it may not exist).
+  std::filesystem::path TruthFile(int i) const;
   // world.json's path (hallway format), or nullopt.
   std::optional<std::filesystem::path> WorldFile() const;
 

@@ -130,7 +130,7 @@ int CheckWallPointsProjectOntoTheirLabels(const std::filesystem::path& dir, cons
         if (std::abs(normal.dot(dir2)) < 0.2 || (p - c2).norm() > 12.0) continue;
         const Vec3 q = T_camera_world * Vec3(p.x(), p.y(), 1.3);
         if (q.z() < 0.1) continue;
-        const Vec2 uv = rig.intrinsics.Project(q);
+        const Vec2 uv = *rig.intrinsics.Project(q);
         const int col = static_cast<int>(std::floor(uv.x())), row = static_cast<int>(std::floor(uv.y()));
         if (col < 1 || row < 1 || col >= rig.intrinsics.width - 1 || row >= rig.intrinsics.height - 1) continue;
         EXPECT_EQ(labels.at<std::uint16_t>(row, col), WallLabel(truth.walls[it.wall].id)) << "frame " << i << " pixel " << col << "," << row;

@@ -1,5 +1,6 @@
 #include "sim/sequence_writer.h"
 
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -105,15 +106,14 @@ class FrameWriter {
     const PngOptions png{request_.png_compression, PngFilter::kUp, false};
     WritePng(dir_ / "rgb" / (stem + ".png"), job.image.rgb, rgb_png);
     WritePng(dir_ / "depth" / (stem + ".png"), DepthToTum16(job.image.depth), png);
-    if (request_.write_float_depth) {
-      const std::filesystem::path file = dir_ / "depth" / (stem + ".tiff");
-      if (!cv::imwrite(file.string(), job.image.depth)) ThrowInputError(file.string(), "cannot write image");
-    }
+    if (request_.write_float_depth) WriteImage(dir_ / "depth" / (stem + ".tiff"), job.image.depth);
     WritePng(dir_ / "labels" / (stem + ".png"), job.image.labels, png);
     const std::filesystem::path truth = dir_ / "truth" / (stem + ".json");
+    errno = 0;
     std::ofstream out(truth, std::ios::binary);
     out << job.truth_json;
-    if (!out) ThrowInputError(truth.string(), "cannot write");
+    out.close();
+    if (!out) ThrowOutputError(truth, "cannot write: " + LastOsReason());
   }
 
   std::filesystem::path dir_;
@@ -169,14 +169,16 @@ Json RequestJson(const SequenceRequest& r, const Route& route) {
 
 class TextFile {
  public:
-  TextFile(const std::filesystem::path& file, const std::string& header) : file_(file), out_(file) {
-    if (!out_) ThrowInputError(file.string(), "cannot write");
+  TextFile(const std::filesystem::path& file, const std::string& header) : file_(file) {
+    errno = 0;
+    out_.open(file);
+    if (!out_) ThrowOutputError(file, "cannot write: " + LastOsReason());
     out_ << header;
   }
   void Line(const std::string& s) { out_ << s << '\n'; }
   void Close() {
     out_.close();
-    if (!out_) ThrowInputError(file_.string(), "cannot write");
+    if (!out_) ThrowOutputError(file_, "cannot write: " + LastOsReason());
   }
 
  private:
@@ -231,11 +233,7 @@ SequenceSummary WriteSequence(const World& world, const SequenceRequest& request
   const Trajectory traj = PlanTrajectory(world.spec.graph, route, request.trajectory);
   CheckInFreeSpace(traj, world.free_space, route, request.trajectory.margin);
 
-  std::error_code ec;
-  for (const char* sub : {"rgb", "depth", "labels", "truth"}) {
-    std::filesystem::create_directories(out_dir / sub, ec);
-    if (ec) ThrowInputError(out_dir.string(), "cannot create directory " + std::string(sub) + ": " + ec.message());
-  }
+  for (const char* sub : {"rgb", "depth", "labels", "truth"}) CreateDirectories(out_dir / sub);
   WriteJsonFile(out_dir / "camera.json", CameraJson(request.rig));
   WriteJsonFile(out_dir / "world.json", ToJson(world.spec));
 

@@ -62,7 +62,8 @@ struct SequenceSummary {
 };
 
 // Renders and writes the sequence; prints progress to stderr. Throws
-// InputError for a bad route or an unwritable directory.
+// InputError for a bad route or options, OutputError for a folder or file
+// that cannot be written.
 SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, const std::filesystem::path& out_dir);
 
 // The same with a renderer the caller made (tests pass a fake one).

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine/core/error.h"
+#include "engine/geometry/vision_cone.h"
 
 namespace hallway {
 namespace {
@@ -31,14 +32,10 @@ class ColumnCaster {
   RayState Cast(double u) const {
     const Vec2 dir = ColumnDirection(K_, T_world_camera_, u);
     RayState r;
-    for (std::size_t i = 0; i < truth_.items.size(); ++i) {
-      const auto t = RaySegmentHit(c_, dir, truth_.items[i].seg);
-      if (t && *t > 1e-9 && *t < r.t) {
-        r.t = *t;
-        r.item = static_cast<int>(i);
-      }
-    }
-    if (r.item < 0) return r;
+    const std::optional<MapRayHit> hit = truth_.caster().Cast(c_, dir, /*min_t=*/1e-9);
+    if (!hit) return r;
+    r.t = hit->t;
+    r.item = truth_.ItemIndex(hit->wall, hit->segment);
     const auto& it = truth_.items[static_cast<std::size_t>(r.item)];
     const Vec2 p = c_ + r.t * dir;
     r.s = std::clamp((p - it.seg.a).dot(it.seg.b - it.seg.a) / it.length, 0.0, it.length);
@@ -63,10 +60,8 @@ class ColumnCaster {
 
  private:
   bool GroundInImage(const Vec2& p) const {
-    const Vec3 q = T_camera_world_ * Vec3(p.x(), p.y(), 0.0);
-    if (q.z() <= 1e-9) return false;
-    const Vec2 uv = K_.Project(q);
-    return uv.y() >= 0.0 && uv.y() <= K_.height;
+    const std::optional<Vec2> uv = K_.Project(T_camera_world_ * Vec3(p.x(), p.y(), 0.0));
+    return uv && uv->y() >= 0.0 && uv->y() <= K_.height;
   }
 
   const TruthSegments& truth_;
@@ -93,8 +88,10 @@ bool VisibilityOptions::IsValid(std::string* why) const {
   return true;
 }
 
-TruthSegments::TruthSegments(const Psm& truth, double corner_tolerance) : psm_(truth) {
+TruthSegments::TruthSegments(const Psm& truth, double corner_tolerance) : psm_(truth), caster_(psm_) {
+  if (const std::optional<std::string> why = ValidatePsm(psm_)) ThrowInputError("truth psm", *why);
   for (std::size_t w = 0; w < psm_.walls.size(); ++w) {
+    wall_first_item_.push_back(static_cast<int>(items.size()));
     for (std::size_t j = 0; j < psm_.walls[w].segments.size(); ++j) {
       const WallSegment& s = psm_.walls[w].segments[j];
       Item it;
@@ -125,19 +122,11 @@ TruthSegments::TruthSegments(const Psm& truth, double corner_tolerance) : psm_(t
   }
 }
 
-Vec2 ColumnDirection(const PinholeIntrinsics& K, const Isometry3& T_world_camera, double u) {
-  const Eigen::Matrix3d& R = T_world_camera.linear();
-  const double a = (u - K.cx) / K.fx;
-  // The row where this column's ray is level: R.row(2) . (a, b, 1) = 0.
-  const double b = std::abs(R(2, 1)) > 1e-9 ? -(R(2, 0) * a + R(2, 2)) / R(2, 1) : 0.0;
-  const Vec3 d = R * Vec3(a, b, 1.0);
-  return Vec2(d.x(), d.y()).normalized();
-}
-
 std::vector<ObservedPiece> ObserveFrame(const TruthSegments& truth, const PinholeIntrinsics& K, const Isometry3& T_world_camera,
                                         const VisibilityOptions& options) {
   std::string why;
-  HALLWAY_CHECK(options.IsValid(&why)) << why;
+  if (!options.IsValid(&why)) ThrowInputError("visibility options", why);
+  if (!K.IsValid(&why)) ThrowInputError("camera intrinsics", why);
   const ColumnCaster caster(truth, K, T_world_camera, options);
   const int n = K.width + 1;
   std::vector<RayState> rays(static_cast<std::size_t>(n));

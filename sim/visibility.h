@@ -4,8 +4,8 @@
 //
 // For every image column u (at u = 0, 1, ..., width, so the image's edges
 // are sampled too) the column's ray is cast on the map from the camera's
-// ground position in the horizontal direction of that column (the ray
-// through (u, v) where it is level; exact for an untilted camera). The
+// ground position in the horizontal direction of that column
+// (ColumnDirection, engine/geometry/vision_cone.h). The
 // first wall segment it hits is observed at the hit point p when
 //  - the ground-wall boundary at p (the point (p, z = 0)) projects inside
 //    the image (so walls whose bottom falls below the lower edge are not
@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "engine/geometry/camera.h"
+#include "engine/geometry/psm_ray_caster.h"
 #include "engine/model/psm.h"
 
 namespace hallway {
@@ -50,12 +51,19 @@ struct TruthSegments {
     int partner[2] = {-1, -1};
     int partner_end[2] = {0, 0};
   };
+  // Throws InputError when `truth` is not a valid Psm (ValidatePsm).
   explicit TruthSegments(const Psm& truth, double corner_tolerance = 1e-6);
   const Psm& psm() const { return psm_; }
+  // The map rays of the frames are cast against the same segments.
+  const PsmRayCaster& caster() const { return caster_; }
+  // The index into `items` of psm.walls[wall].segments[segment].
+  int ItemIndex(int wall, int segment) const { return wall_first_item_[static_cast<std::size_t>(wall)] + segment; }
   std::vector<Item> items;
 
  private:
   Psm psm_;
+  PsmRayCaster caster_;
+  std::vector<int> wall_first_item_;
 };
 
 // An observed piece of truth segment `item`: [s0, s1] metres from its
@@ -71,8 +79,5 @@ struct ObservedPiece {
 // The pieces seen by one frame.
 std::vector<ObservedPiece> ObserveFrame(const TruthSegments& truth, const PinholeIntrinsics& K, const Isometry3& T_world_camera,
                                         const VisibilityOptions& options);
-
-// The horizontal map direction (unit) of image column u.
-Vec2 ColumnDirection(const PinholeIntrinsics& K, const Isometry3& T_world_camera, double u);
 
 }  // namespace hallway

@@ -47,6 +47,9 @@ void RunCommand(const std::string& command, const std::function<int()>& body) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "hallway %s: error: %s\n", command.c_str(), e.what());
     code = kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "hallway %s: error: %s\n", command.c_str(), e.what());
+    code = kExitOutputFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallway %s: internal error: %s\n", command.c_str(), e.what());
     code = kExitFailure;

@@ -5,12 +5,11 @@
 #include <filesystem>
 #include <memory>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "engine/aos/extract_aos.h"
 #include "engine/core/error.h"
 #include "engine/model/model_json.h"
 #include "engine/viz/map_figure.h"
+#include "sim/png_writer.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
@@ -25,18 +24,25 @@ struct AosArgs {
   double view_radius = 0.0;
 };
 
+// The options of AosOptions that have a flag.
+struct FlagField {
+  const char* flag;
+  double AosOptions::*field;
+};
+constexpr FlagField kFlagFields[] = {{"--field-radius", &AosOptions::field_radius},
+                                     {"--robot-width", &AosOptions::robot_width},
+                                     {"--path-threshold", &AosOptions::path_similarity_threshold}};
+
 int RunAos(const AosArgs& args) {
   if (args.at.empty()) ThrowInputError("--at", "required (X,Y,THETA)");
   const Pose2 robot = ParsePose(args.at, "--at");
-  std::string why;
-  if (!args.options.IsValid(&why)) {
-    // Name the flag when the option has one.
-    const std::string field = why.substr(0, why.find(':'));
-    const std::string flag = field == "field_radius"                ? "--field-radius"
-                             : field == "robot_width"               ? "--robot-width"
-                             : field == "path_similarity_threshold" ? "--path-threshold"
-                                                                    : field;
-    ThrowInputError(flag, why.substr(why.find(':') + 2));
+  // Each option a flag sets is checked on its own (AosOptions::IsValid with
+  // every other field at its default), so the error names the flag.
+  for (const FlagField& f : kFlagFields) {
+    AosOptions one;
+    one.*f.field = args.options.*f.field;
+    std::string why;
+    if (!one.IsValid(&why)) ThrowInputError(f.flag, why + " (got " + FormatNumber(one.*f.field) + ")");
   }
   const Psm psm = ReadPsmFile(args.psm_file);
   const Aos aos = ExtractAos(psm, robot, args.options);
@@ -44,14 +50,7 @@ int RunAos(const AosArgs& args) {
     MapFigureOptions fig;
     fig.field_radius = args.options.field_radius;
     fig.view_radius = args.view_radius;
-    const cv::Mat img = DrawMapFigure(psm, &aos, &robot, fig);
-    bool ok = false;
-    try {
-      ok = cv::imwrite(args.png, img);
-    } catch (const cv::Exception&) {
-      ok = false;
-    }
-    if (!ok) ThrowInputError(args.png, "cannot write the PNG (check the directory and the .png extension)");
+    WriteImage(args.png, DrawMapFigure(psm, &aos, &robot, fig));
   }
   std::fputs(DumpJson(ToJson(aos)).c_str(), stdout);
   return kExitOk;

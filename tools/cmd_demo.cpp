@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/core/error.h"
 #include "engine/model/model_json.h"
 #include "sim/sequence_writer.h"
 #include "tools/cli_util.h"
@@ -34,7 +35,7 @@ struct DemoArgs {
 
 int RunDemo(const DemoArgs& args) {
   const std::filesystem::path out = args.out;
-  std::filesystem::create_directories(out);
+  CreateDirectories(out);
   const std::vector<WorldSpec> specs = DefaultWorldSpecs();
   std::printf("hallway demo: %zu default worlds -> %s\n", specs.size(), out.string().c_str());
   std::vector<EvalSummary> scores;
@@ -44,7 +45,7 @@ int RunDemo(const DemoArgs& args) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const std::string name = spec.layout + "-" + std::to_string(spec.seed);
     const std::filesystem::path dir = out / name;
-    std::filesystem::create_directories(dir);
+    CreateDirectories(dir);
     WriteJsonFile(dir / "world.json", ToJson(spec));
     WritePsmFile(dir / "psm.json", world.truth);
     ExportWorldMesh(world, dir / "world.glb", MeshFormat::kGlb);

@@ -45,9 +45,7 @@ int RunGen(const GenArgs& args) {
   const WorldSpec spec = from_spec ? ReadWorldSpecFile(args.spec_file) : SampleSpec(args.layout, args.seed);
   const World world = GenerateWorld(spec);
   const std::filesystem::path out = args.out;
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) ThrowInputError("--out", "cannot create directory " + out.string() + ": " + ec.message());
+  CreateDirectories(out);
   WriteJsonFile(out / "world.json", ToJson(world.spec));
   WritePsmFile(out / "psm.json", world.truth);
   ExportWorldMesh(world, out / (std::string("world.") + FileExtension(*format)), *format);

@@ -7,10 +7,9 @@
 #include <memory>
 #include <string>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "engine/core/error.h"
 #include "engine/viz/map_figure.h"
+#include "sim/png_writer.h"
 #include "sim/sequence_reader.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -32,7 +31,7 @@ int Run(const TruthArgs& a) {
   if (a.frame < 0 || a.frame >= reader.size())
     ThrowInputError("--frame", std::to_string(a.frame) + " is out of range (the sequence has frames 0 to " + std::to_string(reader.size() - 1) + ")");
   const std::optional<FrameTruth> truth = reader.ReadTruth(a.frame);
-  if (!truth) ThrowInputError(a.sequence, "truth/" + std::to_string(a.frame) + ".json is missing");
+  if (!truth) ThrowInputError(reader.TruthFile(a.frame).string(), "missing (the frame's truth file)");
   const Pose2 robot = reader.RobotPose(a.frame);
   if (a.json) {
     std::printf("%s", DumpJson(ToJson(*truth)).c_str());
@@ -52,7 +51,7 @@ int Run(const TruthArgs& a) {
     MapFigureOptions options;
     options.view_radius = a.view_radius;
     const cv::Mat figure = DrawMapFigure(truth->psm, &truth->aos, &robot, options);
-    if (!cv::imwrite(a.png, figure)) ThrowInputError("--png", "cannot write " + a.png);
+    WriteImage(a.png, figure);
     if (!a.json) std::printf("wrote %s (%d x %d)\n", a.png.c_str(), figure.cols, figure.rows);
   }
   return kExitOk;

@@ -2,28 +2,16 @@
 
 #include <cmath>
 #include <map>
-#include <system_error>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/core/error.h"
+#include "sim/png_writer.h"
+#include "sim/sequence_format.h"
 #include "worlds/mesh.h"
 
 namespace hallway::tools {
-
-cv::Mat TumDepth16(const cv::Mat& depth_m) {
-  cv::Mat out(depth_m.size(), CV_16UC1);
-  for (int r = 0; r < depth_m.rows; ++r) {
-    const float* d = depth_m.ptr<float>(r);
-    std::uint16_t* o = out.ptr<std::uint16_t>(r);
-    for (int c = 0; c < depth_m.cols; ++c) {
-      const double v = std::round(static_cast<double>(d[c]) * 5000.0);
-      o[c] = (d[c] > 0.0f && v <= 65535.0) ? static_cast<std::uint16_t>(v) : 0;
-    }
-  }
-  return out;
-}
 
 cv::Mat DepthFalseColour(const cv::Mat& depth_m, double max_m) {
   cv::Mat grey(depth_m.size(), CV_8UC1);
@@ -73,34 +61,20 @@ Json SingleViewCameraJson(const PinholeIntrinsics& K, const CameraMount& mount, 
   Json T = Json::array();
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) T.push_back(T_world_camera.matrix()(i, j));
-  return {{"schema", "hallway.camera/1"}, {"width", K.width},  {"height", K.height}, {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy},
-          {"mount", {{"height", mount.height}, {"tilt", mount.tilt}, {"forward", mount.forward}, {"left", mount.left}}},
-          {"T_world_camera", T}};
+  Json camera = CameraJson(CameraRig{K, mount});
+  camera["T_world_camera"] = T;
+  return camera;
 }
-
-namespace {
-void Write(const std::filesystem::path& file, const cv::Mat& m) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(file.string(), m);
-  } catch (const cv::Exception& e) {
-    ThrowInputError(file.string(), std::string("cannot write: ") + e.what());
-  }
-  if (!ok) ThrowInputError(file.string(), "cannot write the image");
-}
-}  // namespace
 
 void WriteRenderedView(const std::filesystem::path& dir, const RenderedImage& image, const PinholeIntrinsics& K, const CameraMount& mount,
                        const Isometry3& T_world_camera) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) ThrowInputError(dir.string(), "cannot create the directory: " + ec.message());
-  Write(dir / "rgb.png", image.rgb);
-  Write(dir / "depth.png", TumDepth16(image.depth));
-  Write(dir / "depth.tiff", image.depth);  // 32-bit float, lossless
-  Write(dir / "labels.png", image.labels);
-  Write(dir / "depth_vis.png", DepthFalseColour(image.depth));
-  Write(dir / "labels_vis.png", LabelsFalseColour(image.labels));
+  CreateDirectories(dir);
+  WriteImage(dir / "rgb.png", image.rgb);
+  WriteImage(dir / "depth.png", DepthToTum16(image.depth));
+  WriteImage(dir / "depth.tiff", image.depth);  // 32-bit float, lossless
+  WriteImage(dir / "labels.png", image.labels);
+  WriteImage(dir / "depth_vis.png", DepthFalseColour(image.depth));
+  WriteImage(dir / "labels_vis.png", LabelsFalseColour(image.labels));
   WriteJsonFile(dir / "camera.json", SingleViewCameraJson(K, mount, T_world_camera));
 }
 

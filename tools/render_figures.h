@@ -1,7 +1,8 @@
 #pragma once
-// The files `hallway render` writes for one view: the TUM 16-bit depth
-// encoding, camera.json, and false-colour pictures of depth and labels for
-// people (not for machines: use depth.tiff and labels.png).
+// The files `hallway render` writes for one view: camera.json, and
+// false-colour pictures of depth and labels for people (not for machines:
+// use depth.tiff and labels.png). The TUM 16-bit depth encoding is the
+// sequence format's (DepthToTum16, sim/sequence_format.h).
 
 #include <filesystem>
 
@@ -13,10 +14,6 @@
 
 namespace hallway::tools {
 
-// z-depth in metres (CV_32FC1, 0 = nothing) to TUM's CV_16UC1: metres x
-// 5000 rounded, 0 where nothing was hit or beyond 65535 / 5000 = 13.107 m.
-cv::Mat TumDepth16(const cv::Mat& depth_m);
-
 // Depth as a colour ramp (near warm, far cool, 0 .. max_m), black where
 // nothing was hit.
 cv::Mat DepthFalseColour(const cv::Mat& depth_m, double max_m = 15.0);
@@ -26,13 +23,13 @@ cv::Mat DepthFalseColour(const cv::Mat& depth_m, double max_m = 15.0);
 // outlined so that neighbouring walls are told apart.
 cv::Mat LabelsFalseColour(const cv::Mat& labels);
 
-// camera.json of one view: schema "hallway.camera/1", width, height, fx,
-// fy, cx, cy, mount, and T_world_camera as 16 numbers, row-major.
+// camera.json of one view: the sequence's camera.json (CameraJson,
+// sim/sequence_format.h) and T_world_camera as 16 numbers, row-major.
 Json SingleViewCameraJson(const PinholeIntrinsics& K, const CameraMount& mount, const Isometry3& T_world_camera);
 
 // Writes rgb.png, depth.png, depth.tiff, labels.png, depth_vis.png,
-// labels_vis.png and camera.json into dir (created). Throws InputError when
-// a file cannot be written.
+// labels_vis.png and camera.json into dir (created). Throws OutputError when
+// the folder or a file cannot be written.
 void WriteRenderedView(const std::filesystem::path& dir, const RenderedImage& image, const PinholeIntrinsics& K, const CameraMount& mount,
                        const Isometry3& T_world_camera);
 

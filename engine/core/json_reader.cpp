@@ -1,5 +1,6 @@
 #include "engine/core/json_reader.h"
 
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -21,12 +22,6 @@ std::string TypeName(const Json& j) {
 std::string Join(const std::string& path, std::string_view key) {
   if (path.empty()) return std::string(key);
   return path + "." + std::string(key);
-}
-
-std::string FormatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
 }
 
 }  // namespace
@@ -141,10 +136,12 @@ Json ReadJsonFile(const std::filesystem::path& file) {
 std::string DumpJson(const Json& document) { return document.dump(2) + "\n"; }
 
 void WriteJsonFile(const std::filesystem::path& file, const Json& document) {
+  errno = 0;
   std::ofstream out(file, std::ios::binary);
-  if (!out) ThrowInputError(file.string(), "cannot write file");
+  if (!out) ThrowOutputError(file, "cannot write: " + LastOsReason());
   out << DumpJson(document);
-  if (!out) ThrowInputError(file.string(), "write failed");
+  out.close();
+  if (!out) ThrowOutputError(file, "cannot write: " + LastOsReason());
 }
 
 }  // namespace hallway

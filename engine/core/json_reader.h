@@ -67,7 +67,8 @@ auto WithFileContext(const std::filesystem::path& file, F&& read) -> decltype(re
 // Parses a file; errors name the file (and line for syntax errors).
 Json ReadJsonFile(const std::filesystem::path& file);
 // Writes with two-space indentation and a final newline; keys are sorted,
-// so the same document always gives the same bytes.
+// so the same document always gives the same bytes. Throws OutputError when
+// the file cannot be written.
 void WriteJsonFile(const std::filesystem::path& file, const Json& document);
 // The text WriteJsonFile writes.
 std::string DumpJson(const Json& document);

@@ -65,4 +65,14 @@ std::optional<double> RaySegmentHit(const Vec2& p, const Vec2& dir, const Segmen
   return t;
 }
 
+bool CrossProperly(const Segment2& s, const Segment2& r, double tol) {
+  const Vec2 d = s.b - s.a, e = r.b - r.a;
+  const double den = Cross(d, e);
+  const double dl = d.norm(), el = e.norm();
+  if (std::abs(den) <= 1e-12 * dl * el) return false;  // parallel: touching at most
+  const double t = Cross(r.a - s.a, e) / den;
+  const double u = Cross(r.a - s.a, d) / den;
+  return t * dl > tol && (1 - t) * dl > tol && u * el > tol && (1 - u) * el > tol;
+}
+
 }  // namespace hallway

@@ -52,4 +52,10 @@ double DistanceToSegment(const Vec2& p, const Segment2& s);
 // parameter t of the hit, or nullopt.
 std::optional<double> RaySegmentHit(const Vec2& p, const Vec2& dir, const Segment2& s);
 
+// True when the open segments s and r cross at a point interior to both,
+// farther than tol (metres) from each of their four ends: touching, ending
+// on the other and (relative to their lengths) parallel segments do not
+// cross. The AOS rule "a gateway crosses no wall" and its checker use this.
+bool CrossProperly(const Segment2& s, const Segment2& r, double tol);
+
 }  // namespace hallway

@@ -109,5 +109,17 @@ TEST(GeometryLine2, SegmentDistanceAndRayHit) {
   EXPECT_FALSE(RaySegmentHit({5, 5}, {0, -1}, s).has_value());
 }
 
+TEST(GeometryLine2, CrossProperlyOnlyForInteriorCrossings) {
+  const Segment2 h{{-1, 0}, {1, 0}};
+  EXPECT_TRUE(CrossProperly(h, {{0, -1}, {0, 1}}, 1e-4));
+  EXPECT_TRUE(CrossProperly({{0, -1}, {0, 1}}, h, 1e-4));       // symmetric
+  EXPECT_FALSE(CrossProperly(h, {{0, 0}, {0, 1}}, 1e-4));        // ends on h
+  EXPECT_FALSE(CrossProperly(h, {{1, -1}, {1, 1}}, 1e-4));       // through h's end
+  EXPECT_FALSE(CrossProperly(h, {{0, 0.5}, {0, 1}}, 1e-4));      // apart
+  EXPECT_FALSE(CrossProperly(h, {{-2, 0}, {2, 0}}, 1e-4));       // collinear
+  EXPECT_FALSE(CrossProperly(h, {{0, -5e-5}, {0, 1}}, 1e-4));    // within tol of an end
+  EXPECT_TRUE(CrossProperly(h, {{0, -2e-4}, {0, 1}}, 1e-4));
+}
+
 }  // namespace
 }  // namespace hallway

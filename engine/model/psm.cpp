@@ -25,13 +25,6 @@ std::size_t Psm::SegmentCount() const {
 
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
-
 bool Finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
 }  // namespace
@@ -43,7 +36,7 @@ std::optional<std::string> ValidatePsm(const Psm& psm, const PsmValidationOption
     const std::string wp = "walls[" + std::to_string(i) + "]";
     if (!ids.insert(w.id).second) return wp + ".id: duplicate wall id " + std::to_string(w.id);
     if (!std::isfinite(w.line.alpha) || !(w.line.alpha > -std::numbers::pi / 2) || w.line.alpha > std::numbers::pi / 2 + 1e-12)
-      return wp + ".alpha: must be in (-pi/2, pi/2] (got " + Num(w.line.alpha) + ")";
+      return wp + ".alpha: must be in (-pi/2, pi/2] (got " + FormatNumber(w.line.alpha) + ")";
     if (!std::isfinite(w.line.d)) return wp + ".d: must be finite";
     if (w.segments.empty()) return wp + ".segments: a wall needs at least one segment";
     double prev_end = -std::numeric_limits<double>::infinity();
@@ -56,10 +49,10 @@ std::optional<std::string> ValidatePsm(const Psm& psm, const PsmValidationOption
         const std::string ep = sp + "[" + std::to_string(k) + "]";
         if (!Finite(e.p)) return ep + ": coordinates must be finite";
         const double off = std::abs(w.line.SignedDistance(e.p));
-        if (off > options.on_line_tolerance) return ep + ": " + Num(off) + " m off the wall line";
+        if (off > options.on_line_tolerance) return ep + ": " + FormatNumber(off) + " m off the wall line";
       }
       const double a = w.line.Coordinate(s.first.p), b = w.line.Coordinate(s.second.p);
-      if (std::abs(b - a) < options.min_length) return sp + ": segment shorter than " + Num(options.min_length) + " m";
+      if (std::abs(b - a) < options.min_length) return sp + ": segment shorter than " + FormatNumber(options.min_length) + " m";
       const double this_sense = b > a ? 1.0 : -1.0;
       if (sense == 0.0) sense = this_sense;
       if (this_sense != sense) return sp + ": runs the opposite way to segment 0 (free space must be on one side of a wall)";

@@ -1,7 +1,8 @@
 // The `hallway` command line as its users run it: the built binary in a
 // child process, its exit status, stdout and stderr. Each subcommand works
-// on a small world, writes what it promises, and refuses bad input with
-// exit status 2 and one line on stderr that names what is wrong.
+// on a small world, writes what it promises, refuses bad input with exit
+// status 2 and one line on stderr that names what is wrong, and reports an
+// output it cannot write with exit status 3 and one line naming the file.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -54,12 +55,21 @@ class Cli : public ::testing::Test {
     r.err = Slurp(err);
     return r;
   }
-  // Expects exit status 2 with one line on stderr that contains `names`.
-  void ExpectRefused(const std::string& args, const std::string& names) const {
+  // Expects exit status `status` with one line on stderr that contains `names`.
+  void ExpectOneLineError(int status, const std::string& args, const std::string& names) const {
     const Result r = Run(args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.status, status) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(names), std::string::npos) << args << ": stderr does not name " << names << ":\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": want one line on stderr:\n" << r.err;
+  }
+  // Bad input: exit status 2.
+  void ExpectRefused(const std::string& args, const std::string& names) const { ExpectOneLineError(2, args, names); }
+  // An output that cannot be written: exit status 3.
+  void ExpectOutputFailed(const std::string& args, const std::string& names) const { ExpectOneLineError(3, args, names); }
+  // A path under a regular file: no folder can be created there, even by root.
+  std::string Unwritable(const std::string& name) const {
+    std::ofstream(dir_ / "a_file") << "not a folder";
+    return (dir_ / "a_file" / name).string();
   }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   // A T world in DIR/t (world.json, psm.json, world.glb).
@@ -151,6 +161,26 @@ TEST_F(Cli, RenderedSequenceHasItsTruthPerFrame) {
   ExpectRefused("truth " + seq + " --frame 99999", "--frame");
   ExpectRefused("truth " + Path("no_sequence") + " --frame 0", "no_sequence");
   ExpectRefused("render " + t + "/world.json --route 0,99 --width 64 --height 27 --out " + Path("seq2"), "--route");
+}
+
+TEST_F(Cli, TruthNamesTheMissingTruthFile) {
+  const std::string t = GenT();
+  const std::string seq = Path("seq");
+  ASSERT_EQ(Run("render " + t + "/world.json --route auto --width 64 --height 27 --out " + seq).status, 0);
+  fs::remove(fs::path(seq) / "truth" / "000005.json");
+  ExpectRefused("truth " + seq + " --frame 5", "truth/000005.json");
+}
+
+TEST_F(Cli, AnOutputThatCannotBeWrittenIsExitThreeWithOneLineNamingIt) {
+  ExpectOutputFailed("demo --out /proc/forbidden", "/proc/forbidden");
+  ExpectOutputFailed("gen --layout T --seed 3 --out " + Unwritable("t"), Unwritable("t"));
+  const std::string t = GenT();
+  ExpectOutputFailed("aos " + t + "/psm.json --at 0,0,0 --png " + Unwritable("aos.png"), Unwritable("aos.png"));
+  ExpectOutputFailed("render " + t + "/world.json --pose 0,0,0 --width 32 --height 14 --out " + Unwritable("view"), Unwritable("view"));
+  ExpectOutputFailed("render " + t + "/world.json --route auto --width 32 --height 14 --out " + Unwritable("seq"), Unwritable("seq"));
+  const std::string seq = Path("seq");
+  ASSERT_EQ(Run("render " + t + "/world.json --route auto --width 32 --height 14 --out " + seq).status, 0);
+  ExpectOutputFailed("truth " + seq + " --frame 0 --png " + Unwritable("truth.png"), Unwritable("truth.png"));
 }
 
 TEST_F(Cli, BenchRefusesAnUnknownBenchmark) { ExpectRefused("bench nosuch", "nosuch"); }

@@ -52,7 +52,7 @@ TEST(E2eSequence, DefaultTWorldAtFullSizeRoundTripsAndScoresItsOwnTruth) {
       if (nearest < (p - c).norm() - 0.05 || std::abs(Perp(it.seg.b - it.seg.a).normalized().dot(d)) < 0.2) continue;
       const Vec3 q = T_camera_world * Vec3(p.x(), p.y(), 1.2);
       if (q.z() < 0.2) continue;
-      const Vec2 uv = K.Project(q);
+      const Vec2 uv = *K.Project(q);
       if (uv.x() < 2 || uv.y() < 2 || uv.x() > K.width - 2 || uv.y() > K.height - 2) continue;
       ++checked;
       agreed += f.labels.at<std::uint16_t>(static_cast<int>(uv.y()), static_cast<int>(uv.x())) == WallLabel(world.truth.walls[it.wall].id);

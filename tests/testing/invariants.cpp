@@ -23,15 +23,6 @@ std::string Describe(const Opportunity& o, std::size_t i) {
   return s.str();
 }
 
-bool Crosses(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, double tol) {
-  const Vec2 d = q - p, e = b - a;
-  const double den = Cross(d, e);
-  const double dl = d.norm(), el = e.norm();
-  if (std::abs(den) <= 1e-12 * dl * el) return false;
-  const double t = Cross(a - p, e) / den, s = Cross(a - p, d) / den;
-  return t * dl > tol && (1 - t) * dl > tol && s * el > tol && (1 - s) * el > tol;
-}
-
 const Endpoint* EndpointAt(const Psm& psm, const Vec2& p, double tol, std::optional<EndpointType> type = std::nullopt) {
   for (const Wall& w : psm.walls)
     for (const WallSegment& s : w.segments)
@@ -124,8 +115,8 @@ std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot
     const Vec2 far = g.p2 ? *g.p2 : g.p1;
     for (const Wall& w : psm.walls)
       for (const WallSegment& s : w.segments) {
-        if (Crosses(g.p1, far, s.first.p, s.second.p, 1e-4)) fail("crosses-wall", what + ": crosses wall " + std::to_string(w.id));
-        if (nav && Crosses(r, centre, s.first.p, s.second.p, 1e-4)) fail("hidden-by-wall", what + ": hidden from the robot by wall " + std::to_string(w.id));
+        if (CrossProperly({g.p1, far}, s.segment(), 1e-4)) fail("crosses-wall", what + ": crosses wall " + std::to_string(w.id));
+        if (nav && CrossProperly({r, centre}, s.segment(), 1e-4)) fail("hidden-by-wall", what + ": hidden from the robot by wall " + std::to_string(w.id));
       }
     switch (o.type) {
       case OpportunityType::kObserved:
