@@ -1,6 +1,7 @@
 #pragma once
 // Test helpers of the renderer (header-only, used by renderer/*_test.cpp and
-// the benchmarks): a straight box corridor World built by hand, without the
+// renderer_bench.cpp, never by the shipped binary): a straight box corridor
+// World built by hand, without the
 // worlds generator, and an independent ray caster over the truth Psm (plain
 // geometry, no Embree, no GL) that says which surface each pixel should see.
 
@@ -16,6 +17,7 @@
 #include "engine/geometry/camera.h"
 #include "engine/geometry/line2.h"
 #include "engine/model/psm.h"
+#include "renderer/camera_poses.h"  // SampleCameraPoses, used beside these helpers
 #include "worlds/world.h"
 
 namespace hallway::render_testing {
@@ -147,30 +149,6 @@ inline TruthHit TraceTruth(const Psm& psm, double ceiling, const PinholeIntrinsi
   const double z = c.z() + best_t * d.z();
   if (IsWallLabel(best.label) && (z < slack || z > ceiling - slack)) best.ambiguous = true;
   return best;
-}
-
-}  // namespace hallway::render_testing
-
-namespace hallway::render_testing {
-
-// `n` camera poses spread over a world's corridors: a random edge of the
-// layout graph, a random point along it, a lateral offset within the
-// corridor, any heading, mount height in [0.5, 1.8] m, tilt within 0.3 rad;
-// poses closer than 0.15 m to a wall are redrawn.
-inline std::vector<Isometry3> SampleCameraPoses(const World& world, int n, std::uint64_t seed) {
-  std::vector<Isometry3> out;
-  Rng rng(seed, Stream::kTest);
-  const auto& g = world.spec.graph;
-  for (int tries = 0; static_cast<int>(out.size()) < n && tries < 1000 * n; ++tries) {
-    const GraphEdge& e = g.edges[static_cast<std::size_t>(rng.UniformInt(0, static_cast<std::int64_t>(g.edges.size()) - 1))];
-    const Vec2 a = g.FindNode(e.a)->p, b = g.FindNode(e.b)->p;
-    const Vec2 along = (b - a).normalized();
-    const Vec2 p = a + rng.Uniform(0.0, 1.0) * (b - a) + Perp(along) * rng.Uniform(-0.4, 0.4) * e.width;
-    if (!world.free_space.Contains(p) || world.free_space.DistanceToBoundary(p) < 0.15) continue;
-    const CameraMount mount{.height = rng.Uniform(0.5, std::min(1.8, world.spec.ceiling_height - 0.2)), .tilt = rng.Uniform(-0.3, 0.3)};
-    out.push_back(CameraPoseOnRobot({p.x(), p.y(), rng.Uniform(-3.14159, 3.14159)}, mount));
-  }
-  return out;
 }
 
 }  // namespace hallway::render_testing

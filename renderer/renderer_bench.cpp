@@ -20,7 +20,7 @@ void Run(benchmark::State& state, bool bare) {
   const World& world = BenchWorld();
   EmbreeRenderer r(world, {.threads = 1}, static_cast<EmbreeQuery>(state.range(0)));
   const PinholeIntrinsics K = PinholeIntrinsics::Default();
-  const auto poses = render_testing::SampleCameraPoses(world, 16, 2026);
+  const auto poses = SampleCameraPoses(world, 16, 2026);
   std::size_t k = 0;
   for (auto _ : state) {
     const Isometry3& T = poses[k++ % poses.size()];
@@ -42,7 +42,7 @@ void BM_OsmesaRender(benchmark::State& state) {
   const World& world = BenchWorld();
   OsmesaRenderer r(world, {.threads = static_cast<int>(state.range(0))});
   const PinholeIntrinsics K = PinholeIntrinsics::Default();
-  const auto poses = render_testing::SampleCameraPoses(world, 16, 2026);
+  const auto poses = SampleCameraPoses(world, 16, 2026);
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(r.Render(K, poses[k++ % poses.size()]));
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

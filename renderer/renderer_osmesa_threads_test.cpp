@@ -39,7 +39,7 @@ TEST(RendererOsmesaThreadsChild, RenderAndWrite) {
   auto r = MakeRenderer(Backend::kOsmesa, world, {.threads = std::atoi(threads)});
   const PinholeIntrinsics K = PinholeIntrinsics::FromHorizontalFov(320, 133, 1.43);
   std::ofstream f(out, std::ios::binary);
-  for (const Isometry3& T : render_testing::SampleCameraPoses(world, 3, 29)) {
+  for (const Isometry3& T : SampleCameraPoses(world, 3, 29)) {
     const RenderedImage img = r->Render(K, T);
     for (const cv::Mat* m : {&img.rgb, &img.depth, &img.labels}) f.write(reinterpret_cast<const char*>(m->data), static_cast<std::streamsize>(m->total() * m->elemSize()));
   }

@@ -15,7 +15,6 @@
 namespace hallway {
 namespace {
 
-using render_testing::SampleCameraPoses;
 using render_testing::TraceTruth;
 
 // See renderer_parity_test.cpp for the reasoning behind the bounds.

@@ -54,9 +54,14 @@ configure_and_build() {  # dir, extra cmake args..., then targets after --
   while [ $# -gt 0 ] && [ "$1" != "--" ]; do args+=("$1"); shift; done
   [ $# -gt 0 ] && shift
   targets=("$@")
-  if [ ! -f "$dir/CMakeCache.txt" ]; then
+  # Configure when the folder is new or its options changed since the last
+  # configure (a changed option is applied, not silently ignored).
+  local wanted
+  wanted="$(printf '%s\n' -DCMAKE_BUILD_TYPE=Release "${args[@]}")"
+  if [ ! -f "$dir/CMakeCache.txt" ] || [ "$(cat "$dir/.dev-sh-options" 2>/dev/null)" != "$wanted" ]; then
     log "configuring $dir"
     cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "${args[@]}" >/dev/null
+    printf '%s' "$wanted" > "$dir/.dev-sh-options"
   fi
   log "building $dir (${targets[*]:-all}) with $jobs jobs"
   if [ ${#targets[@]} -gt 0 ]; then
@@ -71,18 +76,22 @@ run_default_tests() {
   ctest --test-dir "$build_dir" -L '^unit-' --output-on-failure -j "$jobs" --timeout 600
 }
 
+# Tests that run llvmpipe (the OSMesa backend): its JIT is not instrumented
+# and reports its own leaks, so they stay out of the sanitized run.
+llvmpipe_tests='osmesa|Osmesa|RendererParity|BackendsAgree|RendererWorldsDeterminism|BothBackends'
+
 run_sanitized_tests() {
-  # The unit tests of the modules that run our own code hardest, under
-  # AddressSanitizer + UndefinedBehaviorSanitizer. The OSMesa backend is
-  # excluded: llvmpipe's JIT is not instrumented and reports its own leaks.
-  local targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests)
+  # Every unit test that does not depend on llvmpipe (engine, worlds, sim,
+  # renderer with Embree, the AOS properties, the command line), under
+  # AddressSanitizer + UndefinedBehaviorSanitizer.
+  local targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests hallway_renderer_tests hallway_property_tests
+                 hallway_cli_tests hallway)
   configure_and_build "$asan_dir" -DHALLWAY_SANITIZE=ON -DHALLWAY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -- "${targets[@]}"
-  log "unit tests under ASan/UBSan"
+  log "unit tests under ASan/UBSan (without the llvmpipe tests)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS="suppressions=$here/scripts/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  HALLWAY_SANITIZED=1 \
-    ctest --test-dir "$asan_dir" -L '^unit-(engine|worlds|sim)$' --output-on-failure -j "$jobs" --timeout 900
+    ctest --test-dir "$asan_dir" -L '^unit-' -E "$llvmpipe_tests" --output-on-failure -j "$jobs" --timeout 900
 }
 
 cmd="${1:-}"

@@ -24,7 +24,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/json_reader.h"
-#include "renderer/box_world_testing.h"
+#include "renderer/camera_poses.h"
 #include "renderer/embree_renderer.h"
 #include "renderer/osmesa_renderer.h"
 #include "tools/benches.h"
@@ -153,7 +153,7 @@ int BenchRender(const BenchArgs& args) {
   const WorldSpec spec = SampleSpec("T", 1);
   const World world = GenerateWorld(spec);
   const PinholeIntrinsics K = PinholeIntrinsics::Default();
-  const std::vector<Isometry3> poses = render_testing::SampleCameraPoses(world, 16, 2026);
+  const std::vector<Isometry3> poses = SampleCameraPoses(world, 16, 2026);
   std::vector<int> thread_counts = {1, 2};
   if (args.threads > 2) thread_counts.push_back(args.threads);
 
