@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
-project(hallway VERSION 0.1.0 LANGUAGES CXX)
+# The version is written once, in engine/core/version.h.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/engine/core/version.h _hallway_version REGEX "kVersion = \"[0-9.]+\"")
+string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" _hallway_version "${_hallway_version}")
+project(hallway VERSION ${_hallway_version} LANGUAGES CXX)
 
 # hallway: a synthetic test bed for indoor scene understanding (worlds,
 # renderer, sim) and the engine it tests (PSM + AOS). See README.md.
@@ -15,13 +18,24 @@ endif()
 option(HALLWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HALLWAY_BUILD_TESTS "Build the tests" ON)
 option(HALLWAY_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The engine alone (hallway::engine, installable), without the test bed:
+# needs only OpenCV, Eigen and nlohmann-json; no tests, no benchmarks.
+option(HALLWAY_ENGINE_ONLY "Configure and build hallway::engine alone" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HallwayTargets)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video ximgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS ${HALLWAY_OPENCV_COMPONENTS})
+if(HALLWAY_ENGINE_ONLY)
+  set(HALLWAY_BUILD_TESTS OFF)
+  set(HALLWAY_BUILD_BENCHMARKS OFF)
+  add_subdirectory(engine)
+  hallway_check_engine_isolation()
+  include(HallwayInstall)
+  return()
+endif()
 find_package(Boost 1.74 REQUIRED)
 find_package(assimp 5 REQUIRED)
 find_package(embree 3 REQUIRED)
@@ -51,3 +65,4 @@ if(HALLWAY_BUILD_TESTS)
 endif()
 
 hallway_check_engine_isolation()
+include(HallwayInstall)

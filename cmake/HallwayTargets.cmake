@@ -9,6 +9,9 @@
 # default run is deterministic; override RC_PARAMS by hand to explore.
 # Adding a file needs no CMake edit (globs are re-checked at build time).
 
+# The OpenCV modules the engine uses (also what hallwayConfig.cmake finds).
+set(HALLWAY_OPENCV_COMPONENTS core imgproc imgcodecs features2d video ximgproc)
+
 add_library(hallway_flags INTERFACE)
 add_library(hallway::flags ALIAS hallway_flags)
 target_compile_options(hallway_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -60,7 +63,7 @@ function(hallway_module name dir)
   endif()
   add_library(hallway_${name} STATIC ${srcs})
   add_library(hallway::${name} ALIAS hallway_${name})
-  target_include_directories(hallway_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(hallway_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   target_link_libraries(hallway_${name} PUBLIC ${M_LIBS} PRIVATE hallway::flags ${M_PRIVATE_LIBS})
   if(HALLWAY_BUILD_TESTS)
     hallway_add_tests(${name} test unit SOURCES ${tests} LIBS hallway::${name} ${M_TEST_LIBS})
@@ -74,12 +77,56 @@ function(hallway_module name dir)
 endfunction()
 
 # The engine consumes images, intrinsics and poses, exactly what a robot has:
-# fail the configure step if it ever links a test-bed module.
+# fail the configure step if it ever links a test-bed module, directly or
+# through any library it links (the whole link closure), or if any engine
+# source includes a test-bed header (worlds/, renderer/, sim/, tools/; only
+# the engine's own tests and benchmarks may include tests/testing/).
+set(_hallway_test_bed hallway::worlds hallway::renderer hallway::sim hallway_worlds hallway_renderer hallway_sim hallway)
+
+function(_hallway_link_closure target out)
+  set(seen ${${out}})
+  foreach(prop LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+    get_target_property(libs ${target} ${prop})
+    if(NOT libs)
+      continue()
+    endif()
+    foreach(lib IN LISTS libs)
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" lib "${lib}")
+      if(lib IN_LIST seen)
+        continue()
+      endif()
+      list(APPEND seen ${lib})
+      if(TARGET ${lib})
+        _hallway_link_closure(${lib} seen)
+      endif()
+    endforeach()
+  endforeach()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+
 function(hallway_check_engine_isolation)
-  get_target_property(libs hallway_engine LINK_LIBRARIES)
-  foreach(forbidden hallway::worlds hallway::renderer hallway::sim hallway_worlds hallway_renderer hallway_sim)
-    if("${forbidden}" IN_LIST libs)
-      message(FATAL_ERROR "hallway::engine must not link ${forbidden}")
+  set(closure "")
+  _hallway_link_closure(hallway_engine closure)
+  foreach(forbidden IN LISTS _hallway_test_bed)
+    if("${forbidden}" IN_LIST closure)
+      message(FATAL_ERROR "hallway::engine must not link ${forbidden} (its link closure: ${closure})")
     endif()
   endforeach()
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.h ${PROJECT_SOURCE_DIR}/engine/*.cpp)
+  set(offenders "")
+  foreach(f IN LISTS sources)
+    file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<](worlds|renderer|sim|tools|tests)/")
+    foreach(line IN LISTS includes)
+      if(line MATCHES "tests/testing/" AND f MATCHES "_(test|slowtest|bench)\\.cpp$")
+        continue()  # the engine's own tests use the reusable checkers
+      endif()
+      file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+      string(STRIP "${line}" line)
+      list(APPEND offenders "${rel}: ${line}")
+    endforeach()
+  endforeach()
+  if(offenders)
+    list(JOIN offenders "\n  " text)
+    message(FATAL_ERROR "engine/ must not include test-bed headers:\n  ${text}")
+  endif()
 endfunction()

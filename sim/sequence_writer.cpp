@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/core/error.h"
+#include "engine/core/version.h"
 #include "engine/model/model_json.h"
 #include "sim/png_writer.h"
 #include "sim/route.h"
@@ -295,7 +296,7 @@ SequenceSummary WriteSequence(const World& world, const SequenceRequest& request
   summary.seconds_total = Seconds(t_start, Clock::now());
 
   Json manifest = {{"schema", kSequenceSchema},
-                   {"hallway_version", "0.1.0"},
+                   {"hallway_version", kVersion},
                    {"frames", n},
                    {"fps", request.trajectory.fps},
                    {"duration", n > 0 ? traj.frames().back().t : 0.0},

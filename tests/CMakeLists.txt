@@ -33,3 +33,11 @@ file(GLOB_RECURSE engine_stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 list(FILTER engine_stage_sources EXCLUDE REGEX "_slowtest\\.cpp$")
 hallway_add_tests(engine_stages test unit SOURCES ${engine_stage_sources}
   LIBS hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::testing)
+
+# hallway::engine alone, installed and found by a project outside the tree
+# (tests/install/consumer). Configures and builds the engine from scratch in
+# a scratch folder, so it is slow (label "slow-install").
+add_test(NAME install.EngineAloneInstallsAndIsFoundByAConsumer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+          -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install.EngineAloneInstallsAndIsFoundByAConsumer PROPERTIES LABELS slow-install TIMEOUT 900)

@@ -5,12 +5,13 @@
 #include <cstdio>
 #include <string>
 
+#include "engine/core/version.h"
 #include "tools/commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hallway: synthetic corridor worlds, renderers, sequences, and the PSM/AOS engine"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "hallway 0.1.0");
+  app.set_version_flag("--version", "hallway " + std::string(hallway::kVersion));
   hallway::tools::AddGenCommand(app);
   hallway::tools::AddAosCommand(app);
   hallway::tools::AddRenderCommand(app);

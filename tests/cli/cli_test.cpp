@@ -159,16 +159,11 @@ TEST_F(Cli, RenderedSequenceHasItsTruthPerFrame) {
   EXPECT_NE(summary.out.find("frame 0"), std::string::npos) << summary.out;
   EXPECT_GT(fs::file_size(Path("truth.png")), 0u);
   ExpectRefused("truth " + seq + " --frame 99999", "--frame");
+  ExpectOutputFailed("truth " + seq + " --frame 0 --png " + Unwritable("truth.png"), Unwritable("truth.png"));
+  fs::remove(fs::path(seq) / "truth" / "000005.json");
+  ExpectRefused("truth " + seq + " --frame 5", "truth/000005.json");  // the real file name
   ExpectRefused("truth " + Path("no_sequence") + " --frame 0", "no_sequence");
   ExpectRefused("render " + t + "/world.json --route 0,99 --width 64 --height 27 --out " + Path("seq2"), "--route");
-}
-
-TEST_F(Cli, TruthNamesTheMissingTruthFile) {
-  const std::string t = GenT();
-  const std::string seq = Path("seq");
-  ASSERT_EQ(Run("render " + t + "/world.json --route auto --width 64 --height 27 --out " + seq).status, 0);
-  fs::remove(fs::path(seq) / "truth" / "000005.json");
-  ExpectRefused("truth " + seq + " --frame 5", "truth/000005.json");
 }
 
 TEST_F(Cli, AnOutputThatCannotBeWrittenIsExitThreeWithOneLineNamingIt) {
@@ -178,9 +173,6 @@ TEST_F(Cli, AnOutputThatCannotBeWrittenIsExitThreeWithOneLineNamingIt) {
   ExpectOutputFailed("aos " + t + "/psm.json --at 0,0,0 --png " + Unwritable("aos.png"), Unwritable("aos.png"));
   ExpectOutputFailed("render " + t + "/world.json --pose 0,0,0 --width 32 --height 14 --out " + Unwritable("view"), Unwritable("view"));
   ExpectOutputFailed("render " + t + "/world.json --route auto --width 32 --height 14 --out " + Unwritable("seq"), Unwritable("seq"));
-  const std::string seq = Path("seq");
-  ASSERT_EQ(Run("render " + t + "/world.json --route auto --width 32 --height 14 --out " + seq).status, 0);
-  ExpectOutputFailed("truth " + seq + " --frame 0 --png " + Unwritable("truth.png"), Unwritable("truth.png"));
 }
 
 TEST_F(Cli, BenchRefusesAnUnknownBenchmark) { ExpectRefused("bench nosuch", "nosuch"); }
