@@ -42,7 +42,7 @@ cv::Mat ReadImage(const std::filesystem::path& file, int flags) {
 
 }  // namespace
 
-SequenceReader SequenceReader::Open(const std::filesystem::path& dir) {
+SequenceReader SequenceReader::Open(const std::filesystem::path& dir, const std::optional<CameraRig>& camera_override) {
   namespace fs = std::filesystem;
   SequenceReader r;
   r.dir_ = dir;
@@ -52,6 +52,7 @@ SequenceReader SequenceReader::Open(const std::filesystem::path& dir) {
     const Json doc = ReadJsonFile(camera);
     r.rig_ = WithFileContext(camera, [&] { return CameraRigFromJson(JsonReader(doc, "")); });
   }
+  if (camera_override) r.rig_ = *camera_override;
   if (fs::exists(dir / "manifest.json")) {
     // Our own format.
     r.hallway_ = true;
@@ -63,7 +64,7 @@ SequenceReader SequenceReader::Open(const std::filesystem::path& dir) {
       r.fps_ = m.At("fps").NumberAbove(0);
       return static_cast<int>(m.At("frames").UInt());
     });
-    if (!fs::exists(camera)) ThrowInputError(camera.string(), "missing (every sequence has one)");
+    if (!fs::exists(camera) && !camera_override) ThrowInputError(camera.string(), "missing (every sequence has one)");
     const std::vector<StampedCameraPose> gt = ReadTumFile(dir / "groundtruth.txt");
     const std::vector<IndexedRobotPose> poses = ReadPoseFile(dir / "pose.txt");
     if (static_cast<int>(gt.size()) != n)

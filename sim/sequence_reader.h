@@ -34,7 +34,9 @@ struct SequenceFrame {
 class SequenceReader {
  public:
   // Either format; which one is told by is_hallway_format().
-  static SequenceReader Open(const std::filesystem::path& dir);
+  // `camera`, when given, replaces the folder's camera.json (a dataset
+  // folder's intrinsics and mount from elsewhere).
+  static SequenceReader Open(const std::filesystem::path& dir, const std::optional<CameraRig>& camera = std::nullopt);
 
   int size() const { return static_cast<int>(frames_.size()); }
   bool is_hallway_format() const { return hallway_; }

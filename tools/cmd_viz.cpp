@@ -13,6 +13,7 @@
 #include "engine/estimator/estimate_json.h"
 #include "engine/geometry/back_projection.h"
 #include "engine/viz/map_figure.h"
+#include "sim/png_writer.h"
 #include "sim/sequence_format.h"
 #include "sim/sequence_reader.h"
 #include "tools/cli_util.h"
@@ -90,7 +91,7 @@ int Viz(const VizArgs& a) {
   if (truth) row.push_back(FitHeight(DrawMapFigure(truth->psm, &truth->aos, &robot, mo), image.rows));
   cv::Mat out;
   cv::hconcat(row, out);
-  if (!cv::imwrite(a.png, out)) ThrowInputError("--png", "cannot write " + a.png);
+  WriteImage(a.png, out);
   std::printf("wrote %s (%d x %d)\n", a.png.c_str(), out.cols, out.rows);
   return kExitOk;
 }

@@ -42,18 +42,15 @@ std::string RunSummary::OneLine() const {
 
 RunSummary RunEngine(const std::filesystem::path& sequence, const std::filesystem::path& run, const RunRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
-  const SequenceReader reader = SequenceReader::Open(sequence);
-  PinholeIntrinsics K = reader.rig().intrinsics;
-  CameraMount mount = reader.rig().mount;
+  std::optional<CameraRig> camera;
   if (request.camera) {
     const Json doc = ReadJsonFile(*request.camera);
-    const CameraRig rig = WithFileContext(*request.camera, [&] { return CameraRigFromJson(JsonReader(doc, "")); });
-    K = rig.intrinsics;
-    mount = rig.mount;
+    camera = WithFileContext(*request.camera, [&] { return CameraRigFromJson(JsonReader(doc, "")); });
   }
-  std::error_code ec;
-  std::filesystem::create_directories(run, ec);
-  if (ec) ThrowInputError(run.string(), "cannot create the run folder: " + ec.message());
+  const SequenceReader reader = SequenceReader::Open(sequence, camera);
+  const PinholeIntrinsics K = reader.rig().intrinsics;
+  const CameraMount mount = reader.rig().mount;
+  CreateDirectories(run);
   const int n = request.max_frames > 0 ? std::min(request.max_frames, reader.size()) : reader.size();
   if (request.threads > 0) cv::setNumThreads(request.threads);
   PsmEstimator estimator(request.engine);

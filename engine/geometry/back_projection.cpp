@@ -44,9 +44,7 @@ Vec2 ImageVerticalAt(const PinholeIntrinsics& K, const Isometry3& T_world_camera
 }
 
 std::optional<Vec2> ProjectWorld(const PinholeIntrinsics& K, const Isometry3& T_camera_world, const Vec3& p_world) {
-  const Vec3 q = T_camera_world * p_world;
-  if (!(q.z() > 1e-9)) return std::nullopt;
-  return Vec2(K.fx * q.x() / q.z() + K.cx, K.fy * q.y() / q.z() + K.cy);
+  return K.Project(T_camera_world * p_world);
 }
 
 }  // namespace hallway
