@@ -25,9 +25,12 @@ struct BoundaryMapOptions {
   double association_angle = 0.08;
   // ... and both its ends within association_offset (m) + association_px
   // rows of depth resolution there (BoundaryCandidate::metres_per_pixel) of
-  // the cluster's line.
-  double association_offset = 0.05;
-  double association_px = 0.4;
+  // the cluster's line. Measured over the default sequences at 482 x 200, a
+  // fixed 6 cm did better than any range-dependent tolerance tried (0.4 and
+  // 1.5 rows merged far clutter into the walls); far evidence still counts
+  // little, through its weight.
+  double association_offset = 0.06;
+  double association_px = 0.0;
   // A vertical edge whose lower end lies within this many pixels (at 965
   // wide) of a candidate's end marks that end as a wall's vertical edge.
   double vertical_join_px = 8.0;
