@@ -8,6 +8,7 @@
 #include "engine/core/random.h"
 #include "worlds/generate.h"
 #include "worlds/layout_geometry.h"
+#include "worlds/spec_builder.h"
 #include "worlds/layout_ranges.h"
 
 namespace hallway {
@@ -15,27 +16,13 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-class Builder {
+class Builder : public SpecBuilder {
  public:
   explicit Builder(Rng& rng) : rng_(rng) {}
-  int Node(const Vec2& p) {
-    const int id = static_cast<int>(spec.graph.nodes.size());
-    spec.graph.nodes.push_back({id, NodeKind::kDeadEnd, p});
-    return id;
-  }
-  void Edge(int a, int b, double width) { spec.graph.edges.push_back({a, b, width}); }
-  // An arm from node `from` in direction `angle`: a new dead end.
-  int Arm(int from, double angle, double length, double width) {
-    const int id = Node(spec.graph.nodes[static_cast<std::size_t>(from)].p + length * UnitVector(angle));
-    Edge(from, id, width);
-    return id;
-  }
   double Width() { return rng_.Uniform(ranges::kWidth[0], ranges::kWidth[1]); }
   double ArmLength() { return rng_.Uniform(ranges::kArmLength[0], ranges::kArmLength[1]); }
   double AngleDeg(const std::array<double, 2>& range) { return rng_.Uniform(range[0], range[1]) * kDeg; }
   Rng& rng() { return rng_; }
-
-  WorldSpec spec;
 
  private:
   Rng& rng_;

@@ -394,18 +394,22 @@ class Extractor {
     const double nominal = o_.robot_width;
     if (a.psi_v.dot(b.psi_v) < cos_similar_) return false;
     if (a.has_p2 && b.has_p2 && a.full_knowledge && b.full_knowledge) {
-      const double tol = o_.corner_tolerance;
-      const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) {
-          if ((ea[i] - eb[j]).norm() >= tol) continue;
-          const Vec2& x = ea[1 - i];
-          const Vec2& y = eb[1 - j];
-          if ((x - y).norm() < tol) return true;  // the same segment
-          return OnOneSegment(x, y);
-        }
+      if (const auto others = OtherEnds(a, b)) {
+        if ((others->first - others->second).norm() < o_.corner_tolerance) return true;  // the same segment
+        return OnOneSegment(others->first, others->second);
+      }
     }
     return SegmentDistance(a.p1, a.FarEnd(nominal), b.p1, b.FarEnd(nominal)) <= o_.similar_gateway_offset;
+  }
+
+  // When two determined gateways share an end (the first such pair, p1 or
+  // p2 of each): their other ends, a's first.
+  std::optional<std::pair<Vec2, Vec2>> OtherEnds(const Cand& a, const Cand& b) const {
+    const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        if ((ea[i] - eb[j]).norm() < o_.corner_tolerance) return std::make_pair(ea[1 - i], eb[1 - j]);
+    return std::nullopt;
   }
 
   // True when x and y lie on one wall segment.
@@ -444,17 +448,8 @@ class Extractor {
   bool SpanOnePassage(const Cand& a, const Cand& b) const {
     if (!a.has_p2 || !b.has_p2 || a.across == b.across) return false;
     if (!(a.across ? b : a).full_knowledge) return false;  // a frontier, not an opening
-    const double tol = o_.corner_tolerance;
-    const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
-    for (int i = 0; i < 2; ++i)
-      for (int j = 0; j < 2; ++j) {
-        if ((ea[i] - eb[j]).norm() >= tol) continue;
-        const Vec2& x = ea[1 - i];
-        const Vec2& y = eb[1 - j];
-        for (const Seg& s : segs_)
-          if (DistanceToSegment(x, {s.a, s.b}) < tol && DistanceToSegment(y, {s.a, s.b}) < tol) return true;
-      }
-    return false;
+    const auto others = OtherEnds(a, b);
+    return others && OnOneSegment(others->first, others->second);
   }
 
   // Of two gateways found for one way, the one to keep: determined; a

@@ -5,36 +5,24 @@
 
 #include "engine/core/error.h"
 #include "worlds/layout_geometry.h"
+#include "worlds/spec_builder.h"
 
 namespace hallway::sweep {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-class Builder {
+class Builder : public SpecBuilder {
  public:
   Builder(const Family& f, Rng& rng) : f_(f), rng_(rng) {}
   double Draw(const Range& r) { return r.fixed() ? r.lo : rng_.Uniform(r.lo, r.hi); }
   int DrawInt(const Range& r) {
     return static_cast<int>(rng_.UniformInt(static_cast<std::int64_t>(std::lround(r.lo)), static_cast<std::int64_t>(std::lround(r.hi))));
   }
-  int Node(const Vec2& p) {
-    const int id = static_cast<int>(spec.graph.nodes.size());
-    spec.graph.nodes.push_back({id, NodeKind::kDeadEnd, p});
-    return id;
-  }
-  void Edge(int a, int b, double width) { spec.graph.edges.push_back({a, b, width}); }
-  int Arm(int from, double angle, double length, double width) {
-    const int id = Node(spec.graph.nodes[static_cast<std::size_t>(from)].p + length * UnitVector(angle));
-    Edge(from, id, width);
-    return id;
-  }
   double Width() { return Draw(f_.width); }
   double Length() { return Draw(f_.length); }
   double Angle() { return Draw(f_.angle_deg) * kDeg; }
   Rng& rng() { return rng_; }
-
-  WorldSpec spec;
 
  private:
   const Family& f_;
