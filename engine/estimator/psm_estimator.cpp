@@ -41,25 +41,6 @@ class Stopwatch {
 PsmEstimator::PsmEstimator(const EngineOptions& options)
     : options_(Checked(options)), tracker_(options.tracker), map_(options.boundary_map), filter_(options.filter, options.builder, options.likelihood) {}
 
-TrackPairs PsmEstimator::PairsFor(int frame) const {
-  TrackPairs out;
-  const int before = frame - options_.likelihood.frame_gap;
-  for (const auto& [f, T] : poses_) {
-    if (f == before) out.T_world_before = T, out.frame_before = f;
-    if (f == frame) out.T_world_now = T;
-  }
-  if (out.frame_before < 0) return out;
-  for (const Track& t : tracker_.tracks()) {
-    if (t.newest().frame != frame) continue;
-    for (const TrackObservation& o : t.history)
-      if (o.frame == before) {
-        out.pairs.push_back({o.uv, t.newest().uv, t.id});
-        break;
-      }
-  }
-  return out;
-}
-
 Estimate PsmEstimator::Step(const EngineFrame& frame) {
   Estimate e;
   e.frame = frame.index;
@@ -96,7 +77,7 @@ Estimate PsmEstimator::Step(const EngineFrame& frame) {
   e.clusters = static_cast<int>(map_.clusters().size());
   e.times.boundaries_ms = clock.Lap();
   // 3.-5. Hypotheses, likelihood, filter.
-  filter_.Step(map_, merges, K, PairsFor(frame.index));
+  filter_.Step(map_, merges, K, PairTracks(tracker_.tracks(), poses_, frame.index, options_.likelihood.frame_gap));
   e.times.filter_ms = clock.Lap();
   // 6. The MAP PSM and the star.
   e.psm = filter_.BestPsm();

@@ -65,8 +65,6 @@ class PsmEstimator {
   Estimate Step(const EngineFrame& frame);
 
  private:
-  TrackPairs PairsFor(int frame) const;
-
   EngineOptions options_;
   PointTracker tracker_;
   BoundaryMap map_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "engine/geometry/psm_ray_caster.h"
 
@@ -139,25 +140,39 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
     const std::vector<int> picks = Picks();
     const Vec3 c3 = pairs.T_world_before.translation();
     const Vec2 camera(c3.x(), c3.y());
+    // Each track's map ray at the earlier frame, and how far it runs before
+    // it meets the ground (in units of the ray), once for all slots.
+    struct MapRay {
+      Vec2 dir;
+      double reach;
+    };
+    std::vector<std::optional<MapRay>> rays;
+    rays.reserve(pairs.pairs.size());
+    for (const TrackPair& p : pairs.pairs) {
+      const Vec3 r = pairs.T_world_before.linear() * K.Ray(p.uv_before.x(), p.uv_before.y());
+      const Vec2 r2(r.x(), r.y());
+      if (r2.norm() < 1e-9)
+        rays.emplace_back();
+      else
+        rays.push_back(MapRay{r2, r.z() < 0 ? -c3.z() / r.z() : 1e9});
+    }
+    const double pad = builder_.corner_snap + 0.1;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
       const Slot& slot = slots_[i];
+      std::vector<Segment2> extents;
+      for (const LineCluster* m : slot.members)
+        extents.push_back({m->PointAt(m->support.front().lo - pad), m->PointAt(m->support.back().hi + pad)});
       // The tracks whose map ray (up to where it meets the ground) crosses a member.
       TrackPairs relevant;
       relevant.frame_before = pairs.frame_before;
       relevant.T_world_before = pairs.T_world_before;
       relevant.T_world_now = pairs.T_world_now;
-      for (const TrackPair& p : pairs.pairs) {
-        const Vec3 r = pairs.T_world_before.linear() * K.Ray(p.uv_before.x(), p.uv_before.y());
-        const Vec2 r2(r.x(), r.y());
-        if (r2.norm() < 1e-9) continue;
-        const double reach = r.z() < 0 ? -c3.z() / r.z() : 1e9;  // in units of r
+      for (std::size_t k = 0; k < pairs.pairs.size(); ++k) {
+        if (!rays[k]) continue;
         bool crosses = false;
-        for (const LineCluster* m : slot.members) {
-          const double pad = builder_.corner_snap + 0.1;
-          const Segment2 s{m->PointAt(m->support.front().lo - pad), m->PointAt(m->support.back().hi + pad)};
-          if (const auto t = RaySegmentHit(camera, r2, s); t && *t <= reach) crosses = true;
-        }
-        if (crosses) relevant.pairs.push_back(p);
+        for (const Segment2& s : extents)
+          if (const auto t = RaySegmentHit(camera, rays[k]->dir, s); t && *t <= rays[k]->reach) crosses = true;
+        if (crosses) relevant.pairs.push_back(pairs.pairs[k]);
       }
       if (relevant.pairs.empty()) continue;
       std::vector<int> alt = picks;

@@ -52,6 +52,7 @@ void SnapCorners(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
     for (Piece& pa : a.pieces) {
       // a's second end meets b's first end.
       double best = o.corner_snap;
+      WallDraft* best_wall = nullptr;
       Piece* best_b = nullptr;
       Vec2 best_x;
       for (WallDraft& b : *drafts) {
@@ -67,22 +68,18 @@ void SnapCorners(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
           const double dist = std::max((ea - *x).norm(), (eb - *x).norm());
           if (dist <= best) {
             best = dist;
+            best_wall = &b;
             best_b = &pb;
             best_x = *x;
           }
         }
       }
       if (!best_b) continue;
-      // Find b's cluster again for its coordinate of x.
-      for (WallDraft& b : *drafts)
-        for (Piece& pb : b.pieces)
-          if (&pb == best_b) {
-            const double sa = a.cluster->Coordinate(best_x), sb = b.cluster->Coordinate(best_x);
-            if (sa > pa.lo.s + o.min_segment && sb < pb.hi.s - o.min_segment) {
-              pa.hi = {sa, EndpointType::kDihedral};
-              pb.lo = {sb, EndpointType::kDihedral};
-            }
-          }
+      const double sa = a.cluster->Coordinate(best_x), sb = best_wall->cluster->Coordinate(best_x);
+      if (sa > pa.lo.s + o.min_segment && sb < best_b->hi.s - o.min_segment) {
+        pa.hi = {sa, EndpointType::kDihedral};
+        best_b->lo = {sb, EndpointType::kDihedral};
+      }
     }
   }
 }

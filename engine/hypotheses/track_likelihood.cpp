@@ -20,6 +20,25 @@ bool LikelihoodOptions::IsValid(std::string* why) const {
   return true;
 }
 
+TrackPairs PairTracks(const std::vector<Track>& tracks, const std::deque<std::pair<int, Isometry3>>& poses, int frame, int gap) {
+  TrackPairs out;
+  const int before = frame - gap;
+  for (const auto& [f, T] : poses) {
+    if (f == before) out.T_world_before = T, out.frame_before = f;
+    if (f == frame) out.T_world_now = T;
+  }
+  if (out.frame_before < 0) return out;
+  for (const Track& t : tracks) {
+    if (t.newest().frame != frame) continue;
+    for (const TrackObservation& o : t.history)
+      if (o.frame == before) {
+        out.pairs.push_back({o.uv, t.newest().uv, t.id});
+        break;
+      }
+  }
+  return out;
+}
+
 std::vector<double> TrackLogLikelihoods(const Psm& psm, const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& o) {
   const PsmRayCaster caster(psm);
   const double sigma = o.sigma_px * K.width / 965.0;

@@ -10,7 +10,9 @@
 // is, the ceiling, beyond the range) scores the outlier term alone, the same
 // as a badly predicted point, so no hypothesis wins by explaining less.
 
+#include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/geometry/camera.h"
@@ -49,6 +51,11 @@ struct TrackPairs {
   Isometry3 T_world_now = Isometry3::Identity();
   std::vector<TrackPair> pairs;
 };
+
+// The pairs of frame `frame`: every track seen now and `gap` frames
+// before, with the camera poses of both frames from `poses` (frame, pose;
+// no pairs when the earlier pose is not there).
+TrackPairs PairTracks(const std::vector<Track>& tracks, const std::deque<std::pair<int, Isometry3>>& poses, int frame, int gap);
 
 // The summed log-likelihood of the pairs under `psm` (before tempering).
 double TrackLogLikelihood(const Psm& psm, const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& options);

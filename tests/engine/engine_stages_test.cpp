@@ -140,16 +140,7 @@ TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
     b.candidates.push_back(fake);
     const auto merges = map.Add(f.frame.index, b, run.K.width / 965.0);
     poses.emplace_back(f.frame.index, f.frame.T_world_camera);
-    TrackPairs pairs;
-    const int before = f.frame.index - likelihood.frame_gap;
-    for (const auto& [i, T] : poses)
-      if (i == before) pairs.frame_before = i, pairs.T_world_before = T;
-    pairs.T_world_now = f.frame.T_world_camera;
-    if (pairs.frame_before >= 0)
-      for (const Track& t : tracker.tracks())
-        for (const TrackObservation& o : t.history)
-          if (o.frame == before) pairs.pairs.push_back({o.uv, t.newest().uv, t.id});
-    filter.Step(map, merges, run.K, pairs);
+    filter.Step(map, merges, run.K, PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap));
   }
   for (const LineCluster& c : map.clusters())
     if (c.Distance(ahead) < 0.05 && std::abs(c.direction().dot(across)) > 0.99) fake_id = c.id;
