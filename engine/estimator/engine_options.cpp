@@ -4,8 +4,14 @@
 
 namespace hallway {
 
+bool InputOptions::IsValid(std::string* why) const {
+  if (max_width >= 16 && max_width <= 100000) return true;
+  if (why) *why = "input.max_width must be in [16, 100000] pixels";
+  return false;
+}
+
 bool EngineOptions::IsValid(std::string* why) const {
-  return tracker.IsValid(why) && lines.IsValid(why) && boundary.IsValid(why) && boundary_map.IsValid(why) && builder.IsValid(why) &&
+  return input.IsValid(why) && tracker.IsValid(why) && lines.IsValid(why) && boundary.IsValid(why) && boundary_map.IsValid(why) && builder.IsValid(why) &&
          likelihood.IsValid(why) && filter.IsValid(why) && aos.IsValid(why);
 }
 
@@ -15,6 +21,7 @@ namespace {
 // reader both walk this list, so they cannot disagree.
 template <typename Options, typename Visit>
 void ForEachNumber(Options& o, Visit&& v) {
+  v("input", "max_width", o.input.max_width);
   v("tracker", "max_tracks", o.tracker.max_tracks);
   v("tracker", "refill_fraction", o.tracker.refill_fraction);
   v("tracker", "quality_level", o.tracker.quality_level);
@@ -48,7 +55,9 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("likelihood", "inlier_weight", o.likelihood.inlier_weight);
   v("likelihood", "frame_gap", o.likelihood.frame_gap);
   v("likelihood", "tempering", o.likelihood.tempering);
+  v("likelihood", "min_depression", o.likelihood.min_depression);
   v("filter", "min_cluster_frames", o.filter.min_cluster_frames);
+  v("filter", "min_evidence_frames", o.filter.min_evidence_frames);
   v("filter", "min_cluster_length", o.filter.min_cluster_length);
   v("filter", "slot_angle", o.filter.slot_angle);
   v("filter", "slot_offset", o.filter.slot_offset);
@@ -86,7 +95,7 @@ EngineOptions EngineOptionsFromJson(const JsonReader& reader, EngineOptions opti
   // Unknown sections and keys are refused: a typo must not pass silently.
   const Json defaults = ToJson(options);
   for (const auto& [section, value] : reader.value().items()) {
-    if (!defaults.contains(section)) reader.At(section).Fail("unknown section (sections: tracker, lines, boundary, boundary_map, builder, likelihood, filter, aos)");
+    if (!defaults.contains(section)) reader.At(section).Fail("unknown section (sections: input, tracker, lines, boundary, boundary_map, builder, likelihood, filter, aos)");
     for (const auto& [key, v] : value.items())
       if (!defaults[section].contains(key)) reader.At(section).At(key).Fail("unknown option");
   }

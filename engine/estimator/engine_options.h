@@ -16,7 +16,19 @@
 
 namespace hallway {
 
+// What the engine makes of a frame before its stages see it.
+struct InputOptions {
+  // Frames wider than this (pixels) are reduced by area averaging (and
+  // the intrinsics with them) before every stage. Measured over the default
+  // and development sequences, 482 (half the seed's 965) is both faster and
+  // more accurate than full size: at full size LSD alone takes three times
+  // the budget of a frame and finds more texture lines that are no boundary.
+  int max_width = 482;
+  bool IsValid(std::string* why) const;
+};
+
 struct EngineOptions {
+  InputOptions input;              // 0. the frame as the stages see it
   TrackerOptions tracker;          // 1. point tracks
   LineOptions lines;               // 1. line segments
   BoundaryOptions boundary;        // 2. boundary evidence of a frame

@@ -1,5 +1,7 @@
 #include "engine/estimator/psm_estimator.h"
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "engine/core/error.h"
@@ -21,6 +23,22 @@ const EngineOptions& Checked(const EngineOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) ThrowInputError("engine options", why);
   return o;
+}
+
+// The image reduced to `width` by area averaging, and the intrinsics of the
+// reduced image (continuous pixel coordinates: the top-left corner is 0, 0).
+std::pair<cv::Mat, PinholeIntrinsics> Reduce(const cv::Mat& gray, const PinholeIntrinsics& K, int width) {
+  PinholeIntrinsics r = K;
+  r.width = width;
+  r.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(K.height) * width / K.width)));
+  const double sx = static_cast<double>(r.width) / K.width, sy = static_cast<double>(r.height) / K.height;
+  r.fx *= sx;
+  r.cx *= sx;
+  r.fy *= sy;
+  r.cy *= sy;
+  cv::Mat out;
+  cv::resize(gray, out, cv::Size(r.width, r.height), 0, 0, cv::INTER_AREA);
+  return {out, r};
 }
 
 class Stopwatch {
@@ -45,7 +63,7 @@ Estimate PsmEstimator::Step(const EngineFrame& frame) {
   Estimate e;
   e.frame = frame.index;
   e.t = frame.t;
-  const PinholeIntrinsics& K = frame.K;
+  PinholeIntrinsics K = frame.K;
   if (frame.image.empty() || frame.image.cols != K.width || frame.image.rows != K.height ||
       (frame.image.type() != CV_8UC3 && frame.image.type() != CV_8UC1)) {
     e.state = EstimatorState::kBadFrame;
@@ -61,6 +79,11 @@ Estimate PsmEstimator::Step(const EngineFrame& frame) {
     cv::cvtColor(frame.image, gray, cv::COLOR_BGR2GRAY);
   else
     gray = frame.image;
+  if (gray.cols > options_.input.max_width) {
+    const auto [reduced, K_reduced] = Reduce(gray, frame.K, options_.input.max_width);
+    gray = reduced;
+    K = K_reduced;
+  }
   poses_.emplace_back(frame.index, frame.T_world_camera);
   while (static_cast<int>(poses_.size()) > options_.tracker.history + 1) poses_.pop_front();
 

@@ -64,6 +64,10 @@ class PsmEstimator {
   explicit PsmEstimator(const EngineOptions& options = {});
   Estimate Step(const EngineFrame& frame);
 
+  // The accumulated evidence and the filter, for diagnostics and tests.
+  const BoundaryMap& map() const { return map_; }
+  const HypothesisFilter& filter() const { return filter_; }
+
  private:
   EngineOptions options_;
   PointTracker tracker_;

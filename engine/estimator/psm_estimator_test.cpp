@@ -58,17 +58,42 @@ TEST(EnginePsmEstimator, SameFramesGiveTheSameEstimates) {
   }
 }
 
+TEST(EnginePsmEstimator, WideFramesAreReducedWithTheirIntrinsics) {
+  // A 964-wide frame is seen by every stage as the 482-wide frame reduced
+  // by area averaging, with fx, fy, cx, cy halved: the same estimates.
+  EngineOptions o;
+  o.input.max_width = 482;
+  PsmEstimator wide(o), reduced(o);
+  for (int i = 0; i < 5; ++i) {
+    const EngineFrame f = Frame(i, Synthetic(964, 400, 3 * i));
+    EngineFrame g = f;
+    cv::Mat gray;
+    cv::cvtColor(f.image, gray, cv::COLOR_BGR2GRAY);
+    cv::resize(gray, g.image, cv::Size(482, 200), 0, 0, cv::INTER_AREA);
+    g.K.width = 482, g.K.height = 200, g.K.fx /= 2, g.K.fy /= 2, g.K.cx /= 2, g.K.cy /= 2;
+    const Estimate a = wide.Step(f), b = reduced.Step(g);
+    EXPECT_EQ(ToJson(a).dump(), ToJson(b).dump()) << "frame " << i;
+  }
+  o.input.max_width = 8;
+  EXPECT_THROW(PsmEstimator{o}, InputError);
+}
+
 TEST(EngineOptionsJson, RoundTripAndRefusals) {
   EngineOptions o;
   o.filter.wall_log_prior = 1.25;
   o.tracker.max_tracks = 123;
   o.lines.detector = LineDetector::kFld;
+  o.input.max_width = 640;
+  o.filter.min_evidence_frames = 2;
+  o.likelihood.min_depression = 0.1;
   const Json j = ToJson(o);
   const EngineOptions back = EngineOptionsFromJson(JsonReader(j, ""));
   EXPECT_EQ(ToJson(back), j);
   EXPECT_THROW(EngineOptionsFromJson(JsonReader(Json::parse(R"({"filter": {"nope": 1}})"), "")), InputError);
   EXPECT_THROW(EngineOptionsFromJson(JsonReader(Json::parse(R"({"nope": {}})"), "")), InputError);
   EXPECT_THROW(EngineOptionsFromJson(JsonReader(Json::parse(R"({"likelihood": {"sigma_px": -2}})"), "")), InputError);
+  EXPECT_THROW(EngineOptionsFromJson(JsonReader(Json::parse(R"({"filter": {"min_evidence_frames": 9}})"), "")), InputError);
+  EXPECT_THROW(EngineOptionsFromJson(JsonReader(Json::parse(R"({"likelihood": {"min_depression": 2}})"), "")), InputError);
   // A subset keeps the other defaults.
   const EngineOptions partial = EngineOptionsFromJson(JsonReader(Json::parse(R"({"filter": {"foot_log_prior": 0.5}})"), ""));
   EXPECT_EQ(partial.filter.foot_log_prior, 0.5);

@@ -15,6 +15,8 @@ bool FilterOptions::IsValid(std::string* why) const {
     return false;
   };
   if (min_cluster_frames < 1) return fail("filter.min_cluster_frames must be >= 1");
+  if (min_evidence_frames < 1 || min_evidence_frames > min_cluster_frames)
+    return fail("filter.min_evidence_frames must be in [1, min_cluster_frames]");
   for (double v : {min_cluster_length, slot_offset, slot_overlap, baseboard_gap})
     if (!(v >= 0 && std::isfinite(v))) return fail("filter: lengths must be finite and >= 0");
   if (!(slot_angle > 0 && slot_angle < 1)) return fail("filter.slot_angle must be in (0, 1) rad");
@@ -64,9 +66,9 @@ double Beyond(const LineCluster& a, const LineCluster& b) {
 }  // namespace
 
 void HypothesisFilter::Regroup(const BoundaryMap& map) {
-  std::vector<const LineCluster*> eligible;
+  std::vector<const LineCluster*> eligible;  // every weighed cluster
   for (const LineCluster& c : map.clusters())
-    if (c.frames >= options_.min_cluster_frames && c.supported_length() >= options_.min_cluster_length) eligible.push_back(&c);
+    if (c.frames >= options_.min_evidence_frames) eligible.push_back(&c);
   // Connected components of the slot relation (union-find over indices).
   std::vector<std::size_t> parent(eligible.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -98,13 +100,18 @@ double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
   return options_.wall_log_prior + (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0);
 }
 
+bool HypothesisFilter::Pickable(const LineCluster& m) const {
+  return m.frames >= options_.min_cluster_frames && m.supported_length() >= options_.min_cluster_length &&
+         !std::binary_search(hidden_.begin(), hidden_.end(), m.id);
+}
+
 std::vector<int> HypothesisFilter::Picks() const {
   std::vector<int> picks;
   for (const Slot& s : slots_) {
     int pick = -1;
     double best = 0.0;  // "no wall"
     for (std::size_t k = 0; k < s.members.size(); ++k) {
-      if (std::binary_search(hidden_.begin(), hidden_.end(), s.members[k]->id)) continue;
+      if (!Pickable(*s.members[k])) continue;
       const double score = Prior(s, k) + Evidence(s.members[k]->id);
       if (score > best) best = score, pick = static_cast<int>(k);
     }
@@ -151,7 +158,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
     for (const TrackPair& p : pairs.pairs) {
       const Vec3 r = pairs.T_world_before.linear() * K.Ray(p.uv_before.x(), p.uv_before.y());
       const Vec2 r2(r.x(), r.y());
-      if (r2.norm() < 1e-9)
+      if (r2.norm() < 1e-9 || r.z() > -std::sin(likelihood_.min_depression) * r.norm())
         rays.emplace_back();
       else
         rays.push_back(MapRay{r2, r.z() < 0 ? -c3.z() / r.z() : 1e9});
@@ -195,7 +202,8 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map) {
     // The MAP without this slot: what could hide its members.
     std::vector<int> others = picks;
     others[i] = -1;
-    const PsmRayCaster caster(BuildPsm(map, WallsOf(others), builder_));
+    const Psm context = BuildPsm(map, WallsOf(others), builder_);
+    const PsmRayCaster caster(context);
     for (const LineCluster* m : slots_[i].members) {
       if (m->sightings.empty()) continue;
       int hidden = 0;
@@ -203,7 +211,12 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map) {
         const Vec2 ray = s.point - s.camera;
         const double dist = ray.norm();
         if (dist < 1e-6) continue;
-        if (const auto hit = caster.Cast(s.camera, ray / dist, 1e-6); hit && hit->t < dist - options_.occlusion_margin) ++hidden;
+        const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
+        // Only a wall the tracks support at least as well can hide it: a
+        // weak wall in front must not hide a strong one.
+        if (hit && hit->t < dist - options_.occlusion_margin &&
+            Evidence(context.walls[static_cast<std::size_t>(hit->wall)].id) >= Evidence(m->id))
+          ++hidden;
       }
       if (hidden > options_.hidden_fraction * static_cast<double>(m->sightings.size())) hidden_.push_back(m->id);
     }
@@ -229,7 +242,7 @@ void HypothesisFilter::Report(const BoundaryMap& map) {
     double runner_score = -1e300;
     for (int k = -1; k < static_cast<int>(s.members.size()); ++k) {
       if (k == picks[i]) continue;
-      if (k >= 0 && std::binary_search(hidden_.begin(), hidden_.end(), s.members[static_cast<std::size_t>(k)]->id)) continue;
+      if (k >= 0 && !Pickable(*s.members[static_cast<std::size_t>(k)])) continue;
       const double sc = k < 0 ? 0.0 : Prior(s, static_cast<std::size_t>(k)) + Evidence(s.members[static_cast<std::size_t>(k)]->id);
       if (sc > runner_score) runner_score = sc, runner = k;
     }
@@ -248,6 +261,27 @@ void HypothesisFilter::Report(const BoundaryMap& map) {
     hypotheses_.push_back(h);
   }
   best_psm_ = BuildPsm(map, hypotheses_.front().walls, builder_);
+}
+
+std::vector<ClusterVerdict> HypothesisFilter::Explain() const {
+  const std::vector<int> picks = Picks();
+  std::vector<ClusterVerdict> out;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const Slot& s = slots_[i];
+    for (std::size_t k = 0; k < s.members.size(); ++k) {
+      const LineCluster& m = *s.members[k];
+      ClusterVerdict v;
+      v.id = m.id;
+      v.slot = static_cast<int>(i);
+      v.eligible = m.frames >= options_.min_cluster_frames && m.supported_length() >= options_.min_cluster_length;
+      v.hidden = std::binary_search(hidden_.begin(), hidden_.end(), m.id);
+      v.picked = picks[i] == static_cast<int>(k);
+      v.prior = Prior(s, k);
+      v.evidence = Evidence(m.id);
+      out.push_back(v);
+    }
+  }
+  return out;
 }
 
 std::vector<double> HypothesisFilter::Probabilities() const {

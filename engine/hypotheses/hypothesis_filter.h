@@ -26,9 +26,11 @@
 //
 // Occlusion: boundary evidence is evidence of a wall only where it was
 // visible. A member whose sightings mostly lie behind another wall of the
-// MAP, as seen from the cameras that made them (an edge of the nearer wall's
-// own texture below the horizon, back-projected onto the ground beyond it),
-// is no wall: no track could ever refute a wall that stays hidden.
+// MAP with at least its evidence, as seen from the cameras that made them
+// (an edge of the nearer wall's own texture below the horizon,
+// back-projected onto the ground beyond it), is no wall: no track could
+// ever refute a wall that stays hidden. A weaker wall in front hides
+// nothing (it is the one in doubt).
 //
 // The prior of a member: wall_log_prior (boundary evidence is evidence of a
 // wall) plus foot_log_prior for the member the geometry prefers (the farther
@@ -47,9 +49,16 @@
 namespace hallway {
 
 struct FilterOptions {
-  // A cluster is eligible once seen in this many frames over this length (m).
+  // A cluster may be picked as a wall once seen in this many frames over
+  // this length (m) ...
   int min_cluster_frames = 4;
   double min_cluster_length = 1.0;
+  // ... and is weighed (joins a slot, gathers evidence) from this many
+  // frames, so that a line the tracks refute is refuted before it can be
+  // picked. At most min_cluster_frames. Measured over the default and 12
+  // development sequences: 3 beat 2 and 4 (PSM 9.7% vs 10.1% / 5.5%, AOS
+  // 51.0% vs 49.4% / 49.6% on the development set).
+  int min_evidence_frames = 3;
   // Slot: clusters within slot_angle (rad) and slot_offset (m) whose
   // evidence overlaps by slot_overlap (m, or half the shorter).
   double slot_angle = 0.12;
@@ -67,6 +76,17 @@ struct FilterOptions {
   // Joint hypotheses reported (the MAP and its nearest rivals).
   int reported_hypotheses = 5;
   bool IsValid(std::string* why) const;
+};
+
+// Why the filter holds a cluster to be a wall or not, for diagnostics.
+struct ClusterVerdict {
+  int id = 0;
+  int slot = -1;         // index of its slot (-1: not weighed yet)
+  bool eligible = false; // may be picked
+  bool hidden = false;   // behind another MAP wall
+  bool picked = false;   // a wall of the MAP
+  double prior = 0.0;
+  double evidence = 0.0;  // A_c
 };
 
 // One joint hypothesis: a pick per slot.
@@ -94,6 +114,8 @@ class HypothesisFilter {
   int alternatives() const;
   // A_c of a cluster (0 when it has no evidence yet).
   double Evidence(int cluster) const;
+  // Every weighed cluster's standing, by slot.
+  std::vector<ClusterVerdict> Explain() const;
 
  private:
   struct Slot {
@@ -102,6 +124,8 @@ class HypothesisFilter {
   };
   void Regroup(const BoundaryMap& map);
   double Prior(const Slot& slot, std::size_t member) const;
+  // Whether a member may be picked (eligible and not hidden).
+  bool Pickable(const LineCluster& member) const;
   // The MAP pick of each slot (-1: no wall).
   std::vector<int> Picks() const;
   std::vector<int> WallsOf(const std::vector<int>& picks) const;

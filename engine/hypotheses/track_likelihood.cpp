@@ -17,6 +17,8 @@ bool LikelihoodOptions::IsValid(std::string* why) const {
   if (!(inlier_weight > 0 && inlier_weight < 1)) return fail("likelihood.inlier_weight must be in (0, 1)");
   if (frame_gap < 1 || frame_gap > 100) return fail("likelihood.frame_gap must be in [1, 100]");
   if (!(tempering > 0 && tempering <= 1)) return fail("likelihood.tempering must be in (0, 1]");
+  if (!(min_depression >= -std::numbers::pi / 2 && min_depression < std::numbers::pi / 2))
+    return fail("likelihood.min_depression must be in [-pi/2, pi/2) rad");
   return true;
 }
 

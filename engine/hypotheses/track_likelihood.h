@@ -32,6 +32,17 @@ struct LikelihoodOptions {
   // Each frame's log-likelihood is multiplied by this (tracks overlap
   // from frame to frame, so their evidence is not independent).
   double tempering = 0.25;
+  // The filter weighs only tracks whose ray at the earlier frame descends
+  // below the horizon by at least this angle (rad). Above the horizon a point
+  // may lie on the ceiling, which the PSM does not model: a wall put through
+  // a ceiling point explains its motion exactly, so a floor-tile line at the
+  // distance of a row of ceiling-tile corners would win as a wall. Below the
+  // horizon every point is on the ground or on a wall. -pi/2 weighs all,
+  // the default: over the default and 12 development sequences, weighing
+  // only points below the horizon (0) lost more walls that only points
+  // above it support than it refuted floor lines (AOS 45.9% vs 52.8% on
+  // the defaults).
+  double min_depression = -1.5707963267948966;
   bool IsValid(std::string* why) const;
 };
 
