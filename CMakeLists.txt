@@ -21,6 +21,7 @@ option(HALLWAY_BUILD_BENCHMARKS "Build the benchmarks" ON)
 # The engine alone (hallway::engine, installable), without the test bed:
 # needs only OpenCV, Eigen and nlohmann-json; no tests, no benchmarks.
 option(HALLWAY_ENGINE_ONLY "Configure and build hallway::engine alone" OFF)
+option(HALLWAY_FUZZ "Build the fuzz targets (tests/fuzz; clang with libFuzzer), every library under ASan/UBSan" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HallwayTargets)

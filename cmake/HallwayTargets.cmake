@@ -22,6 +22,15 @@ if(HALLWAY_SANITIZE)
     -fno-sanitize-recover=undefined)
   target_link_options(hallway_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(HALLWAY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HALLWAY_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer, and the sanitizers, in every library the targets reach.
+  target_compile_options(hallway_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(hallway_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 function(_hallway_glob out dir pattern)
   file(GLOB_RECURSE _files CONFIGURE_DEPENDS ${dir}/${pattern})

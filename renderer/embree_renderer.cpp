@@ -302,8 +302,9 @@ struct EmbreeRenderer::Impl {
     __m128i split = _mm_setzero_si128(), code = _mm_setzero_si128();
     [&]<int... k>(std::integer_sequence<int, k...>) {
       // Little endian: an entry's low half is at its address, its high half 2 bytes on.
-      const auto half = [&](int lane, int h) { return reinterpret_cast<const std::uint16_t*>(table + static_cast<unsigned>(_mm_extract_epi16(bucket, lane)))[h]; };
-      ((split = _mm_insert_epi16(split, half(k, 0), k), code = _mm_insert_epi16(code, half(k, 1), k)), ...);
+      // The lane is a template argument: _mm_extract_epi16 needs a constant (clang checks it).
+      const auto entry = [&]<int lane>() { return reinterpret_cast<const std::uint16_t*>(table + static_cast<unsigned>(_mm_extract_epi16(bucket, lane))); };
+      ((split = _mm_insert_epi16(split, entry.template operator()<k>()[0], k), code = _mm_insert_epi16(code, entry.template operator()<k>()[1], k)), ...);
     }(std::make_integer_sequence<int, 8>{});
     return _mm_sub_epi16(code, _mm_cmpgt_epi16(low, split));  // the comparison is -1 where the value is above the threshold
   }

@@ -6,6 +6,8 @@
 #   bash scripts/dev.sh test   install what is missing, build, run the default
 #                              test suite, then the unit tests under ASan/UBSan
 #   bash scripts/dev.sh slow   the same set-up, then the slow end-to-end tests
+#   bash scripts/dev.sh fuzz   the fuzz targets for 10 minutes each (slow-fuzz;
+#                              FUZZ_SECONDS changes it)
 #   bash scripts/dev.sh build  install and build only
 #
 # Safe to re-run: packages already present are not reinstalled, builds are
@@ -16,6 +18,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 build_dir="${BUILD_DIR:-build}"
 asan_dir="${ASAN_BUILD_DIR:-build-asan}"
+fuzz_dir="${FUZZ_BUILD_DIR:-build-fuzz}"
 jobs="${JOBS:-$(nproc)}"
 
 # Debian 12 packages the build and tests need (see README, "Dependencies").
@@ -24,6 +27,7 @@ packages=(
   libeigen3-dev libopencv-dev libembree-dev libosmesa6-dev mesa-common-dev
   libassimp-dev assimp-utils libboost-dev nlohmann-json3-dev libcli11-dev
   libopencv-contrib-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  clang libclang-rt-14-dev
 )
 
 log() { printf '[dev.sh] %s\n' "$*" >&2; }
@@ -94,6 +98,22 @@ run_sanitized_tests() {
     ctest --test-dir "$asan_dir" -L '^unit-' -E "$llvmpipe_tests" --output-on-failure -j "$jobs" --timeout 900
 }
 
+fuzz_targets=(hallway_fuzz_seeds hallway_fuzz_world_spec hallway_fuzz_psm hallway_fuzz_aos hallway_fuzz_camera
+              hallway_fuzz_truth hallway_fuzz_pose_text hallway_fuzz_cli_args hallway_fuzz_manifest)
+
+build_fuzz_targets() {  # extra cmake args...
+  # clang + libFuzzer (Debian's libclang-rt-14-dev), every library under ASan/UBSan.
+  configure_and_build "$fuzz_dir" -DCMAKE_CXX_COMPILER=clang++ -DHALLWAY_FUZZ=ON -DHALLWAY_BUILD_BENCHMARKS=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" -- "${fuzz_targets[@]}"
+}
+
+run_fuzz_tests() {
+  # Each reader's fuzz target for a few seconds (label unit-fuzz).
+  build_fuzz_targets
+  log "fuzz targets, a few seconds each (label unit-fuzz)"
+  ctest --test-dir "$fuzz_dir" -L '^unit-fuzz' --output-on-failure -j "$jobs" --timeout 600
+}
+
 cmd="${1:-}"
 case "$cmd" in
   main)
@@ -106,6 +126,12 @@ case "$cmd" in
     configure_and_build "$build_dir"
     run_default_tests
     run_sanitized_tests
+    run_fuzz_tests
+    ;;
+  fuzz)
+    install_packages
+    build_fuzz_targets -DHALLWAY_FUZZ_LONG_SECONDS="${FUZZ_SECONDS:-600}"
+    ctest --test-dir "$fuzz_dir" -L '^slow-fuzz' --output-on-failure -j "$jobs" --timeout 7200
     ;;
   slow)
     install_packages
@@ -117,7 +143,7 @@ case "$cmd" in
     configure_and_build "$build_dir"
     ;;
   *)
-    echo "usage: bash scripts/dev.sh main|test|slow|build" >&2
+    echo "usage: bash scripts/dev.sh main|test|slow|fuzz|build" >&2
     exit 2
     ;;
 esac

@@ -14,7 +14,7 @@ FrameTruth FrameTruthFromJson(const JsonReader& r) {
   r.ExpectSchema(kTruthSchema);
   r.AllowOnly({"schema", "frame", "psm", "aos", "region"});
   FrameTruth t;
-  t.frame = static_cast<int>(r.At("frame").Int());
+  t.frame = r.At("frame").Int32In(0, kMaxSequenceFrames);
   if (t.frame < 0) r.At("frame").Fail("must be >= 0");
   t.psm = PsmFromJson(r.At("psm"));
   t.aos = AosFromJson(r.At("aos"));

@@ -14,6 +14,9 @@
 
 namespace hallway {
 
+// The largest frame count (and frame index + 1) a sequence may have.
+inline constexpr int kMaxSequenceFrames = 10'000'000;
+
 inline constexpr std::string_view kTruthSchema = "hallway.truth/1";
 
 struct FrameTruth {

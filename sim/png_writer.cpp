@@ -8,6 +8,7 @@
 #include <png.h>
 
 #include "engine/core/error.h"
+#include "engine/core/file_write.h"
 
 namespace hallway {
 namespace {
@@ -68,24 +69,23 @@ void EncodePng(const cv::Mat& image, const PngOptions& options, std::vector<std:
 }
 
 void WriteImage(const std::filesystem::path& file, const cv::Mat& image) {
+  // Encoded in memory (so that a full disk reaches us, not libtiff's or
+  // libpng's own warnings on stderr), then written whole.
+  std::vector<std::uint8_t> bytes;
   bool ok = false;
-  errno = 0;
   try {
-    ok = cv::imwrite(file.string(), image);
+    ok = cv::imencode(file.extension().string(), image, bytes);
   } catch (const cv::Exception& e) {
-    ThrowOutputError(file, std::string("cannot write: ") + e.what());
+    ThrowOutputError(file, "cannot write: " + OneLine(e.err, 200));
   }
-  if (!ok) ThrowOutputError(file, "cannot write: " + (errno != 0 ? LastOsReason() : "OpenCV refused (check the folder and the extension)"));
+  if (!ok) ThrowOutputError(file, "cannot write: OpenCV cannot encode this image as " + Quoted(file.extension().string()));
+  WriteFileAtomically(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void WritePng(const std::filesystem::path& file, const cv::Mat& image, const PngOptions& options) {
   std::vector<std::uint8_t> bytes;
   EncodePng(image, options, &bytes);
-  errno = 0;
-  std::FILE* f = std::fopen(file.string().c_str(), "wb");
-  if (!f) ThrowOutputError(file, "cannot write: " + LastOsReason());
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  if (std::fclose(f) != 0 || !ok) ThrowOutputError(file, "cannot write: " + LastOsReason());
+  WriteFileAtomically(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace hallway

@@ -28,11 +28,13 @@ struct PngOptions {
 
 // Encodes CV_8UC3 (BGR), CV_8UC1 or CV_16UC1 into `out`.
 void EncodePng(const cv::Mat& image, const PngOptions& options, std::vector<std::uint8_t>* out);
-// Encodes and writes; throws OutputError naming the file when it cannot be written.
+// Encodes and writes whole or not at all (WriteFileAtomically); throws
+// OutputError naming the file when it cannot be written.
 void WritePng(const std::filesystem::path& file, const cv::Mat& image, const PngOptions& options);
 
 // cv::imwrite (any format OpenCV writes, by the file's extension: TIFF,
-// figures as PNG) with the same error policy: OutputError naming the file.
+// figures as PNG), encoded in memory and written the same way: OutputError
+// naming the file, never a partial file or the codec's warnings on stderr.
 void WriteImage(const std::filesystem::path& file, const cv::Mat& image);
 
 }  // namespace hallway

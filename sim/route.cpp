@@ -83,7 +83,7 @@ Route ParseRoute(const std::string& text, const LayoutGraph& graph, const std::s
   while (std::getline(in, item, ',')) {
     const auto b = item.find_first_not_of(" \t");
     const auto e = item.find_last_not_of(" \t");
-    if (b == std::string::npos) ThrowInputError(where, "empty entry in \"" + text + "\" (expected node ids like 0,3,2)");
+    if (b == std::string::npos) ThrowInputError(where, "empty entry in " + Quoted(text) + " (expected node ids like 0,3,2)");
     item = item.substr(b, e - b + 1);
     std::size_t used = 0;
     int id = 0;
@@ -92,7 +92,7 @@ Route ParseRoute(const std::string& text, const LayoutGraph& graph, const std::s
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != item.size()) ThrowInputError(where, "\"" + item + "\" is not a node id (expected \"auto\" or ids like 0,3,2)");
+    if (used != item.size()) ThrowInputError(where, Quoted(item) + " is not a node id (expected \"auto\" or ids like 0,3,2)");
     route.nodes.push_back(id);
   }
   ValidateRoute(route, graph, where);

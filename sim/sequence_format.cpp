@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/core/number_text.h"
 
 namespace hallway {
 
@@ -46,8 +49,8 @@ CameraRig CameraRigFromJson(const JsonReader& r) {
   r.AllowOnly({"schema", "width", "height", "fx", "fy", "cx", "cy", "mount", "T_world_camera"});
   if (r.Find("schema")) r.ExpectSchema(kCameraSchema);
   CameraRig rig;
-  rig.intrinsics.width = static_cast<int>(r.At("width").Int());
-  rig.intrinsics.height = static_cast<int>(r.At("height").Int());
+  rig.intrinsics.width = r.At("width").Int32In(1, kMaxImageSide);
+  rig.intrinsics.height = r.At("height").Int32In(1, kMaxImageSide);
   rig.intrinsics.fx = r.At("fx").NumberAbove(0);
   rig.intrinsics.fy = r.At("fy").NumberAbove(0);
   rig.intrinsics.cx = r.At("cx").Number();
@@ -80,46 +83,46 @@ std::string PoseLine(int id, const Pose2& pose) {
 
 namespace {
 
-// Calls row(numbers, line number) for each data line.
+// Calls row(numbers, "name:line") for each data line of `text`.
 template <typename F>
-void ForEachRow(const std::filesystem::path& file, std::size_t columns, F&& row) {
-  std::ifstream in(file);
-  if (!in) ThrowInputError(file.string(), "cannot open");
-  std::string line;
+void ForEachRow(std::string_view text, const std::string& name, std::size_t columns, F&& row) {
   int n = 0;
-  while (std::getline(in, line)) {
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(begin, end - begin);
+    begin = end + 1;
     ++n;
+    const std::string where = name + ":" + std::to_string(n);
     const auto b = line.find_first_not_of(" \t\r");
-    if (b == std::string::npos || line[b] == '#') continue;
-    std::istringstream s(line);
+    if (b == std::string_view::npos || line[b] == '#') continue;
     std::vector<double> v;
-    std::string tok;
-    while (s >> tok) {
-      std::size_t used = 0;
-      double x = 0;
-      try {
-        x = std::stod(tok, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != tok.size() || !std::isfinite(x))
-        ThrowInputError(file.string() + ":" + std::to_string(n), "\"" + tok + "\" is not a finite number");
-      v.push_back(x);
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+      if (i == line.size()) break;
+      std::size_t j = i;
+      while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+      const std::string_view tok = line.substr(i, j - i);
+      const std::optional<double> x = ParseFiniteDouble(tok);
+      if (!x) ThrowInputError(where, Quoted(tok) + " is not a finite number");
+      if (v.size() == columns) ThrowInputError(where, "expected " + std::to_string(columns) + " numbers, got more");
+      v.push_back(*x);
+      i = j;
     }
-    if (v.size() != columns)
-      ThrowInputError(file.string() + ":" + std::to_string(n),
-                      "expected " + std::to_string(columns) + " numbers, got " + std::to_string(v.size()));
-    row(v, n);
+    if (v.size() != columns) ThrowInputError(where, "expected " + std::to_string(columns) + " numbers, got " + std::to_string(v.size()));
+    row(v, where);
   }
 }
 
 }  // namespace
 
-std::vector<StampedCameraPose> ReadTumFile(const std::filesystem::path& file) {
+std::vector<StampedCameraPose> ParseTumText(std::string_view text, const std::string& name) {
   std::vector<StampedCameraPose> out;
-  ForEachRow(file, 8, [&](const std::vector<double>& v, int n) {
+  ForEachRow(text, name, 8, [&](const std::vector<double>& v, const std::string& where) {
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    if (std::abs(q.norm() - 1.0) > 1e-3) ThrowInputError(file.string() + ":" + std::to_string(n), "quaternion is not unit length");
+    if (std::abs(q.norm() - 1.0) > 1e-3) ThrowInputError(where, "quaternion is not unit length");
     StampedCameraPose p;
     p.t = v[0];
     p.T_world_camera.linear() = q.normalized().toRotationMatrix();
@@ -129,13 +132,18 @@ std::vector<StampedCameraPose> ReadTumFile(const std::filesystem::path& file) {
   return out;
 }
 
-std::vector<IndexedRobotPose> ReadPoseFile(const std::filesystem::path& file) {
+std::vector<IndexedRobotPose> ParsePoseText(std::string_view text, const std::string& name) {
   std::vector<IndexedRobotPose> out;
-  ForEachRow(file, 4, [&](const std::vector<double>& v, int n) {
-    if (v[0] != std::floor(v[0]) || v[0] < 0) ThrowInputError(file.string() + ":" + std::to_string(n), "frame id must be a non-negative integer");
+  ForEachRow(text, name, 4, [&](const std::vector<double>& v, const std::string& where) {
+    if (v[0] != std::floor(v[0]) || v[0] < 0 || v[0] > std::numeric_limits<int>::max())
+      ThrowInputError(where, "frame id must be an integer in [0, " + std::to_string(std::numeric_limits<int>::max()) + "]");
     out.push_back({static_cast<int>(v[0]), {v[1], v[2], v[3]}});
   });
   return out;
 }
+
+std::vector<StampedCameraPose> ReadTumFile(const std::filesystem::path& file) { return ParseTumText(ReadTextFile(file), file.string()); }
+
+std::vector<IndexedRobotPose> ReadPoseFile(const std::filesystem::path& file) { return ParsePoseText(ReadTextFile(file), file.string()); }
 
 }  // namespace hallway

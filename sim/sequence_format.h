@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -19,6 +20,9 @@ inline constexpr std::string_view kSequenceSchema = "hallway.sequence/1";
 inline constexpr std::string_view kCameraSchema = "hallway.camera/1";
 // TUM depth PNGs: metres x 5000; 0 is invalid (no hit, or beyond 65535 / 5000 = 13.1 m).
 inline constexpr double kTumDepthScale = 5000.0;
+
+// The largest image side camera.json may give (pixels).
+inline constexpr int kMaxImageSide = 100000;
 
 // "000042" for frame 42.
 std::string FrameStem(int frame);
@@ -46,8 +50,12 @@ std::string TumLine(double t, const Isometry3& T_world_camera);
 std::string PoseLine(int id, const Pose2& T_world_robot);
 
 // Parse the files; '#' comments and blank lines are skipped. Throw
-// InputError naming the file and line for a malformed line.
+// InputError naming the file and line for a malformed line (each number
+// read strictly, ParseFiniteDouble).
 std::vector<StampedCameraPose> ReadTumFile(const std::filesystem::path& file);
 std::vector<IndexedRobotPose> ReadPoseFile(const std::filesystem::path& file);
+// The same on the text of a file; `name` names it in messages.
+std::vector<StampedCameraPose> ParseTumText(std::string_view text, const std::string& name);
+std::vector<IndexedRobotPose> ParsePoseText(std::string_view text, const std::string& name);
 
 }  // namespace hallway

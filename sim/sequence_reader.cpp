@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <set>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -40,6 +41,89 @@ cv::Mat ReadImage(const std::filesystem::path& file, int flags) {
   return m;
 }
 
+// "rgb/NNNNNN.png" with the frame's stem.
+std::string FrameFileName(const std::string& pattern, int frame) {
+  std::string name = pattern;
+  const auto at = name.find("NNNNNN");
+  if (at != std::string::npos) name.replace(at, 6, FrameStem(frame));
+  return name;
+}
+
+// Reads the file lists of manifest.json and checks that the folder holds
+// exactly them, each of the recorded size: a sequence whose render was
+// killed, ran out of disk or was mixed with another reads as incomplete.
+// A copy stripped for the engine (depth/, labels/, truth/, world.json or
+// the TUM lists removed whole) is read without them; rgb/ and the pose and
+// camera files are always required, and a folder that is there must be
+// complete. (The manifest is written last, so a render never leaves a
+// folder missing with the manifest present.)
+void CheckSequenceFiles(const std::filesystem::path& dir, const JsonReader& m, int frames) {
+  namespace fs = std::filesystem;
+  const std::string where = dir.string();
+  const auto incomplete = [&](const std::string& why) { ThrowInputError(where, "incomplete sequence: " + why); };
+  const auto check_size = [&](const std::string& name, std::uintmax_t expected) {
+    std::error_code ec;
+    const fs::path file = dir / name;
+    if (!fs::is_regular_file(file, ec)) incomplete(name + " is missing (manifest.json lists it)");
+    const std::uintmax_t got = fs::file_size(file, ec);
+    if (ec || got != expected)
+      incomplete(name + " has " + std::to_string(got) + " bytes, manifest.json says " + std::to_string(expected) + " (cut short or replaced)");
+  };
+  const JsonReader files = m.At("files");
+  const JsonReader file_bytes = m.At("file_bytes");
+  for (const auto& item : file_bytes.value().items()) {
+    const std::string name = item.key();
+    if (name.empty() || name.find('/') != std::string::npos || name == "manifest.json") file_bytes.At(name).Fail("must name a file of the folder");
+    const std::uintmax_t size = file_bytes.At(name).UInt();
+    std::error_code ec;
+    if (!fs::exists(dir / name, ec) && name != "camera.json" && name != "pose.txt" && name != "groundtruth.txt") continue;  // stripped
+    check_size(name, size);
+  }
+  // Every file of the frame folders, expected by name.
+  std::map<std::string, std::set<std::string>> expected;  // folder -> names
+  for (const char* sub : {"rgb", "depth", "labels", "truth"}) expected[sub];
+  const JsonReader frame_bytes = m.At("frame_bytes");
+  for (const auto& item : frame_bytes.value().items()) {
+    const std::string key = item.key();
+    const std::string pattern = files.At(key).String();
+    const auto slash = pattern.find('/');
+    if (slash == std::string::npos || !expected.count(pattern.substr(0, slash)) || pattern.find("NNNNNN") == std::string::npos)
+      files.At(key).Fail("must be a frame file pattern such as \"rgb/NNNNNN.png\" (got " + Quoted(pattern) + ")");
+    const JsonReader sizes = frame_bytes.At(key);
+    std::error_code ec;
+    if (pattern.substr(0, slash) != "rgb" && !fs::exists(dir / pattern.substr(0, slash), ec)) continue;  // stripped
+    if (sizes.ArraySize() != static_cast<std::size_t>(frames))
+      incomplete("manifest.json lists " + std::to_string(sizes.ArraySize()) + " " + key + " files for " + std::to_string(frames) + " frames");
+    for (int i = 0; i < frames; ++i) {
+      const std::string name = FrameFileName(pattern, i);
+      check_size(name, sizes.At(static_cast<std::size_t>(i)).UInt());
+      expected[pattern.substr(0, slash)].insert(name.substr(slash + 1));
+    }
+  }
+  for (const auto& [sub, names] : expected) {
+    std::error_code ec;
+    if (sub != "rgb" && !fs::exists(dir / sub, ec)) continue;  // stripped
+    if (!fs::is_directory(dir / sub, ec)) incomplete(sub + "/ is missing");
+    std::set<std::string> present;  // sorted, so that the message names the first stray file
+    for (const auto& entry : fs::directory_iterator(dir / sub, ec)) present.insert(entry.path().filename().string());
+    if (ec) ThrowInputError((dir / sub).string(), "cannot list the folder: " + ec.message());
+    for (const std::string& name : present) {
+      if (names.count(name)) continue;
+      if (fs::path(name).extension() == ".tmp") incomplete(Quoted(sub + "/" + name) + " is an unfinished write");
+      ThrowInputError(where, "inconsistent sequence: " + Quoted(sub + "/" + name) + " is not in manifest.json (left from another sequence?)");
+    }
+  }
+}
+
+// A folder holding the pieces a render writes before its manifest.
+bool LooksLikeUnfinishedSequence(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const char* piece : {"world.json", "truth", "groundtruth.txt", "manifest.json.tmp"})
+    if (fs::exists(dir / piece, ec)) return true;
+  return false;
+}
+
 }  // namespace
 
 SequenceReader SequenceReader::Open(const std::filesystem::path& dir, const std::optional<CameraRig>& camera_override) {
@@ -60,10 +144,13 @@ SequenceReader SequenceReader::Open(const std::filesystem::path& dir, const std:
     r.manifest_ = ReadJsonFile(mf);
     const int n = WithFileContext(mf, [&] {
       const JsonReader m(*r.manifest_, "");
+      m.AllowOnly({"schema", "hallway_version", "frames", "fps", "duration", "renderer", "world", "parameters", "files", "summary",
+                   "file_bytes", "frame_bytes"});
       m.ExpectSchema(kSequenceSchema);
       r.fps_ = m.At("fps").NumberAbove(0);
-      return static_cast<int>(m.At("frames").UInt());
+      return m.At("frames").Int32In(0, kMaxSequenceFrames);
     });
+    CheckSequenceFiles(dir, JsonReader(*r.manifest_, mf.string()), n);
     if (!fs::exists(camera) && !camera_override) ThrowInputError(camera.string(), "missing (every sequence has one)");
     const std::vector<StampedCameraPose> gt = ReadTumFile(dir / "groundtruth.txt");
     const std::vector<IndexedRobotPose> poses = ReadPoseFile(dir / "pose.txt");
@@ -87,6 +174,8 @@ SequenceReader SequenceReader::Open(const std::filesystem::path& dir, const std:
     }
     return r;
   }
+  if (LooksLikeUnfinishedSequence(dir))
+    ThrowInputError(dir.string(), "incomplete sequence: no manifest.json (the render was interrupted, failed or is still running)");
   // The seed dataset's style: images and pose.txt.
   const fs::path pose_file = dir / "pose.txt";
   if (!fs::exists(pose_file)) ThrowInputError(dir.string(), "neither a hallway sequence (no manifest.json) nor a dataset folder (no pose.txt)");
@@ -184,7 +273,10 @@ std::optional<FrameTruth> SequenceReader::ReadTruth(int i) const {
   CheckIndex(i);
   const Entry& e = frames_[static_cast<std::size_t>(i)];
   if (!hallway_ || !std::filesystem::exists(e.truth)) return std::nullopt;
-  return ReadFrameTruthFile(e.truth);
+  FrameTruth truth = ReadFrameTruthFile(e.truth);
+  if (truth.frame != i)
+    ThrowInputError(e.truth.string(), "holds the truth of frame " + std::to_string(truth.frame) + ", not of frame " + std::to_string(i) + " (a file of another frame)");
+  return truth;
 }
 
 std::filesystem::path SequenceReader::TruthFile(int i) const {

@@ -7,7 +7,11 @@
 //
 // Frames are read one at a time (bounded memory). Open() throws InputError
 // naming the file and the reason for a directory that is neither format,
-// a missing file, or poses that do not match the images.
+// a missing file, or poses that do not match the images. A hallway sequence
+// must be complete: the folder holds exactly the files manifest.json lists,
+// each of its recorded size, else "SEQ: incomplete sequence: <why>" (a
+// killed or failed render, a full disk) or "inconsistent sequence" (files
+// left from another). ReadTruth() checks that the file is the frame's.
 
 #include <filesystem>
 #include <optional>

@@ -1,5 +1,6 @@
 #include "sim/sequence_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <condition_variable>
@@ -14,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/core/error.h"
+#include "engine/core/file_write.h"
 #include "engine/core/version.h"
 #include "engine/model/model_json.h"
 #include "sim/png_writer.h"
@@ -60,6 +62,8 @@ class FrameWriter {
     ready_.notify_one();
     return Seconds(t0, Clock::now());
   }
+  // The byte size of every file written, by manifest "files" key, per frame.
+  const std::map<std::string, std::vector<std::uintmax_t>>& sizes() const { return sizes_; }
   // Waits for every frame to be written; returns the writer's busy seconds.
   double Finish() {
     {
@@ -98,23 +102,33 @@ class FrameWriter {
     }
   }
 
-  void Write(const FrameJob& job) const {
+  void Write(const FrameJob& job) {
     const std::string stem = FrameStem(job.index);
     // Measured (sequence_bench, 965 x 400): the Up filter everywhere, and
     // Huffman-only coding for rgb (noisy textures gain little from string
     // matching), take 12 ms a frame against 27 ms for cv::imwrite.
     const PngOptions rgb_png{request_.png_compression, PngFilter::kUp, /*huffman_only=*/true};
     const PngOptions png{request_.png_compression, PngFilter::kUp, false};
-    WritePng(dir_ / "rgb" / (stem + ".png"), job.image.rgb, rgb_png);
-    WritePng(dir_ / "depth" / (stem + ".png"), DepthToTum16(job.image.depth), png);
-    if (request_.write_float_depth) WriteImage(dir_ / "depth" / (stem + ".tiff"), job.image.depth);
-    WritePng(dir_ / "labels" / (stem + ".png"), job.image.labels, png);
-    const std::filesystem::path truth = dir_ / "truth" / (stem + ".json");
-    errno = 0;
-    std::ofstream out(truth, std::ios::binary);
-    out << job.truth_json;
-    out.close();
-    if (!out) ThrowOutputError(truth, "cannot write: " + LastOsReason());
+    const auto record = [&](const char* key, const std::filesystem::path& file) {
+      std::vector<std::uintmax_t>& sizes = sizes_[key];
+      HALLWAY_CHECK(static_cast<int>(sizes.size()) == job.index) << "frames out of order";
+      sizes.push_back(std::filesystem::file_size(file));
+    };
+    const std::filesystem::path rgb = dir_ / "rgb" / (stem + ".png"), depth = dir_ / "depth" / (stem + ".png"),
+                                tiff = dir_ / "depth" / (stem + ".tiff"), labels = dir_ / "labels" / (stem + ".png"),
+                                truth = dir_ / "truth" / (stem + ".json");
+    WritePng(rgb, job.image.rgb, rgb_png);
+    record("rgb", rgb);
+    WritePng(depth, DepthToTum16(job.image.depth), png);
+    record("depth", depth);
+    if (request_.write_float_depth) {
+      WriteImage(tiff, job.image.depth);
+      record("depth_float", tiff);
+    }
+    WritePng(labels, job.image.labels, png);
+    record("labels", labels);
+    WriteFileAtomically(truth, job.truth_json);
+    record("truth", truth);
   }
 
   std::filesystem::path dir_;
@@ -125,6 +139,7 @@ class FrameWriter {
   bool done_ = false;
   std::exception_ptr error_;
   double busy_ = 0.0;
+  std::map<std::string, std::vector<std::uintmax_t>> sizes_;  // written by the writer thread only, read after Finish
   std::thread thread_;
 };
 
@@ -168,24 +183,59 @@ Json RequestJson(const SequenceRequest& r, const Route& route) {
           {"write_float_depth", r.write_float_depth}};
 }
 
+// A text file built in memory and written whole at Close (WriteFileAtomically).
 class TextFile {
  public:
-  TextFile(const std::filesystem::path& file, const std::string& header) : file_(file) {
-    errno = 0;
-    out_.open(file);
-    if (!out_) ThrowOutputError(file, "cannot write: " + LastOsReason());
-    out_ << header;
-  }
-  void Line(const std::string& s) { out_ << s << '\n'; }
-  void Close() {
-    out_.close();
-    if (!out_) ThrowOutputError(file_, "cannot write: " + LastOsReason());
+  TextFile(const std::filesystem::path& file, const std::string& header) : file_(file), text_(header) {}
+  void Line(const std::string& s) { text_ += s, text_ += '\n'; }
+  // Writes the file; returns its size in bytes.
+  std::uintmax_t Close() {
+    WriteFileAtomically(file_, text_);
+    return text_.size();
   }
 
  private:
   std::filesystem::path file_;
-  std::ofstream out_;
+  std::string text_;
 };
+
+// What a sequence folder may hold (docs/sequence-format.md): what --force
+// removes, and nothing else.
+bool IsSequenceEntry(const std::filesystem::path& entry) {
+  static const char* const kNames[] = {"rgb", "depth", "labels", "truth", "manifest.json", "camera.json", "world.json", "groundtruth.txt",
+                                       "pose.txt", "odometry.txt", "rgb.txt", "depth.txt"};
+  const std::string name = entry.filename().string();
+  for (const char* n : kNames)
+    if (name == n) return true;
+  return entry.extension() == ".tmp";
+}
+
+// An empty (or new) out_dir, or, with `replace`, one whose sequence has
+// been removed: the manifest first, so that an interrupted removal never
+// leaves a folder that reads as a sequence.
+void PrepareOutputFolder(const std::filesystem::path& out_dir, bool replace) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(out_dir, ec)) return;
+  if (!fs::is_directory(out_dir, ec)) ThrowOutputError(out_dir, "cannot create the folder: a file of that name exists");
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(out_dir, ec)) entries.push_back(e.path());
+  if (ec) ThrowOutputError(out_dir, "cannot list the folder: " + ec.message());
+  if (entries.empty()) return;
+  std::sort(entries.begin(), entries.end());
+  if (!replace)
+    ThrowOutputError(out_dir, "the folder is not empty (it holds " + Quoted(entries.front().filename().string()) +
+                                  "); --force replaces the sequence in it");
+  for (const fs::path& e : entries)
+    if (!IsSequenceEntry(e))
+      ThrowOutputError(out_dir, "holds " + Quoted(e.filename().string()) + ", which is not part of a sequence: --force removes only a sequence");
+  fs::remove(out_dir / "manifest.json", ec);
+  if (ec) ThrowOutputError(out_dir / "manifest.json", "cannot remove: " + ec.message());
+  for (const fs::path& e : entries) {
+    fs::remove_all(e, ec);
+    if (ec) ThrowOutputError(e, "cannot remove: " + ec.message());
+  }
+}
 
 }  // namespace
 
@@ -234,9 +284,16 @@ SequenceSummary WriteSequence(const World& world, const SequenceRequest& request
   const Trajectory traj = PlanTrajectory(world.spec.graph, route, request.trajectory);
   CheckInFreeSpace(traj, world.free_space, route, request.trajectory.margin);
 
+  PrepareOutputFolder(out_dir, request.replace);
   for (const char* sub : {"rgb", "depth", "labels", "truth"}) CreateDirectories(out_dir / sub);
-  WriteJsonFile(out_dir / "camera.json", CameraJson(request.rig));
-  WriteJsonFile(out_dir / "world.json", ToJson(world.spec));
+  std::map<std::string, std::uintmax_t> file_bytes;  // the files outside the frame folders
+  const auto write_json = [&](const char* name, const Json& doc) {
+    const std::string text = DumpJson(doc);
+    WriteFileAtomically(out_dir / name, text);
+    file_bytes[name] = text.size();
+  };
+  write_json("camera.json", CameraJson(request.rig));
+  write_json("world.json", ToJson(world.spec));
 
   TextFile groundtruth(out_dir / "groundtruth.txt", "# ground truth trajectory: T_world_camera of each frame\n# timestamp tx ty tz qx qy qz qw\n");
   TextFile poses(out_dir / "pose.txt", "# robot pose on the map of each frame (T_world_robot)\n# id x y theta\n");
@@ -287,11 +344,11 @@ SequenceSummary WriteSequence(const World& world, const SequenceRequest& request
     }
   }
   summary.seconds_encode = writer.Finish();
-  groundtruth.Close();
-  poses.Close();
-  rgb_list.Close();
-  depth_list.Close();
-  if (odometry) odometry->Close();
+  file_bytes["groundtruth.txt"] = groundtruth.Close();
+  file_bytes["pose.txt"] = poses.Close();
+  file_bytes["rgb.txt"] = rgb_list.Close();
+  file_bytes["depth.txt"] = depth_list.Close();
+  if (odometry) file_bytes["odometry.txt"] = odometry->Close();
   summary.frames = n;
   summary.seconds_total = Seconds(t_start, Clock::now());
 
@@ -309,6 +366,14 @@ SequenceSummary WriteSequence(const World& world, const SequenceRequest& request
                    {"summary", summary.OneLine()}};
   if (request.write_float_depth) manifest["files"]["depth_float"] = "depth/NNNNNN.tiff";
   if (odometry) manifest["files"]["odometry"] = "odometry.txt";
+  // The sizes of every file, so that a reader can tell a complete sequence
+  // from an interrupted or altered one (SequenceReader checks them).
+  manifest["file_bytes"] = file_bytes;
+  manifest["frame_bytes"] = writer.sizes();
+  for (const char* key : {"rgb", "depth", "labels", "truth"})
+    if (!manifest["frame_bytes"].contains(key)) manifest["frame_bytes"][key] = Json::array();
+  if (request.write_float_depth && !manifest["frame_bytes"].contains("depth_float")) manifest["frame_bytes"]["depth_float"] = Json::array();
+  // Last, whole, by rename: a folder without it is an unfinished sequence.
   WriteJsonFile(out_dir / "manifest.json", manifest);
   return summary;
 }

@@ -41,6 +41,10 @@ struct SequenceRequest {
   int queue_frames = 3;
   // Progress lines on stderr.
   bool progress = true;
+  // out_dir must be new or empty; with `replace` (`render --force`) a
+  // sequence already there is removed first (the manifest before the rest).
+  // A folder holding anything else is never cleared.
+  bool replace = false;
   bool IsValid(std::string* why) const;
 };
 
@@ -63,7 +67,10 @@ struct SequenceSummary {
 
 // Renders and writes the sequence; prints progress to stderr. Throws
 // InputError for a bad route or options, OutputError for a folder or file
-// that cannot be written.
+// that cannot be written or an out_dir that is not empty (see `replace`).
+// Every file is written whole (WriteFileAtomically) and manifest.json,
+// holding the size of every file, last: until then the folder reads as an
+// incomplete sequence.
 SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, const std::filesystem::path& out_dir);
 
 // The same with a renderer the caller made (tests pass a fake one).

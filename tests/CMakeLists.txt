@@ -41,3 +41,8 @@ add_test(NAME install.EngineAloneInstallsAndIsFoundByAConsumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
           -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.EngineAloneInstallsAndIsFoundByAConsumer PROPERTIES LABELS slow-install TIMEOUT 900)
+
+# Fuzz targets of every reader (-DHALLWAY_FUZZ=ON, clang; labels unit-fuzz, slow-fuzz).
+if(HALLWAY_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -63,7 +63,7 @@ void AddAosCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("aos", "The Action Opportunity Star of a PSM at a pose (JSON on stdout)");
   cmd->add_option("psm", args->psm_file, "PSM file (hallway.psm/1 JSON)")->required();
   cmd->add_option("--at", args->at, "Robot pose X,Y,THETA (metres, radians; or THETAdeg)")->required();
-  cmd->add_option("--png", args->png, "Also draw the map figure to this PNG file");
+  cmd->add_option("--png", args->png, "Also draw the map figure to this PNG file")->check(NonEmpty());
   cmd->add_option("--view-radius", args->view_radius, "Figure: show only this half-width (m) around the robot (0: all)")
       ->check(NonNegative());
   cmd->add_option("--field-radius", args->options.field_radius, "Radius (m) of the field of interest")->capture_default_str();

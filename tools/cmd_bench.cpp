@@ -21,7 +21,7 @@ void AddBenchCommand(CLI::App& app) {
   cmd->callback([name, args] {
     RunCommand("bench", [&]() -> int {
       auto it = kBenches.find(*name);
-      if (it == kBenches.end()) ThrowInputError("bench", "unknown benchmark \"" + *name + "\" (known: worlds, aos, render, sequence, engine)");
+      if (it == kBenches.end()) ThrowInputError("bench", "unknown benchmark " + Quoted(*name) + " (known: worlds, aos, render, sequence, engine)");
       return it->second(*args);
     });
   });

@@ -52,6 +52,7 @@ int RunDemo(const DemoArgs& args) {
     std::printf("world    %-12s %s triangles=%zu (%.1f ms)\n", name.c_str(), SummaryLine(world).c_str(), world.mesh.triangles.size(), ms);
     if (!args.no_sequences) {
       SequenceRequest request = ShortSequenceRequest();
+      request.replace = true;  // the demo owns out/<world>/sequence and writes it again each run
       request.rig.intrinsics = PinholeIntrinsics::FromHorizontalFov(args.width, static_cast<int>(std::lround(args.width * 400.0 / 965.0)),
                                                                    82.0 * 3.14159265358979323846 / 180.0);
       std::printf("sequence %-12s %s\n", name.c_str(), WriteShortSequence(world, dir / "sequence", args.max_frames, request).c_str());

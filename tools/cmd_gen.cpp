@@ -20,7 +20,7 @@ namespace {
 
 struct GenArgs {
   std::string layout;
-  std::uint64_t seed = 0;
+  std::string seed;  // parsed strictly by ParseSeed (CLI11 wraps -1 to 2^64 - 1)
   bool seed_given = false;
   std::string spec_file;
   std::string out;
@@ -36,13 +36,13 @@ int RunGen(const GenArgs& args) {
   if (from_layout) {
     bool known = false;
     for (std::string_view k : kLayoutKinds) known = known || k == args.layout;
-    if (!known) ThrowInputError("--layout", "must be one of corridor, L, T, plus, Y, deadend, network (got \"" + args.layout + "\")");
+    if (!known) ThrowInputError("--layout", "must be one of corridor, L, T, plus, Y, deadend, network (got " + Quoted(args.layout) + ")");
   }
   if (args.out.empty()) ThrowInputError("--out", "required (the output directory)");
   if (from_spec && args.seed_given) ThrowInputError("--seed", "cannot be combined with --spec (the spec holds its seed)");
   const auto format = MeshFormatFromString(args.format);
-  if (!format) ThrowInputError("--format", "must be one of glb, obj, ply (got \"" + args.format + "\")");
-  const WorldSpec spec = from_spec ? ReadWorldSpecFile(args.spec_file) : SampleSpec(args.layout, args.seed);
+  if (!format) ThrowInputError("--format", "must be one of glb, obj, ply (got " + Quoted(args.format) + ")");
+  const WorldSpec spec = from_spec ? ReadWorldSpecFile(args.spec_file) : SampleSpec(args.layout, ParseSeed(args.seed, "--seed"));
   const World world = GenerateWorld(spec);
   const std::filesystem::path out = args.out;
   CreateDirectories(out);
@@ -59,8 +59,8 @@ void AddGenCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("gen", "Generate a world: DIR/world.json (spec), DIR/psm.json (truth), DIR/world.glb (mesh)");
   auto args = std::make_shared<GenArgs>();
   cmd->add_option("--layout", args->layout, "Layout kind to sample: corridor, L, T, plus, Y, deadend, network");
-  cmd->add_option_function<std::uint64_t>(
-      "--seed", [args](const std::uint64_t& s) { args->seed = s, args->seed_given = true; },
+  cmd->add_option_function<std::string>(
+      "--seed", [args](const std::string& s) { args->seed = s, args->seed_given = true; },
       "Seed of the sampled layout (with --layout)");
   cmd->add_option("--spec", args->spec_file, "A hallway.world/1 spec file to generate from (instead of --layout/--seed)");
   cmd->add_option("--out", args->out, "Output directory (created if missing); required");

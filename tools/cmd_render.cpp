@@ -32,18 +32,19 @@ struct RenderArgs {
   std::string tilt = "0";
   int threads = 0;
   int supersampling = 1;
+  bool force = false;
   TrajectoryOptions trajectory;  // --fps, --speed, --turn-radius, --margin, --max-frames
 };
 
 double ParseAngle(const std::string& text, const std::string& flag) {
   const auto v = ParseNumbers(text, flag);
-  if (v.size() != 1) ThrowInputError(flag, "expected one angle (radians, or degrees with a deg suffix), got \"" + text + "\"");
+  if (v.size() != 1) ThrowInputError(flag, "expected one angle (radians, or degrees with a deg suffix), got " + Quoted(text) + "");
   return v[0];
 }
 
 int Run(const RenderArgs& a) {
   const auto backend = BackendFromString(a.backend);
-  if (!backend) ThrowInputError("--backend", "must be embree or osmesa (got \"" + a.backend + "\")");
+  if (!backend) ThrowInputError("--backend", "must be embree or osmesa (got " + Quoted(a.backend) + ")");
   if (a.pose.empty() == a.route.empty()) ThrowInputError("--pose/--route", "give exactly one of --pose X,Y,THETA and --route auto|ID,ID,...");
   const double hfov = ParseAngle(a.hfov, "--hfov");
   if (!(hfov > 0.0 && hfov < 3.1)) ThrowInputError("--hfov", "must be in (0, 3.1) radians (about 178 degrees)");
@@ -69,6 +70,7 @@ int Run(const RenderArgs& a) {
     request.trajectory = a.trajectory;
     request.rig.intrinsics = K;
     request.rig.mount = mount;
+    request.replace = a.force;
     const SequenceSummary summary = WriteSequence(world, request, a.out);
     std::printf("%s\n", summary.OneLine().c_str());
     return kExitOk;
@@ -93,6 +95,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--route", a->route, "Write a sequence along this route instead: auto or junction ids ID,ID,...");
   cmd->add_option("--backend", a->backend, "embree (ray casting, the reference) or osmesa (rasterization)")->capture_default_str();
   cmd->add_option("--out", a->out, "Output directory (created)")->required();
+  cmd->add_flag("--force", a->force, "With --route: replace the sequence already in --out (a folder holding anything else is refused)");
   cmd->add_option("--width", a->width, "Image width in pixels")->capture_default_str();
   cmd->add_option("--height", a->height, "Image height in pixels")->capture_default_str();
   cmd->add_option("--hfov", a->hfov, "Horizontal field of view (radians, or with a deg suffix)")->capture_default_str();

@@ -64,7 +64,7 @@ void AddTruthCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("truth", "Show the truth (knowledge PSM, AOS at the true pose) of one frame of a sequence");
   cmd->add_option("sequence", args->sequence, "Sequence directory (written by hallway render --route)")->required();
   cmd->add_option("--frame", args->frame, "Frame number (0-based)")->required();
-  cmd->add_option("--png", args->png, "Draw the truth PSM and AOS at the robot's pose into this PNG");
+  cmd->add_option("--png", args->png, "Draw the truth PSM and AOS at the robot's pose into this PNG")->check(NonEmpty());
   cmd->add_flag("--json", args->json, "Print the frame's hallway.truth/1 document instead of the summary");
   cmd->add_option("--view-radius", args->view_radius, "With --png: show only this half-width (m) around the robot (0: everything)")
       ->check(NonNegative());

@@ -104,8 +104,8 @@ void AddVizCommand(CLI::App& app) {
   cmd->add_option("run", args->run, "Run folder written by `hallway run`")->required();
   cmd->add_option("--sequence", args->sequence, "The run's sequence (default: the one in RUN/summary.json)");
   cmd->add_option("--frame", args->frame, "Frame number")->required();
-  cmd->add_option("--png", args->png, "PNG file to write")->required();
-  cmd->add_option("--view-radius", args->view_radius, "Half-width (m) of the map panels around the robot")->capture_default_str();
+  cmd->add_option("--png", args->png, "PNG file to write")->required()->check(NonEmpty());
+  cmd->add_option("--view-radius", args->view_radius, "Half-width (m) of the map panels around the robot")->capture_default_str()->check(NonNegative());
   cmd->callback([args] { RunCommand("viz", [&] { return Viz(*args); }); });
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "engine/core/error.h"
 #include "engine/core/version.h"
 #include "tools/commands.h"
 
@@ -29,9 +30,10 @@ int main(int argc, char** argv) {
     // (RunCommand: it has printed its one line already), go through CLI11.
     if (e.get_exit_code() == 0 || e.get_name() == "RuntimeError") return app.exit(e);
     // A bad flag: one line on stderr and exit 2, the command line's contract.
+    // OneLine: CLI11 echoes the value raw (a newline, or 10 MB, in a flag).
     std::string message = e.what();
     std::replace(message.begin(), message.end(), '\n', ' ');
-    std::fprintf(stderr, "hallway: error: %s (see --help)\n", message.c_str());
+    std::fprintf(stderr, "hallway: error: %s (see --help)\n", hallway::OneLine(message, 500).c_str());
     return 2;
   }
   return 0;

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <assimp/Exporter.hpp>
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <boost/polygon/polygon.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -18,6 +20,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/core/error.h"
+#include "engine/core/file_write.h"
 #include "worlds/materials.h"
 #include "worlds/mesh_builder.h"
 #include "worlds/truth.h"
@@ -49,8 +52,13 @@ std::string WallName(std::uint16_t label) {
   return "wall_" + std::to_string(WallIdOfLabel(label));
 }
 
-// An aiScene built from a World. aiScene's destructor frees what it owns.
-std::unique_ptr<aiScene> MakeScene(const World& world, MeshFormat format, const std::string& texture_prefix) {
+// Texture files the scene refers to (OBJ), written beside the mesh: the
+// name and the PNG bytes.
+using TextureFiles = std::vector<std::pair<std::string, std::vector<std::uint8_t>>>;
+
+// An aiScene built from a World. aiScene's destructor frees what it owns
+// (every pointer array is zero-initialised, so a throw halfway frees no garbage).
+std::unique_ptr<aiScene> MakeScene(const World& world, MeshFormat format, const std::string& texture_prefix, TextureFiles* textures) {
   const Mesh& mesh = world.mesh;
   auto scene = std::make_unique<aiScene>();
   scene->mRootNode = new aiNode("hallway_world");
@@ -62,7 +70,7 @@ std::unique_ptr<aiScene> MakeScene(const World& world, MeshFormat format, const 
   // Materials.
   const unsigned num_materials = static_cast<unsigned>(std::max<std::size_t>(world.materials.size(), 1));
   scene->mNumMaterials = num_materials;
-  scene->mMaterials = new aiMaterial*[num_materials];
+  scene->mMaterials = new aiMaterial*[num_materials]();
   std::vector<std::array<float, 3>> mean_colour(num_materials, {200.0f, 200.0f, 200.0f});
   if (format == MeshFormat::kGlb && !world.materials.empty()) {
     scene->mNumTextures = static_cast<unsigned>(world.materials.size());
@@ -93,7 +101,9 @@ std::unique_ptr<aiScene> MakeScene(const World& world, MeshFormat format, const 
     } else {
       const std::string file = texture_prefix + "_" + src->name + ".png";
       path = aiString(std::filesystem::path(file).filename().string());
-      if (!cv::imwrite(file, cv::imdecode(png, cv::IMREAD_COLOR))) ThrowInputError(file, "cannot write texture");
+      std::vector<std::uint8_t> bytes;
+      HALLWAY_CHECK(cv::imencode(".png", cv::imdecode(png, cv::IMREAD_COLOR), bytes)) << "PNG encoding failed";
+      textures->emplace_back(file, std::move(bytes));
     }
     m->AddProperty(&path, AI_MATKEY_TEXTURE_DIFFUSE(0));
     const int wrap = aiTextureMapMode_Wrap;
@@ -118,7 +128,7 @@ std::unique_ptr<aiScene> MakeScene(const World& world, MeshFormat format, const 
     it->second.push_back(t);
   }
   scene->mNumMeshes = static_cast<unsigned>(order.size());
-  scene->mMeshes = new aiMesh*[std::max<std::size_t>(order.size(), 1)];
+  scene->mMeshes = new aiMesh*[std::max<std::size_t>(order.size(), 1)]();
   scene->mRootNode->mNumMeshes = scene->mNumMeshes;
   scene->mRootNode->mMeshes = new unsigned[std::max<std::size_t>(order.size(), 1)];
   for (std::size_t g = 0; g < order.size(); ++g) {
@@ -264,6 +274,52 @@ FloorPlan UnionOfTriangles(const std::vector<std::array<Vec2, 3>>& triangles, do
   return plan;
 }
 
+// Files an assimp exporter writes, by the name it opened them with.
+using MemoryFiles = std::map<std::string, std::string>;
+
+class MemoryStream : public Assimp::IOStream {
+ public:
+  explicit MemoryStream(std::string* bytes) : bytes_(bytes) {}
+  size_t Read(void*, size_t, size_t) override { return 0; }
+  size_t Write(const void* buffer, size_t size, size_t count) override {
+    const std::size_t n = size * count;
+    if (bytes_->size() < position_ + n) bytes_->resize(position_ + n);
+    std::memcpy(bytes_->data() + position_, buffer, n);
+    position_ += n;
+    return count;
+  }
+  aiReturn Seek(size_t offset, aiOrigin origin) override {
+    const std::size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? position_ : bytes_->size();
+    position_ = base + offset;
+    return aiReturn_SUCCESS;
+  }
+  size_t Tell() const override { return position_; }
+  size_t FileSize() const override { return bytes_->size(); }
+  void Flush() override {}
+
+ private:
+  std::string* bytes_;
+  std::size_t position_ = 0;
+};
+
+// An IOSystem that keeps what is written in memory (reading is refused).
+class MemoryIoSystem : public Assimp::IOSystem {
+ public:
+  explicit MemoryIoSystem(std::shared_ptr<MemoryFiles> files) : files_(std::move(files)) {}
+  bool Exists(const char* file) const override { return files_->count(file) > 0; }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (mode == nullptr || (mode[0] != 'w' && mode[0] != 'a')) return nullptr;
+    std::string& bytes = (*files_)[file];
+    if (mode[0] == 'w') bytes.clear();
+    return new MemoryStream(&bytes);
+  }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+
+ private:
+  std::shared_ptr<MemoryFiles> files_;
+};
+
 const char* ExporterId(MeshFormat format) {
   switch (format) {
     case MeshFormat::kGlb: return "glb2";
@@ -294,13 +350,25 @@ const char* FileExtension(MeshFormat format) {
 void ExportWorldMesh(const World& world, const std::filesystem::path& file, MeshFormat format) {
   if (world.mesh.triangles.empty()) ThrowInputError(file.string(), "the world has no mesh to export");
   const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  if (!std::filesystem::is_directory(dir)) ThrowInputError(file.string(), "directory does not exist");
+  if (!std::filesystem::is_directory(dir)) ThrowOutputError(file, "cannot write: the folder does not exist");
   const std::string prefix = (dir / file.stem()).string();
-  std::unique_ptr<aiScene> scene = MakeScene(world, format, prefix);
+  TextureFiles textures;
+  std::unique_ptr<aiScene> scene = MakeScene(world, format, prefix, &textures);
+  // Exported into memory, then each file written whole (WriteFileAtomically):
+  // assimp's own file writes ignore a full disk.
+  auto files = std::make_shared<MemoryFiles>();
   Assimp::Exporter exporter;
+  exporter.SetIOHandler(new MemoryIoSystem(files));  // the exporter owns it
   if (exporter.Export(scene.get(), ExporterId(format), file.string()) != AI_SUCCESS) {
-    ThrowInputError(file.string(), std::string("assimp export failed: ") + exporter.GetErrorString());
+    ThrowOutputError(file, "cannot write: assimp export failed: " + OneLine(exporter.GetErrorString(), 200));
   }
+  for (const auto& [name, bytes] : textures) WriteFileAtomically(name, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  // The mesh last: the file that names the others appears once they are written.
+  for (const auto& [name, bytes] : *files)
+    if (name != file.string()) WriteFileAtomically(name, bytes);
+  const auto main = files->find(file.string());
+  HALLWAY_CHECK(main != files->end()) << "assimp wrote no " << file;
+  WriteFileAtomically(file, main->second);
 }
 
 bool MeshImportOptions::IsValid(std::string* why) const {

@@ -182,12 +182,12 @@ TEST_F(WorldsAssimpIo, YUpOption) {
   EXPECT_NEAR(w.spec.ceiling_height, 2.5, 1e-9);
 }
 
-// The message of the InputError `f` throws (empty when none).
-template <typename F>
+// The message of the error E (InputError by default) `f` throws (empty when none).
+template <typename E = InputError, typename F>
 std::string ErrorOf(F&& f) {
   try {
     f();
-  } catch (const InputError& e) {
+  } catch (const E& e) {
     return e.what();
   }
   return "";
@@ -219,11 +219,30 @@ TEST_F(WorldsAssimpIo, BadInputsNameTheFileAndTheReason) {
   e = ErrorOf([&] { ImportWorldMesh(flat, bad); });
   EXPECT_NE(e.find("vertical_tolerance"), std::string::npos) << e;
 
-  const World w = LoopWorld();
-  e = ErrorOf([&] { ExportWorldMesh(w, dir_ / "no_such_dir" / "w.glb", MeshFormat::kGlb); });
-  EXPECT_NE(e.find("directory does not exist"), std::string::npos) << e;
   e = ErrorOf([&] { ExportWorldMesh(World{}, dir_ / "empty.glb", MeshFormat::kGlb); });
   EXPECT_NE(e.find("no mesh"), std::string::npos) << e;
+}
+
+// Issue 15: a texture that cannot be written crashed `gen --format obj`
+// (the material array was not zero-initialised); now every export failure
+// is an OutputError naming the file, and no mesh file is left behind.
+TEST_F(WorldsAssimpIo, ExportFailuresAreOutputErrorsAndLeaveNoMesh) {
+  const World w = LoopWorld();
+  std::string e = ErrorOf<OutputError>([&] { ExportWorldMesh(w, dir_ / "no_such_dir" / "w.glb", MeshFormat::kGlb); });
+  EXPECT_NE(e.find("w.glb: cannot write: the folder does not exist"), std::string::npos) << e;
+
+  ASSERT_FALSE(w.materials.empty());
+  const fs::path texture = dir_ / ("w_" + w.materials[0].name + ".png");
+  fs::create_directories(texture);  // a folder where the texture goes
+  e = ErrorOf<OutputError>([&] { ExportWorldMesh(w, dir_ / "w.obj", MeshFormat::kObj); });
+  EXPECT_NE(e.find(texture.string() + ": cannot write: a folder of that name is in the way"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(dir_ / "w.obj"));
+  EXPECT_FALSE(fs::exists(dir_ / "w.mtl"));
+
+  fs::create_directories(dir_ / "m.glb");  // a folder where the mesh goes
+  e = ErrorOf<OutputError>([&] { ExportWorldMesh(w, dir_ / "m.glb", MeshFormat::kGlb); });
+  EXPECT_NE(e.find("m.glb: cannot write: a folder of that name is in the way"), std::string::npos) << e;
+  for (const auto& entry : fs::directory_iterator(dir_)) EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
 }
 
 TEST(WorldsAssimpIoOptions, IsValidExplains) {

@@ -39,6 +39,10 @@ struct Graph {
 // Structural checks (ids, references, numbers) and the arms of every node.
 Graph IndexGraph(const LayoutGraph& graph, const LayoutOptions& options) {
   Graph g;
+  if (graph.nodes.size() > static_cast<std::size_t>(options.max_nodes))
+    ThrowInputError("graph.nodes", "at most " + std::to_string(options.max_nodes) + " nodes (got " + std::to_string(graph.nodes.size()) + ")");
+  if (graph.edges.size() > static_cast<std::size_t>(options.max_edges))
+    ThrowInputError("graph.edges", "at most " + std::to_string(options.max_edges) + " edges (got " + std::to_string(graph.edges.size()) + ")");
   std::unordered_map<int, std::size_t> by_id;
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const GraphNode& n = graph.nodes[i];
@@ -52,6 +56,7 @@ Graph IndexGraph(const LayoutGraph& graph, const LayoutOptions& options) {
   }
   if (graph.edges.empty()) ThrowInputError("graph.edges", "a layout needs at least one edge");
   g.arms.resize(graph.nodes.size());
+  double total_length = 0.0;
   for (std::size_t e = 0; e < graph.edges.size(); ++e) {
     const GraphEdge& edge = graph.edges[e];
     auto ia = by_id.find(edge.a), ib = by_id.find(edge.b);
@@ -72,6 +77,10 @@ Graph IndexGraph(const LayoutGraph& graph, const LayoutOptions& options) {
     }
     const Vec2 d = graph.nodes[ib->second].p - graph.nodes[ia->second].p;
     const double length = d.norm();
+    total_length += length;
+    if (total_length > options.max_total_length)
+      ThrowInputError(EdgePath(e), "the corridors up to this edge are " + Num(total_length) + " m long; a layout may have at most " +
+                                       Num(options.max_total_length) + " m of corridor");
     if (!(length > options.min_corridor_length))
       ThrowInputError(EdgePath(e), "its nodes are " + Num(length) + " m apart (must be > " + Num(options.min_corridor_length) + " m)");
     g.a.push_back(ia->second);
@@ -275,6 +284,9 @@ bool LayoutOptions::IsValid(std::string* why) const {
   if (!(max_size > 0)) return fail("max_size must be > 0");
   if (!(min_width > 0 && min_width < max_size)) return fail("min_width must be in (0, max_size)");
   if (!(max_coordinate > 0)) return fail("max_coordinate must be > 0");
+  if (!(min_ceiling_height > 0 && min_ceiling_height < max_size)) return fail("min_ceiling_height must be in (0, max_size)");
+  if (max_nodes < 2 || max_edges < 1) return fail("max_nodes must be >= 2 and max_edges >= 1");
+  if (!(max_total_length > 0)) return fail("max_total_length must be > 0");
   if (!(angle_tolerance >= 0 && angle_tolerance < min_turn)) return fail("angle_tolerance must be in [0, min_turn)");
   if (!(length_tolerance >= 0 && length_tolerance < min_corridor_length)) return fail("length_tolerance must be in [0, min_corridor_length)");
   if (!(vertex_snap_tolerance >= 0 && vertex_snap_tolerance < min_wall_thickness)) return fail("vertex_snap_tolerance must be in [0, min_wall_thickness)");
@@ -291,6 +303,8 @@ LayoutGeometry ComputeLayoutGeometry(const WorldSpec& spec, const LayoutOptions&
   HALLWAY_CHECK(options.IsValid(&why)) << why;
   if (!std::isfinite(spec.ceiling_height)) ThrowInputError("ceiling_height", "must be finite");
   if (!(spec.ceiling_height > 0)) ThrowInputError("ceiling_height", "must be > 0 (got " + Num(spec.ceiling_height) + ")");
+  if (spec.ceiling_height < options.min_ceiling_height)
+    ThrowInputError("ceiling_height", "must be >= " + Num(options.min_ceiling_height) + " m (got " + Num(spec.ceiling_height) + ")");
   if (spec.ceiling_height > options.max_size)
     ThrowInputError("ceiling_height", "must be <= " + Num(options.max_size) + " m (got " + Num(spec.ceiling_height) + ")");
   if (!(spec.materials.richness >= 0 && spec.materials.richness <= 1))
@@ -315,7 +329,7 @@ LayoutGeometry ComputeLayoutGeometry(const WorldSpec& spec, const LayoutOptions&
   for (const NodeGeometry& n : geo.nodes) (n.kind == NodeKind::kDeadEnd ? deadends : junctions)++;
   const std::string& layout = spec.layout;
   auto need = [&](bool ok, const std::string& what) {
-    if (!ok) ThrowInputError("layout", "\"" + layout + "\" needs " + what + " (the graph has " + std::to_string(junctions) +
+    if (!ok) ThrowInputError("layout", Quoted(layout) + " needs " + what + " (the graph has " + std::to_string(junctions) +
                                            " junctions and " + std::to_string(deadends) + " dead ends)");
   };
   if (layout == "corridor" || layout == "deadend") {
@@ -327,7 +341,7 @@ LayoutGeometry ComputeLayoutGeometry(const WorldSpec& spec, const LayoutOptions&
   } else if (layout != "network") {
     std::string known;
     for (std::string_view k : kLayoutKinds) known += (known.empty() ? "" : ", ") + std::string(k);
-    ThrowInputError("layout", "must be one of " + known + " to be generated from its graph (got \"" + layout + "\")");
+    ThrowInputError("layout", "must be one of " + known + " to be generated from its graph (got " + Quoted(layout) + ")");
   }
 
   geo.corridors.resize(graph.edges.size());

@@ -39,6 +39,18 @@ struct LayoutOptions {
   double min_wall_thickness = 0.1;
   // Widths and ceiling heights above this are rejected (metres).
   double max_size = 50.0;
+  // Ceilings lower than this are rejected (metres): the sweep's lower bound,
+  // and the default camera's height (a 5e-324 m ceiling made every render
+  // refuse every pose).
+  double min_ceiling_height = 1.0;
+  // Resource limits (issue 15): a 461-byte spec with 20 km sides made a
+  // 374 MB mesh in 2.1 GB, and 30,000 walls took 6 s per AOS. A spec may
+  // have at most this many nodes and edges, and this much corridor in all
+  // (the sum of its edges' lengths, metres). The largest sampled networks
+  // (6 x 6) have about 100 edges and 1 km; the longest test chain 720 edges.
+  int max_nodes = 1000;
+  int max_edges = 1000;
+  double max_total_length = 10000.0;
   // Corridors narrower than this are rejected (metres): a robot cannot use
   // them and their floor plans degenerate.
   double min_width = 0.2;

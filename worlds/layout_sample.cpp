@@ -155,7 +155,7 @@ WorldSpec SampleSpec(std::string_view layout, std::uint64_t seed) {
     known = known || k == layout;
     list += (list.empty() ? "" : ", ") + std::string(k);
   }
-  if (!known) ThrowInputError("layout", "must be one of " + list + " (got \"" + std::string(layout) + "\")");
+  if (!known) ThrowInputError("layout", "must be one of " + list + " (got " + Quoted(std::string(layout)) + ")");
   const Rng root(seed, Stream::kLayout);
   // Draws that break a rule (rare: stubs too close) are redrawn from the
   // next sub-stream, so the result is still a pure function of the seed.

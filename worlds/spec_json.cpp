@@ -42,7 +42,7 @@ WorldSpec WorldSpecFromJson(const JsonReader& r) {
     node.id = static_cast<int>(id);
     const JsonReader kind = n.At("kind");
     const auto k = NodeKindFromString(kind.String());
-    if (!k) kind.Fail("must be one of L, T, plus, Y, deadend (got \"" + kind.String() + "\")");
+    if (!k) kind.Fail("must be one of L, T, plus, Y, deadend (got " + Quoted(kind.String()) + ")");
     node.kind = *k;
     node.p = {n.At("x").Number(), n.At("y").Number()};
     spec.graph.nodes.push_back(node);

@@ -224,7 +224,7 @@ TEST(WorldsSpecJson, FileErrorsNameTheFile) {
     (void)ReadWorldSpecFile(missing);
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open file");
+    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open file: No such file or directory");
   }
   const auto bad = dir / "bad.json";
   WorldSpec spec = Tee();

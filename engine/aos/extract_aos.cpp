@@ -17,7 +17,8 @@ bool AosOptions::IsValid(std::string* why) const {
     return false;
   };
   auto finite = [](double x) { return std::isfinite(x); };
-  if (!finite(field_radius) || field_radius <= 0) return fail("field_radius: must be > 0");
+  // Beyond 100 km (ten times the largest world) the gateway arithmetic overflows to NaN.
+  if (!finite(field_radius) || field_radius <= 0 || field_radius > 1e5) return fail("field_radius: must be in (0, 100000] m");
   if (!finite(robot_width) || robot_width < 0) return fail("robot_width: must be >= 0");
   if (!finite(similar_gateway_angle) || similar_gateway_angle < 0 || similar_gateway_angle > std::numbers::pi)
     return fail("similar_gateway_angle: must be in [0, pi]");

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace hallway {
 
@@ -60,6 +61,15 @@ void CreateDirectories(const std::filesystem::path& dir);
 // A number as every message prints it: six significant digits, the
 // shortest form ("0.25", "1e-06", "13.1072", "-1").
 std::string FormatNumber(double x);
+// A value read from the user, as a message echoes it: in double quotes, with
+// control characters, quotes and backslashes escaped (\n, \t, \x00, ...)
+// so that the message stays on one line, and cut after `max_bytes` with
+// "..." (a 10 MB string is not echoed whole): Quoted("a\nb") is "\"a\\nb\"".
+std::string Quoted(std::string_view value, std::size_t max_bytes = 60);
+// A message made safe to print as one line: control characters escaped as
+// Quoted does, cut after `max_bytes` with "...". The command line passes
+// every error through it, the last guard of "one line".
+std::string OneLine(std::string_view message, std::size_t max_bytes = 2000);
 
 namespace detail {
 class CheckFailure {

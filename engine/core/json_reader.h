@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,6 +50,12 @@ class JsonReader {
   double NumberAbove(double lo) const;
   double NumberIn(double lo, double hi) const;  // closed interval
   std::int64_t Int() const;
+  // An integer in [lo, hi] (closed): wall ids, frame counts, image sizes
+  // are range-checked rather than cast (2^32 must not wrap to 0).
+  std::int64_t IntIn(std::int64_t lo, std::int64_t hi) const;
+  // An integer in [lo, hi] that fits an int; Int32: any int.
+  int Int32In(int lo, int hi) const { return static_cast<int>(IntIn(lo, hi)); }
+  int Int32() const { return Int32In(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()); }
   std::uint64_t UInt() const;
   bool Bool() const;
   std::string String() const;
@@ -64,11 +71,19 @@ class JsonReader {
 template <typename F>
 auto WithFileContext(const std::filesystem::path& file, F&& read) -> decltype(read());
 
-// Parses a file; errors name the file (and line for syntax errors).
+// Parses one JSON document strictly: a duplicate key in an object (where
+// the last would silently win), bytes after the document and numbers beyond
+// a double ("1e309") are InputErrors naming `name` and the place.
+Json ParseJson(std::string_view text, const std::string& name);
+// Reads a regular file (a folder or a missing file is an InputError) and
+// parses it with ParseJson; errors name the file (and line for syntax errors).
 Json ReadJsonFile(const std::filesystem::path& file);
+// The whole of a regular file; InputError naming it when it is missing, a
+// folder or unreadable.
+std::string ReadTextFile(const std::filesystem::path& file);
 // Writes with two-space indentation and a final newline; keys are sorted,
-// so the same document always gives the same bytes. Throws OutputError when
-// the file cannot be written.
+// so the same document always gives the same bytes. Written whole or not at
+// all (WriteFileAtomically); throws OutputError when it cannot be written.
 void WriteJsonFile(const std::filesystem::path& file, const Json& document);
 // The text WriteJsonFile writes.
 std::string DumpJson(const Json& document);

@@ -20,7 +20,7 @@ Endpoint EndpointFromJson(const JsonReader& r) {
   e.p = {r.At("x").Number(), r.At("y").Number()};
   const JsonReader t = r.At("type");
   const auto type = EndpointTypeFromString(t.String());
-  if (!type) t.Fail("must be one of dihedral, occluding, indefinite (got \"" + t.String() + "\")");
+  if (!type) t.Fail("must be one of dihedral, occluding, indefinite (got " + Quoted(t.String()) + ")");
   e.type = *type;
   return e;
 }
@@ -50,7 +50,7 @@ Psm PsmFromJson(const JsonReader& r) {
     const JsonReader wr = walls.At(i);
     wr.AllowOnly({"id", "alpha", "d", "normal", "segments"});
     Wall w;
-    w.id = static_cast<int>(wr.At("id").Int());
+    w.id = wr.At("id").Int32();
     w.line.alpha = wr.At("alpha").Number();
     w.line.d = wr.At("d").Number();
     if (auto n = wr.Find("normal")) {
@@ -83,21 +83,21 @@ Aos AosFromJson(const JsonReader& r) {
   r.AllowOnly({"schema", "at_place", "paths", "opportunities"});
   r.ExpectSchema(kAosSchema);
   Aos aos;
-  aos.paths = static_cast<int>(r.At("paths").Int());
+  aos.paths = r.At("paths").Int32In(0, 1000000);
   if (aos.paths < 0) r.At("paths").Fail("must be >= 0");
   const JsonReader opps = r.At("opportunities");
   for (std::size_t i = 0; i < opps.ArraySize(); ++i) {
     const JsonReader o = opps.At(i);
     o.AllowOnly({"path", "direction", "type", "gateway"});
     Opportunity op;
-    op.path = static_cast<int>(o.At("path").Int());
+    op.path = o.At("path").Int32In(0, 1000000);
     if (op.path < 0 || op.path >= aos.paths) o.At("path").Fail("must be in [0, paths)");
     const std::string dir = o.At("direction").String();
-    if (dir != "+" && dir != "-") o.At("direction").Fail("must be \"+\" or \"-\" (got \"" + dir + "\")");
+    if (dir != "+" && dir != "-") o.At("direction").Fail("must be \"+\" or \"-\" (got " + Quoted(dir) + ")");
     op.direction = dir == "+" ? PathDirection::kPlus : PathDirection::kMinus;
     const std::string type = o.At("type").String();
     const auto t = OpportunityTypeFromString(type);
-    if (!t) o.At("type").Fail("unknown opportunity type \"" + type + "\"");
+    if (!t) o.At("type").Fail("unknown opportunity type " + Quoted(type) + "");
     op.type = *t;
     const JsonReader g = o.At("gateway");
     g.AllowOnly({"p1", "p2", "psi"});

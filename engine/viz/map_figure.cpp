@@ -19,10 +19,11 @@ bool MapFigureOptions::IsValid(std::string* why) const {
   };
   if (!(pixels_per_metre > 0 && std::isfinite(pixels_per_metre))) return fail("pixels_per_metre: must be > 0");
   if (max_size < 64 || max_size > 16384) return fail("max_size: must be in [64, 16384]");
-  if (!(view_radius >= 0 && std::isfinite(view_radius))) return fail("view_radius: must be >= 0");
+  // Beyond 100 km the figure's scale underflows to one pixel.
+  if (!(view_radius >= 0 && view_radius <= 1e5)) return fail("view_radius: must be in [0, 100000] m");
   if (!(margin >= 0 && std::isfinite(margin))) return fail("margin: must be >= 0");
   if (!(arrow_length > 0 && std::isfinite(arrow_length))) return fail("arrow_length: must be > 0");
-  if (!(field_radius >= 0 && std::isfinite(field_radius))) return fail("field_radius: must be >= 0");
+  if (!(field_radius >= 0 && field_radius <= 1e5)) return fail("field_radius: must be in [0, 100000] m");
   return true;
 }
 

@@ -177,5 +177,75 @@ TEST_F(Cli, AnOutputThatCannotBeWrittenIsExitThreeWithOneLineNamingIt) {
 
 TEST_F(Cli, BenchRefusesAnUnknownBenchmark) { ExpectRefused("bench nosuch", "nosuch"); }
 
+// Issue 15, "Found": each case reproduced as a new user found it.
+TEST_F(Cli, ObjExportWithATextureInTheWayIsExitThreeNotACrash) {
+  ASSERT_EQ(Run("gen --layout T --seed 3 --format obj --out " + Path("first")).status, 0);
+  int textures = 0;
+  for (const auto& e : fs::directory_iterator(Path("first")))
+    if (e.path().extension() == ".png") fs::create_directories(Path("o") / e.path().filename()), ++textures;  // a folder where each texture goes
+  ASSERT_GT(textures, 0);
+  const Result r = Run("gen --layout T --seed 3 --format obj --out " + Path("o"));
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(Path("o/world.obj")));
+}
+
+TEST_F(Cli, ValuesThatWouldBeGarbageAreRefused) {
+  const std::string t = GenT();
+  const std::string aos = "aos " + t + "/psm.json ";
+  ExpectRefused(aos + "--at 0,0,0 --field-radius 9e307", "--field-radius");  // used to print a gateway [null, null]
+  ExpectRefused(aos + "--at 0,0,0 --view-radius 1e308 --png " + Path("a.png"), "--view-radius");  // used to draw 1 x 1 pixels
+  ExpectRefused(aos + "--at 0,0,0 --png ''", "--png");  // used to write nothing, silently
+  for (const char* at : {"'1,2,3,'", "' 1,2,3'", "'1,2,3 '", "0x10,0,0", "1e309,0,0", "inf,0,0"}) ExpectRefused(aos + "--at " + at, "--at");
+  ExpectRefused(aos + "--at \"$(printf '1\\n2,0,0')\"", "--at");  // a newline in a flag: still one line
+  ExpectRefused("gen --layout \"$(printf 'T\\nL')\" --seed 1 --out " + Path("x"), "--layout");
+  ExpectRefused(aos + "--at 0,0,0 --view-radius \"$(printf '1\\n2')\"", "--view-radius");
+  ExpectRefused("gen --layout T --seed -1 --out " + Path("x"), "--seed");
+  ExpectRefused("gen --layout T --seed 18446744073709551616 --out " + Path("x"), "--seed");
+  EXPECT_EQ(Run("gen --layout T --seed 18446744073709551615 --out " + Path("max")).status, 0);
+}
+
+TEST_F(Cli, BadFilesAreExitTwoWithOneShortLine) {
+  const std::string t = GenT();
+  const std::string spec = Slurp(fs::path(t) / "world.json");
+  const auto refused = [&](const std::string& name, const std::string& text, const std::string& names) {
+    std::ofstream(Path(name)) << text;
+    ExpectRefused("gen --spec " + Path(name) + " --out " + Path("x"), names);
+  };
+  ExpectRefused("gen --spec " + t + " --out " + Path("x"), "is a folder, not a file");  // was "internal error", exit 1
+  ExpectRefused("aos " + t + " --at 0,0,0", "is a folder, not a file");
+  // The spec with its ceiling height written as `value`.
+  const auto with_ceiling = [&](const std::string& value) {
+    const std::size_t at = spec.find("\"ceiling_height\": ") + 18;
+    return std::string(spec).replace(at, spec.find_first_of(",\n", at) - at, value);
+  };
+  refused("overflow.json", with_ceiling("1e309"), "number overflow");
+  refused("dup.json", std::string(spec).replace(spec.find("\"seed\""), 0, "\"seed\": 5, "), "seed: duplicate key");
+  refused("trailing.json", spec + "x", "invalid JSON");
+  refused("low.json", with_ceiling("5e-324"), "ceiling_height: must be >= 1");
+  // A newline, a NUL or 10 MB inside a string: still one line, and short.
+  refused("newline.json", "{\"schema\": \"a\\nb\"}", "schema");
+  refused("huge.json", "{\"schema\": \"" + std::string(10'000'000, 'x') + "\"}", "schema");
+  const Result r = Run("gen --spec " + Path("huge.json") + " --out " + Path("x"));
+  EXPECT_LT(r.err.size(), 500u);
+  std::ofstream(Path("psm_big_id.json")) << R"({"schema": "hallway.psm/1", "walls": [{"id": 4294967296, "alpha": 0, "d": 1, "segments": []}]})";
+  ExpectRefused("aos " + Path("psm_big_id.json") + " --at 0,0,0", "walls[0].id: must be an integer in");
+}
+
+TEST_F(Cli, SequencesAreCompleteOrSayTheyAreNot) {
+  const std::string t = GenT();
+  const std::string seq = Path("seq"), render = "render " + t + "/world.json --route auto --width 32 --height 14 --out " + seq;
+  ASSERT_EQ(Run(render + " --max-frames 12").status, 0);
+  ExpectOutputFailed(render + " --max-frames 12", "the folder is not empty");
+  const Result forced = Run(render + " --force --max-frames 6");
+  ASSERT_EQ(forced.status, 0) << forced.err;
+  EXPECT_EQ(Run("truth " + seq + " --frame 5").status, 0);
+  ExpectRefused("truth " + seq + " --frame 6", "--frame");
+  EXPECT_FALSE(fs::exists(fs::path(seq) / "rgb" / "000011.png")) << "--force leaves no frame of the older sequence";
+  fs::remove(fs::path(seq) / "manifest.json");
+  ExpectRefused("truth " + seq + " --frame 0", "incomplete sequence");
+}
+
 }  // namespace
 }  // namespace hallway

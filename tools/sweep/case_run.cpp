@@ -107,10 +107,10 @@ Json ToJson(const CaseResult& r) {
 CaseResult CaseResultFromJson(const JsonReader& j) {
   j.ExpectSchema(kResultSchema);
   CaseResult r;
-  r.index = static_cast<int>(j.At("case").Int());
+  r.index = j.At("case").Int32();
   r.family = j.At("family").String();
   for (const auto& [k, v] : j.At("params").value().items()) r.params[k] = j.At("params").At(k).Number();
-  for (const auto& [k, v] : j.At("bins").value().items()) r.bins[k] = static_cast<int>(j.At("bins").At(k).Int());
+  for (const auto& [k, v] : j.At("bins").value().items()) r.bins[k] = j.At("bins").At(k).Int32();
   const std::string verdict = j.At("verdict").String();
   if (verdict != "pass" && verdict != "fail") j.At("verdict").Fail("must be pass or fail");
   r.passed = verdict == "pass";
@@ -118,11 +118,11 @@ CaseResult CaseResultFromJson(const JsonReader& j) {
   const JsonReader fs = j.At("failures");
   for (std::size_t i = 0; i < fs.ArraySize(); ++i) {
     const JsonReader f = fs.At(i);
-    r.failures.push_back({f.At("stage").String(), f.At("rule").String(), static_cast<int>(f.At("frame").Int()), f.At("detail").String()});
+    r.failures.push_back({f.At("stage").String(), f.At("rule").String(), f.At("frame").Int32(), f.At("detail").String()});
   }
-  for (const auto& [k, v] : j.At("failure_counts").value().items()) r.failure_counts[k] = static_cast<int>(j.At("failure_counts").At(k).Int());
+  for (const auto& [k, v] : j.At("failure_counts").value().items()) r.failure_counts[k] = j.At("failure_counts").At(k).Int32();
   const JsonReader ff = j.At("failing_frames");
-  for (std::size_t i = 0; i < ff.ArraySize(); ++i) r.failing_frames.push_back(static_cast<int>(ff.At(i).Int()));
+  for (std::size_t i = 0; i < ff.ArraySize(); ++i) r.failing_frames.push_back(ff.At(i).Int32());
   r.first_failing_frame = j.At("first_failing_frame").value();
   for (const auto& [k, v] : j.At("figures").value().items()) r.figures[k] = j.At("figures").At(k).Number();
   for (const auto& [k, v] : j.At("times").value().items()) r.times[k] = j.At("times").At(k).Number();
@@ -164,7 +164,8 @@ CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, cons
 
     // route
     t0 = Clock::now();
-    const SequenceRequest request = c.Request();
+    SequenceRequest request = c.Request();
+    request.replace = true;  // the case's scratch sequence, left by an earlier try of the same case
     try {
       const Route route = RouteFromText(request.route, world.spec.graph, request.seed, "route");
       result.route = route.ToString();

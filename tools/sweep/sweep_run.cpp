@@ -100,7 +100,7 @@ std::pair<int, int> ParseShard(const std::string& text) {
   int k = -1, n = -1;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 0 || k >= n)
-    ThrowInputError("--shard", "must be K/N with 0 <= K < N (got \"" + text + "\")");
+    ThrowInputError("--shard", "must be K/N with 0 <= K < N (got " + Quoted(text) + ")");
   return {k, n};
 }
 

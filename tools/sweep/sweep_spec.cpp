@@ -71,7 +71,7 @@ Family FamilyFromJson(const JsonReader& r) {
   f.layout = r.At("layout").String();
   bool known = false;
   for (std::string_view k : kLayoutKinds) known = known || k == f.layout;
-  if (!known) r.At("layout").Fail("must be one of corridor, L, T, plus, Y, deadend, network (got \"" + f.layout + "\")");
+  if (!known) r.At("layout").Fail("must be one of corridor, L, T, plus, Y, deadend, network (got " + Quoted(f.layout) + ")");
   if (f.layout == "deadend") f.length = {6.0, 10.0};
   if (f.layout == "corridor") f.length = {10.0, 20.0};
   if (f.layout == "network") f.angle_deg = {60.0, 120.0}, f.length = {6.0, 12.0};
@@ -113,7 +113,7 @@ Sweep SweepFromJson(const JsonReader& r) {
   }
   if (auto b = r.Find("backend")) {
     s.backend = b->String();
-    if (!BackendFromString(s.backend)) b->Fail("must be embree or osmesa (got \"" + s.backend + "\")");
+    if (!BackendFromString(s.backend)) b->Fail("must be embree or osmesa (got " + Quoted(s.backend) + ")");
   }
   const JsonReader fams = r.At("families");
   if (fams.ArraySize() == 0) fams.Fail("must hold at least one family");
@@ -255,12 +255,12 @@ CaseSpec CaseSpecFromJson(const JsonReader& r) {
   r.ExpectSchema(kCaseSchema);
   CaseSpec c;
   c.sweep = r.At("sweep").String();
-  c.index = static_cast<int>(r.At("index").Int());
+  c.index = r.At("index").Int32();
   c.family = r.At("family").String();
   c.seed = r.At("seed").UInt();
   c.world = WorldSpecFromJson(r.At("world"));
   for (const auto& [k, v] : r.At("params").value().items()) c.params[k] = r.At("params").At(k).Number();
-  for (const auto& [k, v] : r.At("bins").value().items()) c.bins[k] = static_cast<int>(r.At("bins").At(k).Int());
+  for (const auto& [k, v] : r.At("bins").value().items()) c.bins[k] = r.At("bins").At(k).Int32();
   const JsonReader img = r.At("image");
   c.image_width = static_cast<int>(img.At("width").NumberIn(8, 4096));
   c.image_height = static_cast<int>(img.At("height").NumberIn(8, 4096));
@@ -270,7 +270,7 @@ CaseSpec CaseSpecFromJson(const JsonReader& r) {
   c.camera_height = r.At("camera").At("height").Number();
   c.camera_tilt = r.At("camera").At("tilt").Number();
   c.image_sigma = r.At("noise").At("image_sigma").NumberAtLeast(0);
-  c.blur_samples = static_cast<int>(r.At("noise").At("blur_samples").Int());
+  c.blur_samples = r.At("noise").At("blur_samples").Int32();
   const JsonReader t = r.At("trajectory");
   c.trajectory.fps = t.At("fps").Number();
   c.trajectory.speed = t.At("speed").Number();
@@ -279,9 +279,9 @@ CaseSpec CaseSpecFromJson(const JsonReader& r) {
   c.trajectory.turn_radius = t.At("turn_radius").Number();
   c.trajectory.end_clearance = t.At("end_clearance").Number();
   c.trajectory.margin = t.At("margin").Number();
-  c.trajectory.max_frames = static_cast<int>(t.At("max_frames").Int());
+  c.trajectory.max_frames = t.At("max_frames").Int32();
   const JsonReader x = r.At("testing");
-  c.testing.fail_above_nodes = static_cast<int>(x.At("fail_above_nodes").Int());
+  c.testing.fail_above_nodes = x.At("fail_above_nodes").Int32();
   c.testing.crash = x.At("crash").Bool();
   c.testing.hang = x.At("hang").Bool();
   std::string why;
