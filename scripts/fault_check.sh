@@ -21,13 +21,13 @@ B="$(cd "$(dirname "$B")" && pwd)/$(basename "$B")"
 mkdir -p "$W"
 RANDOM=20261216
 "$B" gen --layout T --seed 3 --out "$W/t" >/dev/null || exit 2
-render=("$B" render "$W/t/world.json" --route auto --width 160 --height 66 --max-frames 80)
+render=("$B" render "$W/t/world.json" --route auto --width 160 --height 66)
 
 accepted_incomplete=0 bad_failures=0 trials=0
 
 # How long a whole render takes here.
 t0=$(date +%s%N)
-"${render[@]}" --out "$W/full" >/dev/null 2>&1 || { echo "the reference render failed"; exit 2; }
+"${render[@]}" --max-frames 80 --out "$W/full" >/dev/null 2>&1 || { echo "the reference render failed"; exit 2; }
 t1=$(date +%s%N)
 duration_ms=$(( (t1 - t0) / 1000000 ))
 echo "reference render: ${duration_ms} ms"
@@ -40,21 +40,29 @@ for k in $(seq 1 20); do
     cp -r "$W/full" "$seq"  # a complete sequence, replaced with --force
     mode=force
   fi
-  delay_ms=$(( RANDOM % (duration_ms + 1) ))
+  # Over the render's span; a replacement (half the frames) from the measured
+  # start-up (world and renderer, before it touches the folder) on.
+  if [ "$mode" = force ]; then delay_ms=$(( duration_ms / 4 + RANDOM % (duration_ms / 2 + 1) ))
+  else delay_ms=$(( RANDOM % (duration_ms + 1) )); fi
   if [ "$mode" = force ]; then "${render[@]}" --max-frames 40 --force --out "$seq" >/dev/null 2>&1 &
-  else "${render[@]}" --out "$seq" >/dev/null 2>&1 & fi
+  else "${render[@]}" --max-frames 80 --out "$seq" >/dev/null 2>&1 & fi
   pid=$!
   sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"
   kill -9 "$pid" 2>/dev/null
-  wait "$pid"; status=$?
+  wait "$pid" 2>/dev/null; status=$?
   finished=$([ "$status" -eq 0 ] && echo yes || echo no)
   "$B" truth "$seq" --frame 0 >/dev/null 2>"$W/err.txt"; read_status=$?
   verdict=ok
-  if [ "$finished" = no ] && [ "$read_status" -eq 0 ]; then verdict=ACCEPTED-INCOMPLETE; accepted_incomplete=$((accepted_incomplete + 1)); fi
+  if [ "$finished" = no ] && [ "$read_status" -eq 0 ]; then
+    # Accepted although the render was killed: only right if the kill came
+    # before the render touched the folder (the old sequence, byte for byte).
+    if [ "$mode" = force ] && diff -r -q "$W/full" "$seq" >/dev/null; then verdict="ok (killed before it touched the old sequence)"
+    else verdict=ACCEPTED-INCOMPLETE; accepted_incomplete=$((accepted_incomplete + 1)); fi
+  fi
   if [ "$finished" = yes ] && [ "$read_status" -ne 0 ]; then verdict=REFUSED-COMPLETE; bad_failures=$((bad_failures + 1)); fi
   trials=$((trials + 1))
-  printf 'kill %2d (%s) at %5d ms: render %s, reader exit %d: %s  %s\n' "$k" "$mode" "$delay_ms" \
-    "$([ "$finished" = yes ] && echo finished || echo killed)" "$read_status" "$verdict" "$(head -c 160 "$W/err.txt")"
+  printf 'kill %2d (%s) at %5d ms: render %s (exit %d), reader exit %d: %s  %s\n' "$k" "$mode" "$delay_ms" \
+    "$([ "$finished" = yes ] && echo finished || echo killed)" "$status" "$read_status" "$verdict" "$(head -c 160 "$W/err.txt")"
 done
 
 # A full disk at 10 sizes.
@@ -64,7 +72,7 @@ if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs "$mnt" 2>/dev/null; 
   umount "$mnt"
   for kib in 64 128 256 384 512 768 1024 1536 2048 4096; do
     mount -t tmpfs -o size=${kib}k tmpfs "$mnt"
-    "${render[@]}" --out "$mnt/seq" >/dev/null 2>"$W/err.txt"; status=$?
+    "${render[@]}" --max-frames 80 --out "$mnt/seq" >/dev/null 2>"$W/err.txt"; status=$?
     lines=$(grep -vc '^sequence: ' "$W/err.txt")  # beside the progress lines
     "$B" truth "$mnt/seq" --frame 0 >/dev/null 2>/dev/null; read_status=$?
     verdict=ok
@@ -72,7 +80,7 @@ if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs "$mnt" 2>/dev/null; 
     if [ "$status" -ne 0 ] && { [ "$status" -ne 3 ] || [ "$lines" -ne 1 ]; }; then verdict="BAD-FAILURE"; bad_failures=$((bad_failures + 1)); fi
     trials=$((trials + 1))
     printf 'disk %4d KiB: render exit %d (%d line), reader exit %d: %s  %s\n' "$kib" "$status" "$lines" "$read_status" "$verdict" \
-      "$(head -c 160 "$W/err.txt")"
+      "$(grep -v '^sequence: ' "$W/err.txt" | head -c 160)"
     for format in glb obj ply; do
       rm -rf "$mnt"/*
       dd if=/dev/zero of="$mnt/fill" bs=1k count=$((kib - 48)) 2>/dev/null  # leave about 48 KiB
