@@ -240,7 +240,7 @@ std::size_t VertexCount(const FloorPlan& plan) {
 
 FloorPlan UnionOfPolygons(const std::vector<std::vector<Vec2>>& polygons, const FloorPlanOptions& options) {
   std::string why;
-  HALLWAY_CHECK(options.IsValid(&why)) << why;
+  if (!options.IsValid(&why)) ThrowInputError("floor plan options", why);
   std::vector<BPolygon> pieces;
   for (const auto& p : polygons)
     if (p.size() >= 3) pieces.push_back(detail::ToBoost(p));
@@ -251,7 +251,7 @@ FloorPlan UnionOfPolygons(const std::vector<std::vector<Vec2>>& polygons, const 
 
 FloorPlan BuildFloorPlan(const WorldSpec& spec, const LayoutGeometry& geometry, const FloorPlanOptions& options) {
   std::string why;
-  HALLWAY_CHECK(options.IsValid(&why)) << why;
+  if (!options.IsValid(&why)) ThrowInputError("floor plan options", why);
   std::vector<std::vector<Vec2>> pieces;
   for (const NodeGeometry& node : geometry.nodes)
     if (node.junction.size() >= 3) pieces.push_back(node.junction);

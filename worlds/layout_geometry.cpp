@@ -79,8 +79,8 @@ Graph IndexGraph(const LayoutGraph& graph, const LayoutOptions& options) {
     const double length = d.norm();
     total_length += length;
     if (total_length > options.max_total_length)
-      ThrowInputError(EdgePath(e), "the corridors up to this edge are " + Num(total_length) + " m long; a layout may have at most " +
-                                       Num(options.max_total_length) + " m of corridor");
+      ThrowInputError(EdgePath(e), "the corridors up to this edge are " + FormatNumber(total_length) + " m long; a layout may have at most " +
+                                       FormatNumber(options.max_total_length) + " m of corridor");
     if (!(length > options.min_corridor_length))
       ThrowInputError(EdgePath(e), "its nodes are " + Num(length) + " m apart (must be > " + Num(options.min_corridor_length) + " m)");
     g.a.push_back(ia->second);
@@ -300,7 +300,7 @@ NodeKind InferNodeKind(const LayoutGraph& graph, std::size_t node_index, const L
 
 LayoutGeometry ComputeLayoutGeometry(const WorldSpec& spec, const LayoutOptions& options) {
   std::string why;
-  HALLWAY_CHECK(options.IsValid(&why)) << why;
+  if (!options.IsValid(&why)) ThrowInputError("layout options", why);
   if (!std::isfinite(spec.ceiling_height)) ThrowInputError("ceiling_height", "must be finite");
   if (!(spec.ceiling_height > 0)) ThrowInputError("ceiling_height", "must be > 0 (got " + Num(spec.ceiling_height) + ")");
   if (spec.ceiling_height < options.min_ceiling_height)

@@ -72,5 +72,31 @@ TEST(WorldsLimits, JunctionsWhoseMouthsOverlapAreRefused) {
   EXPECT_NE(ErrorOf(Jog(1.5)).find("the mouths may meet, not overlap"), std::string::npos) << ErrorOf(Jog(1.5));
 }
 
+// Issue 15 / issue 10 point 3: invalid options are bad input (thrown),
+// not an abort; resource limits and the ceiling refuse with one line.
+TEST(WorldsLimits, InvalidOptionsThrowInsteadOfAborting) {
+  const WorldSpec spec = MakeSpec("L", {{0, NodeKind::kL, 0, 0}, {1, kDE, 10, 0}, {2, kDE, 0, 10}}, {{0, 1, 2.0}, {0, 2, 2.0}});
+  LayoutOptions bad;
+  bad.max_size = -1;
+  EXPECT_THROW(ComputeLayoutGeometry(spec, bad), InputError);
+  FloorPlanOptions bad_plan;
+  bad_plan.min_ring_area = -1;
+  EXPECT_THROW(UnionOfPolygons({}, bad_plan), InputError);
+}
+
+TEST(WorldsLimits, ResourceLimitsAndTheCeilingAreRefused) {
+  // A square loop of 20 km sides is within +-10 km but 80 km of corridor.
+  WorldSpec loop = MakeSpec("network", {{0, NodeKind::kL, -1e4, -1e4}, {1, NodeKind::kL, 1e4, -1e4}, {2, NodeKind::kL, 1e4, 1e4}, {3, NodeKind::kL, -1e4, 1e4}},
+                            {{0, 1, 2.0}, {1, 2, 2.0}, {2, 3, 2.0}, {3, 0, 2.0}});
+  EXPECT_NE(ErrorOf(loop).find("a layout may have at most 10000 m of corridor"), std::string::npos) << ErrorOf(loop);
+  WorldSpec low = MakeSpec("L", {{0, NodeKind::kL, 0, 0}, {1, kDE, 10, 0}, {2, kDE, 0, 10}}, {{0, 1, 2.0}, {0, 2, 2.0}});
+  low.ceiling_height = 5e-324;
+  EXPECT_EQ(ErrorOf(low), "ceiling_height: must be >= 1 m (got 4.941e-324)");
+  WorldSpec many = low;
+  many.ceiling_height = 2.5;
+  for (int i = 0; i < 1001; ++i) many.graph.edges.push_back({0, 1, 2.0});
+  EXPECT_EQ(ErrorOf(many), "graph.edges: at most 1000 edges (got 1003)");
+}
+
 }  // namespace
 }  // namespace hallway

@@ -33,7 +33,7 @@ bool TruthOptions::IsValid(std::string* why) const {
 
 Psm DerivePsm(const FloorPlan& free_space, const TruthOptions& options) {
   std::string why;
-  HALLWAY_CHECK(options.IsValid(&why)) << why;
+  if (!options.IsValid(&why)) ThrowInputError("truth options", why);
   std::vector<WallGroup> groups;
   const double cos_tol = std::cos(options.collinear_angle);
   auto add_ring = [&](const std::vector<Vec2>& stored) {
