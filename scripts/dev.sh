@@ -126,7 +126,9 @@ case "$cmd" in
     configure_and_build "$build_dir"
     run_default_tests
     run_sanitized_tests
-    run_fuzz_tests
+    # The fuzz build (clang, ASan/UBSan, about 70 files) adds minutes to CI;
+    # HALLWAY_SKIP_FUZZ=1 leaves it out.
+    [ "${HALLWAY_SKIP_FUZZ:-0}" = 1 ] || run_fuzz_tests
     ;;
   fuzz)
     install_packages
