@@ -78,6 +78,8 @@ void ValidateRoute(const Route& route, const LayoutGraph& graph, const std::stri
 
 Route ParseRoute(const std::string& text, const LayoutGraph& graph, const std::string& where) {
   Route route;
+  // getline drops a last empty entry: "0,1," is refused like ",0,1".
+  if (!text.empty() && text.back() == ',') ThrowInputError(where, "empty entry in " + Quoted(text) + " (expected node ids like 0,3,2)");
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {

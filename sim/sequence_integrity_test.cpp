@@ -206,6 +206,13 @@ TEST_F(SimSequenceIntegrity, WriteImageGivesTheBytesOfImwrite) {
   }
 }
 
+TEST_F(SimSequenceIntegrity, AMissingFolderIsNamedAsSuch) {
+  EXPECT_EQ(OpenError(dir_), dir_.string() + ": no such folder");
+  std::ofstream(dir_.string() + "_file") << "x";
+  EXPECT_EQ(OpenError(dir_.string() + "_file"), dir_.string() + "_file: not a folder");
+  fs::remove(dir_.string() + "_file");
+}
+
 TEST_F(SimSequenceIntegrity, PoseTextIsReadStrictly) {
   EXPECT_EQ(ParsePoseText("# id x y theta\n0 1 2 0.5\n\n1 1.5 2 0.5\n", "pose.txt").size(), 2u);
   const auto error = [](const std::string& text) {

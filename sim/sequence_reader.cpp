@@ -130,7 +130,9 @@ SequenceReader SequenceReader::Open(const std::filesystem::path& dir, const std:
   namespace fs = std::filesystem;
   SequenceReader r;
   r.dir_ = dir;
-  if (!fs::is_directory(dir)) ThrowInputError(dir.string(), "not a directory");
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) ThrowInputError(dir.string(), "no such folder");
+  if (!fs::is_directory(dir, ec)) ThrowInputError(dir.string(), "not a folder");
   const fs::path camera = dir / "camera.json";
   if (fs::exists(camera)) {
     const Json doc = ReadJsonFile(camera);

@@ -29,6 +29,7 @@ TEST(SimRoute, ParsesIdsAndRejectsNonAdjacentNodes) {
   EXPECT_THROW(ParseRoute("1", w.spec.graph), InputError);
   EXPECT_THROW(ParseRoute("1,x", w.spec.graph), InputError);
   EXPECT_THROW(ParseRoute("1,,0", w.spec.graph), InputError);
+  EXPECT_THROW(ParseRoute("1,0,", w.spec.graph), InputError);  // a trailing comma, as --at refuses one
 }
 
 TEST(SimRoute, AutoRouteVisitsEveryNodeFromADeadEndAndIsSeeded) {
