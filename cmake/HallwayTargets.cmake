@@ -81,7 +81,8 @@ endfunction()
 # through any library it links (the whole link closure), or if any engine
 # source includes a test-bed header (worlds/, renderer/, sim/, tools/; only
 # the engine's own tests and benchmarks may include tests/testing/).
-set(_hallway_test_bed hallway::worlds hallway::renderer hallway::sim hallway_worlds hallway_renderer hallway_sim hallway)
+set(_hallway_test_bed hallway::worlds hallway::renderer hallway::sim hallway::run hallway::sweep
+  hallway_worlds hallway_renderer hallway_sim hallway_run hallway_sweep hallway)
 
 function(_hallway_link_closure target out)
   set(seen ${${out}})

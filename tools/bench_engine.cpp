@@ -18,7 +18,7 @@
 #include "engine/core/error.h"
 #include "sim/sequence_writer.h"
 #include "tools/benches.h"
-#include "tools/engine_run.h"
+#include "tools/run/engine_run.h"
 #include "worlds/generate.h"
 
 namespace hallway::tools {

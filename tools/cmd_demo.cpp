@@ -16,7 +16,7 @@
 #include "sim/sequence_writer.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
-#include "tools/engine_run.h"
+#include "tools/run/engine_run.h"
 #include "worlds/assimp_io.h"
 #include "worlds/generate.h"
 #include "worlds/spec_json.h"

@@ -8,7 +8,7 @@
 
 #include "tools/cli_util.h"
 #include "tools/commands.h"
-#include "tools/engine_run.h"
+#include "tools/run/engine_run.h"
 
 namespace hallway::tools {
 namespace {

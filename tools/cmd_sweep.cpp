@@ -91,7 +91,7 @@ int RunCaseCommand(const SweepArgs& a) {
   }
   if (sampled) {
     if (a.case_file.empty() || fs::absolute(a.case_file) != fs::absolute(out / "case.json")) WriteJsonFile(out / "case.json", ToJson(c));
-    r = RunCase(c, out, DefaultStages());
+    r = RunCase(c, out, StagesFor(c));
   }
   WriteJsonFile(out / "result.json", ToJson(r));
   std::printf("case %d (%s): %s%s%s\n", r.index, r.family.c_str(), r.passed ? "pass" : "FAIL ", r.reason.c_str(),

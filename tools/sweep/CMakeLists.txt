@@ -11,7 +11,7 @@ target_include_directories(hallway_checks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hallway_checks PUBLIC hallway::engine PRIVATE hallway::flags)
 
 hallway_module(sweep ${CMAKE_CURRENT_SOURCE_DIR}
-  LIBS hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::checks
+  LIBS hallway::run hallway::sim hallway::renderer hallway::worlds hallway::engine hallway::checks
   TEST_LIBS hallway::testing)
 
 # The Slurm scripts on a single-node Slurm on this machine (installs

@@ -13,6 +13,7 @@
 #include "sim/sequence_writer.h"
 #include "sim/trajectory.h"
 #include "tests/testing/invariants.h"
+#include "tools/sweep/engine_stage.h"
 #include "worlds/generate.h"
 
 namespace hallway::sweep {
@@ -22,7 +23,12 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// What the truth of one frame holds, for people reading a failure.
+Json FailureJson(const Failure& f) {
+  return {{"stage", f.stage}, {"rule", f.rule}, {"frame", f.frame}, {"detail", f.detail}};
+}
+
+}  // namespace
+
 Json TruthFigures(const FrameTruth& truth, const Pose2& pose) {
   int segments = 0;
   for (const Wall& w : truth.psm.walls) segments += static_cast<int>(w.segments.size());
@@ -36,12 +42,6 @@ Json TruthFigures(const FrameTruth& truth, const Pose2& pose) {
           {"at_place", truth.aos.AtPlace()},
           {"types", types}};
 }
-
-Json FailureJson(const Failure& f) {
-  return {{"stage", f.stage}, {"rule", f.rule}, {"frame", f.frame}, {"detail", f.detail}};
-}
-
-}  // namespace
 
 StageOutcome TruthChecks::Run(const std::filesystem::path& sequence_dir, const World& /*world*/) const {
   StageOutcome out;
@@ -68,11 +68,10 @@ StageOutcome TruthChecks::Run(const std::filesystem::path& sequence_dir, const W
   return out;
 }
 
-std::vector<std::unique_ptr<SequenceStage>> DefaultStages() {
+std::vector<std::unique_ptr<SequenceStage>> StagesFor(const CaseSpec& c) {
   std::vector<std::unique_ptr<SequenceStage>> stages;
   stages.push_back(std::make_unique<TruthChecks>());
-  // The engine stage goes here once `hallway run` / `hallway eval` exist:
-  // stages.push_back(std::make_unique<EngineStage>());
+  if (c.engine.run) stages.push_back(std::make_unique<EngineStage>(c.engine));
   return stages;
 }
 
@@ -207,6 +206,7 @@ CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, cons
       t0 = Clock::now();
       StageOutcome o = stage->Run(seq, world);
       result.times[stage->name()] = Since(t0);
+      for (const auto& [k, v] : o.times) result.times[k] = v;
       for (const auto& [k, v] : o.figures) result.figures[k] = v;
       for (Failure& f : o.failures) AddFailure(result, std::move(f));
       for (auto& [frame, figures] : o.frame_figures) frame_figures[frame][stage->name()] = std::move(figures);

@@ -1,7 +1,7 @@
 #pragma once
 // One case of a sweep, run in this process: gen -> route -> sequence ->
-// the stages that check the written sequence (the truth checks today; the
-// engine's `run` + `eval` plug in as another SequenceStage). Every failure
+// the stages that check the written sequence (the truth checks, then the
+// engine's run and eval: engine_stage.h). Every failure
 // is recorded with its stage, rule and frame; the pipeline stops only where
 // a later stage cannot run (no world, no route, no sequence).
 
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/core/json_reader.h"
+#include "sim/frame_truth.h"
 #include "tools/sweep/sweep_spec.h"
 #include "worlds/world.h"
 
@@ -33,11 +34,13 @@ struct StageOutcome {
   std::map<std::string, double> figures;
   // The stage's figures of each failing frame (its first few).
   std::map<int, Json> frame_figures;
+  // Seconds of the stage's parts (the case records the stage's whole time
+  // under its name).
+  std::map<std::string, double> times;
 };
 
-// A check of a written sequence folder. The engine stage (engine issue:
-// `hallway run` then `hallway eval` on the folder, its verdicts and
-// accuracy figures) implements this interface next to TruthChecks.
+// A check of a written sequence folder (TruthChecks here, EngineStage in
+// engine_stage.h).
 class SequenceStage {
  public:
   virtual ~SequenceStage() = default;
@@ -53,8 +56,12 @@ class TruthChecks final : public SequenceStage {
   StageOutcome Run(const std::filesystem::path& sequence_dir, const World& world) const override;
 };
 
-// The stages a case runs after its sequence is written, in order.
-std::vector<std::unique_ptr<SequenceStage>> DefaultStages();
+// The stages case `c` runs after its sequence is written, in order: the
+// truth checks, then the engine stage unless c.engine.run is false.
+std::vector<std::unique_ptr<SequenceStage>> StagesFor(const CaseSpec& c);
+
+// What the truth of one frame holds, for people reading a failure.
+Json TruthFigures(const FrameTruth& truth, const Pose2& pose);
 
 struct CaseResult {
   int index = -1;

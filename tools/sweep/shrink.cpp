@@ -93,7 +93,11 @@ std::vector<ShrinkCandidate> ShrinkCandidates(const CaseSpec& c, const CaseResul
   if (failure.reason.rfind("route/", 0) == 0 || failure.reason.rfind("world/", 0) == 0 || failure.reason.rfind("inject/", 0) == 0 ||
       failure.reason.rfind("gen/", 0) == 0)
     fewer = frames > 1 ? 1 : 0;  // failures before the first frame
-  if (fewer > 0 && fewer < frames) {
+  // An accuracy failure is a share of the frames: fewer frames change what
+  // is measured (one frame before the engine has a model is 0% correct),
+  // so those keep their frames and shrink the world.
+  const bool accuracy = failure.reason == "engine/psm-accuracy" || failure.reason == "engine/aos-accuracy";
+  if (!accuracy && fewer > 0 && fewer < frames) {
     CaseSpec s = c;
     s.trajectory.max_frames = fewer;
     add("frames " + std::to_string(fewer), s);
@@ -218,6 +222,10 @@ void WriteShrunkFailure(const CaseSpec& original, const CaseResult& original_res
   if (fs::exists(kept / "sequence")) {
     fs::remove_all(out_dir / "sequence");
     fs::rename(kept / "sequence", out_dir / "sequence");
+    if (fs::exists(kept / "run")) {  // the engine's estimates and score
+      fs::remove_all(out_dir / "run");
+      fs::rename(kept / "run", out_dir / "run");
+    }
     if (!r.failing_frames.empty()) {
       char name[32];
       std::snprintf(name, sizeof name, "%06d.json", r.failing_frames.front());

@@ -2,7 +2,8 @@
 // Shrinking a failing case: a greedy search for a smaller case that fails
 // the same way (the same stage/rule as its first failure). Candidates, tried
 // in order and restarted after each one that still fails: fewer frames (up
-// to the first failing one), no noise or blur, bare materials, the default
+// to the first failing one; not for an engine accuracy failure, which is a
+// share of the frames), no noise or blur, bare materials, the default
 // camera, a dead end removed (a junction left straight-through is merged
 // into one corridor), a loop edge removed, a dead-end arm halved, the whole
 // layout scaled by 0.7. Each attempt runs in a child process (`hallway sweep
@@ -55,7 +56,8 @@ CaseResult ResultOfLostChild(const CaseSpec& c, const ChildOutcome& outcome, dou
 // Writes out_dir/world.json (the smallest world), case.json, result.json,
 // failure.json (reason, route, failing frames, the figures of the first
 // failing frame, the steps, a command that replays it) and, when the
-// smallest case wrote one, sequence/ and first_failing_truth.json.
+// smallest case wrote one, sequence/, run/ (the engine's) and
+// first_failing_truth.json.
 void WriteShrunkFailure(const CaseSpec& original, const CaseResult& original_result, const ShrinkOutcome& outcome,
                         const std::filesystem::path& work_dir, const std::filesystem::path& out_dir);
 

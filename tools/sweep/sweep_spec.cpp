@@ -96,8 +96,30 @@ int Bin(double v, const Range& r) {
 
 }  // namespace
 
+bool EngineStageOptions::operator==(const EngineStageOptions& o) const {
+  return run == o.run && min_psm_percent == o.min_psm_percent && min_aos_percent == o.min_aos_percent && ToJson(engine) == ToJson(o.engine);
+}
+
+Json ToJson(const EngineStageOptions& e) {
+  Json j = {{"run", e.run}, {"options", ToJson(e.engine)}};
+  if (e.min_psm_percent) j["min_psm_percent"] = *e.min_psm_percent;
+  if (e.min_aos_percent) j["min_aos_percent"] = *e.min_aos_percent;
+  return j;
+}
+
+EngineStageOptions EngineStageOptionsFromJson(const JsonReader& r) {
+  r.AllowOnly({"run", "min_psm_percent", "min_aos_percent", "options"});
+  EngineStageOptions e;
+  if (auto v = r.Find("run")) e.run = v->Bool();
+  if (auto v = r.Find("min_psm_percent")) e.min_psm_percent = v->NumberIn(0, 100);
+  if (auto v = r.Find("min_aos_percent")) e.min_aos_percent = v->NumberIn(0, 100);
+  if (auto v = r.Find("options")) e.engine = EngineOptionsFromJson(*v);
+  if ((e.min_psm_percent || e.min_aos_percent) && !e.run) r.At("run").Fail("an accuracy threshold needs the engine stage (run: true)");
+  return e;
+}
+
 Sweep SweepFromJson(const JsonReader& r) {
-  r.AllowOnly({"schema", "name", "base_seed", "cases", "image", "backend", "families", "testing"});
+  r.AllowOnly({"schema", "name", "base_seed", "cases", "image", "backend", "families", "engine", "testing"});
   r.ExpectSchema(kSweepSchema);
   Sweep s;
   s.name = r.At("name").String();
@@ -122,6 +144,7 @@ Sweep SweepFromJson(const JsonReader& r) {
     for (std::size_t j = 0; j < i; ++j)
       if (s.families[j].name == s.families[i].name) fams.At(i).At("name").Fail("repeats family " + std::to_string(j) + "'s name");
   }
+  if (auto e = r.Find("engine")) s.engine = EngineStageOptionsFromJson(*e);
   if (auto t = r.Find("testing")) {
     t->AllowOnly({"fail_above_nodes", "crash", "hang"});
     if (auto v = t->Find("fail_above_nodes")) s.testing.fail_above_nodes = static_cast<int>(v->NumberIn(0, 1e6));
@@ -193,6 +216,7 @@ CaseSpec SampleCase(const Sweep& sweep, int index) {
   c.image_height = sweep.image_height;
   c.hfov_deg = sweep.hfov_deg;
   c.backend = sweep.backend;
+  c.engine = sweep.engine;
   c.testing = sweep.testing;
   const Rng root(c.seed, kSweepStream);
   c.world = SampleLayout(f, c.seed, root.Fork(0));
@@ -247,11 +271,12 @@ Json ToJson(const CaseSpec& c) {
           {"trajectory",
            {{"fps", t.fps}, {"speed", t.speed}, {"turn_rate", t.turn_rate}, {"acceleration", t.acceleration}, {"turn_radius", t.turn_radius},
             {"end_clearance", t.end_clearance}, {"margin", t.margin}, {"max_frames", t.max_frames}}},
+          {"engine", ToJson(c.engine)},
           {"testing", {{"fail_above_nodes", c.testing.fail_above_nodes}, {"crash", c.testing.crash}, {"hang", c.testing.hang}}}};
 }
 
 CaseSpec CaseSpecFromJson(const JsonReader& r) {
-  r.AllowOnly({"schema", "sweep", "index", "family", "seed", "world", "params", "bins", "image", "backend", "camera", "noise", "trajectory", "testing"});
+  r.AllowOnly({"schema", "sweep", "index", "family", "seed", "world", "params", "bins", "image", "backend", "camera", "noise", "trajectory", "engine", "testing"});
   r.ExpectSchema(kCaseSchema);
   CaseSpec c;
   c.sweep = r.At("sweep").String();
@@ -280,6 +305,8 @@ CaseSpec CaseSpecFromJson(const JsonReader& r) {
   c.trajectory.end_clearance = t.At("end_clearance").Number();
   c.trajectory.margin = t.At("margin").Number();
   c.trajectory.max_frames = static_cast<int>(t.At("max_frames").Int());
+  // Case files written before the engine stage hold no "engine": the default.
+  if (auto e = r.Find("engine")) c.engine = EngineStageOptionsFromJson(*e);
   const JsonReader x = r.At("testing");
   c.testing.fail_above_nodes = static_cast<int>(x.At("fail_above_nodes").Int());
   c.testing.crash = x.At("crash").Bool();

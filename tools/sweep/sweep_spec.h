@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/core/json_reader.h"
+#include "engine/estimator/engine_options.h"
 #include "sim/sequence_writer.h"
 #include "worlds/world.h"
 
@@ -65,6 +66,20 @@ struct InjectedChecks {
   bool hang = false;         // every case sleeps forever (a timeout)
 };
 
+// The engine stage of each case (`"engine"` in a sweep file): the engine
+// runs on the case's sequence (images and poses only, at the sweep's image
+// size) and is scored against its truth. Its outputs failing the model
+// invariants (a PSM that is not valid, a star breaking the AOS invariants
+// under its own PSM) and an engine that throws are always failures; a low
+// accuracy is one only when a threshold is set (docs/sweep.md).
+struct EngineStageOptions {
+  bool run = true;                       // false: a truth-only sweep
+  std::optional<double> min_psm_percent;  // the case fails below (frames with a correct PSM)
+  std::optional<double> min_aos_percent;  // the case fails below (frames with a correct AOS)
+  EngineOptions engine;                   // the engine's options (defaults: EngineOptions{})
+  bool operator==(const EngineStageOptions& o) const;
+};
+
 struct Sweep {
   std::string name;
   std::uint64_t base_seed = 0;
@@ -74,6 +89,7 @@ struct Sweep {
   double hfov_deg = 82.0;
   std::string backend = "embree";
   std::vector<Family> families;
+  EngineStageOptions engine;
   InjectedChecks testing;
 };
 
@@ -103,6 +119,7 @@ struct CaseSpec {
   double image_sigma = 0.0;
   int blur_samples = 1;
   TrajectoryOptions trajectory;
+  EngineStageOptions engine;
   InjectedChecks testing;
 
   // The sequence request of this case (one render thread, no progress lines).
@@ -118,6 +135,10 @@ CaseSpec SampleCase(const Sweep& sweep, int index);
 Json ToJson(const CaseSpec& c);
 CaseSpec CaseSpecFromJson(const JsonReader& reader);
 CaseSpec ReadCaseFile(const std::filesystem::path& file);
+
+// {"run", "min_psm_percent", "min_aos_percent", "options"} (thresholds only when set).
+Json ToJson(const EngineStageOptions& e);
+EngineStageOptions EngineStageOptionsFromJson(const JsonReader& reader);
 
 // Figures of a world for the summary: nodes, edges, smallest width, angle
 // between consecutive arms (degrees) and edge length.

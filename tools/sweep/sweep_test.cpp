@@ -86,22 +86,94 @@ TEST(SweepCase, ASmallCasePassesItsTruthChecks) {
   const Sweep s = ExampleSweep("small.json");
   const fs::path dir = fs::temp_directory_path() / "hallway_sweep_case_test";
   fs::remove_all(dir);
-  const CaseResult r = RunCase(SampleCase(s, 2), dir, DefaultStages());  // an L
+  const CaseSpec c = SampleCase(s, 2);  // an L
+  const CaseResult r = RunCase(c, dir, StagesFor(c));
   EXPECT_TRUE(r.passed) << r.reason << (r.failures.empty() ? "" : ": " + r.failures[0].detail);
   EXPECT_GT(r.figures.at("frames"), 0);
   EXPECT_EQ(r.figures.at("frames"), r.figures.at("truth_frames"));
-  for (const char* stage : {"gen", "route", "sequence", "truth", "total"}) EXPECT_GT(r.times.count(stage), 0u) << stage;
+  for (const char* stage : {"gen", "route", "sequence", "truth", "engine", "engine_run", "engine_checks", "engine_eval", "total"})
+    EXPECT_GT(r.times.count(stage), 0u) << stage;
   const Json j = ToJson(r);
   EXPECT_EQ(ToJson(CaseResultFromJson(JsonReader(j, ""))).dump(), j.dump());
   fs::remove_all(dir);
+}
+
+TEST(SweepCase, TheEngineStageScoresEveryFrameAndFailsOnlyBelowAThreshold) {
+  Sweep s = ExampleSweep("small.json");
+  const fs::path dir = fs::temp_directory_path() / "hallway_sweep_engine_test";
+  fs::remove_all(dir);
+  const CaseSpec c = SampleCase(s, 3);  // a T, no threshold
+  const CaseResult r = RunCase(c, dir / "free", StagesFor(c));
+  ASSERT_TRUE(r.passed) << r.reason << (r.failures.empty() ? "" : ": " + r.failures[0].detail);
+  const double frames = r.figures.at("frames");
+  EXPECT_GT(frames, 0);
+  EXPECT_EQ(r.figures.at("engine_frames"), frames);
+  EXPECT_EQ(r.figures.at("engine_scored_frames"), frames);
+  const double psm_ok = r.figures.at("engine_psm_correct_frames"), wrong = r.figures.at("engine_psm_wrong_frames");
+  EXPECT_EQ(psm_ok + wrong, frames);
+  EXPECT_DOUBLE_EQ(r.figures.at("engine_psm_percent"), 100.0 * psm_ok / frames);
+  EXPECT_DOUBLE_EQ(r.figures.at("engine_aos_percent"), 100.0 * r.figures.at("engine_aos_correct_frames") / frames);
+  EXPECT_LE(r.figures.at("engine_aos_correct_psm_wrong_frames"), wrong);
+  EXPECT_EQ(r.figures.count("engine_aos_psm_wrong_percent"), wrong > 0 ? 1u : 0u);
+  EXPECT_GT(r.figures.at("engine_ms_per_frame"), 0.0);
+  EXPECT_TRUE(fs::exists(dir / "free" / "run" / "score.json"));
+  // The frames' first one has no model yet: the PSM is not right on every frame.
+  ASSERT_GT(wrong, 0);
+  const double p = r.figures.at("engine_psm_percent");
+
+  // At the accuracy measured the case passes; just above it, it fails as engine/psm-accuracy.
+  CaseSpec at = c, above = c;
+  at.engine.min_psm_percent = p;
+  above.engine.min_psm_percent = p + 0.1;
+  const CaseResult r_at = RunCase(at, dir / "at", StagesFor(at));
+  const CaseResult r_above = RunCase(above, dir / "above", StagesFor(above));
+  EXPECT_TRUE(r_at.passed) << r_at.reason;
+  ASSERT_FALSE(r_above.passed);
+  EXPECT_EQ(r_above.reason, "engine/psm-accuracy");
+  EXPECT_EQ(r_above.failure_counts.size(), 1u);
+  ASSERT_FALSE(r_above.failing_frames.empty());
+  EXPECT_TRUE(r_above.first_failing_frame.contains("engine")) << r_above.first_failing_frame.dump();
+  EXPECT_FALSE(r_above.first_failing_frame["engine"]["psm_correct"].get<bool>());
+  EXPECT_TRUE(r_above.first_failing_frame["engine"].contains("truth"));
+  // Same input, same figures (the engine's time aside).
+  for (const auto& [k, v] : r.figures) {
+    if (k.find("_ms") == std::string::npos) EXPECT_EQ(r_at.figures.at(k), v) << k;
+  }
+  // An accuracy failure keeps its frames when shrunk: fewer frames would change what is measured.
+  for (const ShrinkCandidate& k : ShrinkCandidates(above, r_above)) EXPECT_EQ(k.spec.trajectory.max_frames, above.trajectory.max_frames) << k.step;
+  fs::remove_all(dir);
+}
+
+TEST(SweepSpec, TheEngineSectionIsReadWrittenAndChecked) {
+  const std::string head = R"({"schema": "hallway.sweep/1", "name": "x", "base_seed": 1, "cases": 3, "families": [{"name": "a", "layout": "L"}])";
+  auto read = [&](const std::string& engine) { return SweepFromJson(JsonReader(Json::parse(head + engine + "}"), "")); };
+  EXPECT_TRUE(read("").engine.run);  // on by default
+  EXPECT_FALSE(read(R"(, "engine": {"run": false})").engine.run);
+  const Sweep s = read(R"(, "engine": {"min_psm_percent": 25, "options": {"filter": {}}})");
+  EXPECT_EQ(s.engine.min_psm_percent, 25.0);
+  EXPECT_FALSE(s.engine.min_aos_percent);
+  const CaseSpec c = SampleCase(s, 1);
+  EXPECT_EQ(c.engine, s.engine);
+  const Json j = ToJson(c);
+  EXPECT_EQ(CaseSpecFromJson(JsonReader(j, "")).engine, s.engine);
+  Json old = j;
+  old.erase("engine");  // a case file from before the engine stage
+  EXPECT_EQ(CaseSpecFromJson(JsonReader(old, "")).engine, EngineStageOptions{});
+  for (const char* bad : {R"(, "engine": {"min_psm_percent": 120})", R"(, "engine": {"run": false, "min_aos_percent": 10})",
+                          R"(, "engine": {"rn": true})", R"(, "engine": {"options": {"filtre": {}}})"})
+    EXPECT_THROW(read(bad), InputError) << bad;
 }
 
 TEST(SweepCase, TheInjectedCheckFailsOnLargeWorldsOnly) {
   Sweep s = ExampleSweep("small.json");
   s.testing.fail_above_nodes = 3;
   const fs::path dir = fs::temp_directory_path() / "hallway_sweep_inject_test";
-  const CaseResult corridor = RunCase(SampleCase(s, 0), dir / "a", DefaultStages());
-  const CaseResult plus = RunCase(SampleCase(s, 4), dir / "b", DefaultStages());
+  s.engine.run = false;  // the truth-only pipeline
+  const CaseSpec a = SampleCase(s, 0), b = SampleCase(s, 4);
+  const CaseResult corridor = RunCase(a, dir / "a", StagesFor(a));
+  const CaseResult plus = RunCase(b, dir / "b", StagesFor(b));
+  EXPECT_EQ(corridor.times.count("engine"), 0u);
+  EXPECT_EQ(corridor.figures.count("engine_frames"), 0u);
   EXPECT_TRUE(corridor.passed) << corridor.reason;
   EXPECT_FALSE(plus.passed);
   EXPECT_EQ(plus.reason, "inject/nodes");
@@ -146,6 +218,13 @@ TEST(SweepSummary, DependsOnTheSetOfResultsNotTheirOrder) {
     r.params["width"] = 1.0 + i;
     r.bins["width"] = i % 4;
     if (i % 3 == 0) AddFailure(r, {"truth", "found-twice", i, "x"});
+    if (i != 5) {  // case 5 ran no engine
+      r.figures["engine_frames"] = r.figures["engine_scored_frames"] = 4 + i;
+      r.figures["engine_psm_correct_frames"] = i;
+      r.figures["engine_psm_wrong_frames"] = 4;
+      r.figures["engine_aos_correct_frames"] = 2 + i;
+      r.figures["engine_aos_correct_psm_wrong_frames"] = i % 2 ? 1 : 0;
+    }
     a.push_back(r);
   }
   const Json s = Summarize(a, {}, {.timing = false});
@@ -155,6 +234,14 @@ TEST(SweepSummary, DependsOnTheSetOfResultsNotTheirOrder) {
   EXPECT_EQ(s["families"]["even"]["passed"], 2);  // 0 failed; 2, 4 passed
   EXPECT_EQ(s["bins"]["odd"]["width"][0]["values"], Json::array({2.0, 6.0}));  // cases 1 and 5 in bin 1
   EXPECT_FALSE(s.contains("timing"));
+  // The engine's figures pooled over frames: cases 0-4, 4+5+6+7+8 = 30 frames.
+  EXPECT_EQ(s["engine"]["cases"], 5);
+  EXPECT_EQ(s["engine"]["frames"], 30);
+  EXPECT_DOUBLE_EQ(s["engine"]["psm_percent"].get<double>(), 100.0 * (0 + 1 + 2 + 3 + 4) / 30);
+  EXPECT_DOUBLE_EQ(s["engine"]["aos_percent"].get<double>(), 100.0 * (2 + 3 + 4 + 5 + 6) / 30);
+  EXPECT_DOUBLE_EQ(s["engine"]["aos_psm_wrong_percent"].get<double>(), 100.0 * 2 / 20);
+  EXPECT_EQ(s["families"]["odd"]["engine"]["frames"], 5 + 7);  // cases 1, 3
+  EXPECT_EQ(s["bins"]["odd"]["width"][0]["engine"]["frames"], 5);  // case 1 (case 5 ran no engine)
   std::vector<CaseResult> reversed(a.rbegin(), a.rend());
   EXPECT_EQ(Summarize(reversed, {}, {.timing = false}).dump(), s.dump());
   EXPECT_FALSE(SummaryTable(s).empty());

@@ -1,4 +1,4 @@
-#include "tools/engine_run.h"
+#include "tools/run/engine_run.h"
 
 #include <algorithm>
 #include <chrono>
