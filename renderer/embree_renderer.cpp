@@ -5,18 +5,17 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "engine/core/error.h"
 #include "renderer/render_checks.h"
 #include "renderer/shading.h"
+#include "renderer/thread_pool.h"
 #include "worlds/world.h"
 
 namespace hallway {
@@ -102,6 +101,8 @@ struct Batch {
 struct EmbreeRenderer::Impl {
   RenderOptions options;
   EmbreeQuery query;
+  std::unique_ptr<ThreadPool> own_pool;  // when none is passed in
+  ThreadPool* pool = nullptr;
   render_detail::CameraSpace camera_space;  // for the per-view camera checks
   // Triangle t at t + 1; entry 0 stands for "nothing hit" (label 0, valid
   // texel data), so kNoHit + 1, which wraps to 0, needs no branch.
@@ -396,27 +397,22 @@ struct EmbreeRenderer::Impl {
     const RayFrame f(K, T_world_camera);
     // Tiles are bands of whole rows, so two threads never write into the
     // same cache line except where one band's last row meets the next's.
+    // The pool hands out tiles; each pixel's value does not depend on who renders it.
     const int tiles = (K.height + kBandRows - 1) / kBandRows;
-    std::atomic<int> next{0};  // hands out tiles; each pixel's value does not depend on who renders it
-    auto work = [&] {
-      for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1))
-        RenderTile(f, 0, t * kBandRows, K.width, std::min(K.height, (t + 1) * kBandRows), bare, out);
-    };
-    int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads = std::min(threads, tiles);
-    std::vector<std::thread> pool;
-    for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    pool->ParallelFor(
+        tiles, [&](int t) { RenderTile(f, 0, t * kBandRows, K.width, std::min(K.height, (t + 1) * kBandRows), bare, out); }, options.threads);
   }
 };
 
-EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options, EmbreeQuery query) : impl_(std::make_unique<Impl>()) {
+EmbreeRenderer::EmbreeRenderer(const World& world, const RenderOptions& options, EmbreeQuery query, ThreadPool* pool)
+    : impl_(std::make_unique<Impl>()) {
   std::string why;
   if (!options.IsValid(&why)) ThrowInputError("render options", why);
   render_detail::CheckWorldForRendering(world);
   impl_->options = options;
   impl_->query = query;
+  if (!pool) impl_->own_pool = std::make_unique<ThreadPool>(options.threads);
+  impl_->pool = pool ? pool : impl_->own_pool.get();
   impl_->camera_space = render_detail::CameraSpace::Of(world);
   impl_->atlas = TextureAtlas::Build(world.materials, impl_->srgb);
   const Mesh& mesh = world.mesh;

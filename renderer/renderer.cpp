@@ -17,8 +17,8 @@ bool RenderOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::unique_ptr<Renderer> MakeRenderer(Backend backend, const World& world, const RenderOptions& options) {
-  if (backend == Backend::kEmbree) return std::make_unique<EmbreeRenderer>(world, options);
+std::unique_ptr<Renderer> MakeRenderer(Backend backend, const World& world, const RenderOptions& options, ThreadPool* pool) {
+  if (backend == Backend::kEmbree) return std::make_unique<EmbreeRenderer>(world, options, EmbreeQuery::kPacket16, pool);
   return std::make_unique<OsmesaRenderer>(world, options);
 }
 

@@ -22,6 +22,7 @@
 namespace hallway {
 
 struct World;
+class ThreadPool;
 
 inline constexpr float kNoDepth = 0.0f;
 
@@ -34,7 +35,8 @@ struct RenderedImage {
 enum class Backend { kEmbree, kOsmesa };
 
 struct RenderOptions {
-  // Worker threads; 0 uses every hardware thread.
+  // Threads a Render call uses (the calling one included); 0 uses every
+  // hardware thread (or every thread of the pool passed to MakeRenderer).
   int threads = 0;
   // Samples per pixel side for rgb only (1 = none, 2 = 4 samples, ...);
   // depth and labels always come from the pixel centre.
@@ -51,8 +53,11 @@ class Renderer {
   virtual std::string_view name() const = 0;
 };
 
-// Throws InputError for an empty world or invalid options.
-std::unique_ptr<Renderer> MakeRenderer(Backend backend, const World& world, const RenderOptions& options = {});
+// Throws InputError for an empty world or invalid options. Embree renders
+// on `pool`'s threads when one is given (renderer/thread_pool.h; it must
+// outlive the renderer), else on a pool of its own made here; OSMesa's
+// threads are llvmpipe's (options.threads) and it takes no pool.
+std::unique_ptr<Renderer> MakeRenderer(Backend backend, const World& world, const RenderOptions& options = {}, ThreadPool* pool = nullptr);
 
 const char* ToString(Backend backend);
 std::optional<Backend> BackendFromString(std::string_view name);
