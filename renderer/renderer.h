@@ -42,6 +42,7 @@ struct RenderOptions {
   // depth and labels always come from the pixel centre.
   int supersampling = 1;
   bool IsValid(std::string* why) const;
+  bool operator==(const RenderOptions&) const = default;
 };
 
 class Renderer {

@@ -34,6 +34,7 @@ struct FrameTruthOptions {
   RegionOptions region;          // the scoring region
   AosOptions aos;                // the star's extraction
   bool IsValid(std::string* why) const;
+  bool operator==(const FrameTruthOptions&) const = default;
 };
 
 class TruthTracker {

@@ -35,6 +35,7 @@ struct KnowledgeOptions {
   // Knowledge segments shorter than this (m) are left out of the Psm.
   double min_length = 0.05;
   bool IsValid(std::string* why) const;
+  bool operator==(const KnowledgeOptions&) const = default;
 };
 
 class KnowledgeAccumulator {

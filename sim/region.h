@@ -25,6 +25,7 @@ struct RegionOptions {
   // Points on each dilation circle.
   int circle_points = 32;
   bool IsValid(std::string* why) const;
+  bool operator==(const RegionOptions&) const = default;
 };
 
 // The scoring region: a convex polygon, counter-clockwise.

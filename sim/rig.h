@@ -25,6 +25,7 @@ struct CameraRig {
   // Height, tilt and offset on the robot.
   CameraMount mount;
   bool IsValid(std::string* why) const;
+  bool operator==(const CameraRig&) const = default;
   Isometry3 CameraPose(const Pose2& T_world_robot) const { return CameraPoseOnRobot(T_world_robot, mount); }
 };
 
@@ -41,6 +42,7 @@ struct NoiseOptions {
   // per metre moved (0: off).
   double odometry_sigma_theta = 0.0;
   bool IsValid(std::string* why) const;
+  bool operator==(const NoiseOptions&) const = default;
   bool odometry_enabled() const { return odometry_sigma_xy > 0 || odometry_sigma_theta > 0; }
 };
 

@@ -9,6 +9,7 @@
 #include "engine/core/error.h"
 #include "engine/geometry/convex.h"
 #include "sim/region.h"
+#include "sim/score_options_json.h"
 
 namespace hallway {
 namespace {
@@ -248,8 +249,7 @@ Json ToJson(const SequenceScore& score, const ScoreOptions& o) {
                                {"estimate_opportunities", f.aos.estimate_opportunities}, {"psi_errors", f.aos.psi_errors}}}});
   }
   return {{"schema", "hallway.score/1"},
-          {"options", {{"angle_tolerance", o.angle_tolerance}, {"offset_tolerance", o.offset_tolerance},
-                       {"endpoint_tolerance", o.endpoint_tolerance}, {"psi_tolerance", o.psi_tolerance}}},
+          {"options", ToJson(o)},
           {"summary", {{"frames", score.frames.size()}, {"psm_correct_fraction", score.psm_correct_fraction},
                        {"aos_correct_fraction", score.aos_correct_fraction},
                        {"mean_angle_error", score.mean_angle_error}, {"max_angle_error", score.max_angle_error},

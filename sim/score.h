@@ -37,6 +37,7 @@ struct ScoreOptions {
   // Largest difference (rad) of matched opportunity directions: 15 degrees.
   double psi_tolerance = 15.0 * 3.14159265358979323846 / 180.0;
   bool IsValid(std::string* why) const;
+  bool operator==(const ScoreOptions&) const = default;
 };
 
 struct PsmScore {

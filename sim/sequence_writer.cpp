@@ -19,6 +19,7 @@
 #include "sim/png_writer.h"
 #include "sim/route.h"
 #include "sim/sequence_format.h"
+#include "sim/sequence_request_json.h"
 #include "worlds/spec_json.h"
 
 namespace hallway {
@@ -146,27 +147,6 @@ void ApplyMotionBlur(Renderer& renderer, const SequenceRequest& r, const Traject
   sum.convertTo(image->rgb, CV_8UC3, 1.0 / n);
 }
 
-Json RequestJson(const SequenceRequest& r, const Route& route) {
-  const TrajectoryOptions& t = r.trajectory;
-  const FrameTruthOptions& o = r.truth;
-  return {{"route", {{"request", r.route}, {"nodes", route.nodes}}},
-          {"seed", r.seed},
-          {"backend", ToString(r.backend)},
-          {"render", {{"threads", r.render.threads}, {"supersampling", r.render.supersampling}}},
-          {"trajectory", {{"fps", t.fps}, {"speed", t.speed}, {"turn_rate", t.turn_rate}, {"acceleration", t.acceleration},
-                          {"turn_radius", t.turn_radius}, {"end_clearance", t.end_clearance}, {"margin", t.margin}, {"max_frames", t.max_frames}}},
-          {"noise", {{"image_sigma", r.noise.image_sigma}, {"blur_samples", r.noise.blur_samples}, {"shutter", r.noise.shutter},
-                     {"odometry_sigma_xy", r.noise.odometry_sigma_xy}, {"odometry_sigma_theta", r.noise.odometry_sigma_theta}}},
-          {"truth", {{"visibility", {{"max_range", o.visibility.max_range}, {"bisection_steps", o.visibility.bisection_steps}}},
-                     {"knowledge", {{"endpoint_snap", o.knowledge.endpoint_snap}, {"merge_gap", o.knowledge.merge_gap}, {"min_length", o.knowledge.min_length}}},
-                     {"region", {{"margin", o.region.margin}, {"arc_points", o.region.arc_points}, {"circle_points", o.region.circle_points}}},
-                     {"aos", {{"field_radius", o.aos.field_radius}, {"robot_width", o.aos.robot_width},
-                              {"similar_gateway_angle", o.aos.similar_gateway_angle}, {"similar_gateway_offset", o.aos.similar_gateway_offset},
-                              {"exit_scan_step", o.aos.exit_scan_step}, {"min_exit_arc", o.aos.min_exit_arc},
-                              {"path_similarity_threshold", o.aos.path_similarity_threshold}, {"epsilon", o.aos.epsilon}}}}},
-          {"png_compression", r.png_compression},
-          {"write_float_depth", r.write_float_depth}};
-}
 
 class TextFile {
  public:
@@ -302,7 +282,8 @@ SequenceSummary WriteSequence(const World& world, const SequenceRequest& request
                    {"duration", n > 0 ? traj.frames().back().t : 0.0},
                    {"renderer", std::string(renderer.name())},
                    {"world", {{"layout", world.spec.layout}, {"seed", world.spec.seed}}},
-                   {"parameters", RequestJson(request, route)},
+                   {"parameters", ToJson(request)},  // every option (sim/sequence_request_json.h)
+                   {"route_nodes", route.nodes},
                    {"files", {{"rgb", "rgb/NNNNNN.png"}, {"depth", "depth/NNNNNN.png"}, {"labels", "labels/NNNNNN.png"},
                               {"truth", "truth/NNNNNN.json"}, {"groundtruth", "groundtruth.txt"}, {"pose", "pose.txt"},
                               {"camera", "camera.json"}, {"world", "world.json"}}},

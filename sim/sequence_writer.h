@@ -42,6 +42,7 @@ struct SequenceRequest {
   // Progress lines on stderr.
   bool progress = true;
   bool IsValid(std::string* why) const;
+  bool operator==(const SequenceRequest&) const = default;
 };
 
 // What a written sequence holds, and where the time went.

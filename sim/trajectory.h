@@ -39,6 +39,7 @@ struct TrajectoryOptions {
   int max_frames = 0;
 
   bool IsValid(std::string* why) const;
+  bool operator==(const TrajectoryOptions&) const = default;
 };
 
 struct TimedPose {

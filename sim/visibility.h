@@ -36,6 +36,7 @@ struct VisibilityOptions {
   // Bisection steps that locate a transition between two columns (2^-n px).
   int bisection_steps = 24;
   bool IsValid(std::string* why) const;
+  bool operator==(const VisibilityOptions&) const = default;
 };
 
 // The segments of a complete-knowledge Psm, flattened, with their corner

@@ -2,6 +2,7 @@
 // one view of a world (rgb.png, depth.png, depth.tiff, labels.png,
 // depth_vis.png, labels_vis.png, camera.json), or with --route a whole
 // sequence directory (sim/sequence_writer.h).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -19,19 +20,26 @@
 namespace hallway::tools {
 namespace {
 
+// "82deg" for the default camera's 82 degrees.
+std::string Degrees(double radians) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6gdeg", radians * 180.0 / 3.14159265358979323846);
+  return b;
+}
+
+// The flags' defaults are those of the structs they fill.
 struct RenderArgs {
   std::string world_file;
   std::string pose;
   std::string route;
-  std::string backend = "embree";
+  std::string backend = ToString(SequenceRequest{}.backend);
   std::string out;
-  int width = 965;
-  int height = 400;
-  std::string hfov = "82deg";
-  double mount_height = 1.0;
-  std::string tilt = "0";
-  int threads = 0;
-  int supersampling = 1;
+  int width = PinholeIntrinsics::Default().width;
+  int height = PinholeIntrinsics::Default().height;
+  std::string hfov = Degrees(2.0 * std::atan(0.5 * PinholeIntrinsics::Default().width / PinholeIntrinsics::Default().fx));
+  CameraMount mount;             // --mount-height (and --tilt, parsed from text)
+  std::string tilt = Degrees(CameraMount{}.tilt);
+  RenderOptions render;          // --threads, --supersampling
   TrajectoryOptions trajectory;  // --fps, --speed, --turn-radius, --margin, --max-frames
 };
 
@@ -51,9 +59,10 @@ int Run(const RenderArgs& a) {
   const PinholeIntrinsics K = PinholeIntrinsics::FromHorizontalFov(a.width, a.height, hfov);
   std::string why;
   if (!K.IsValid(&why)) ThrowInputError("--width/--height/--hfov", why);
-  const CameraMount mount{.height = a.mount_height, .tilt = ParseAngle(a.tilt, "--tilt")};
+  CameraMount mount = a.mount;
+  mount.tilt = ParseAngle(a.tilt, "--tilt");
   if (!mount.IsValid(&why)) ThrowInputError("--mount-height/--tilt", why);
-  const RenderOptions options{.threads = a.threads, .supersampling = a.supersampling};
+  const RenderOptions options = a.render;
   if (!options.IsValid(&why)) ThrowInputError("--threads/--supersampling", why);
 
   if (!a.trajectory.IsValid(&why)) ThrowInputError("--fps/--speed/--turn-radius/--margin/--max-frames", why);
@@ -96,10 +105,10 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--width", a->width, "Image width in pixels")->capture_default_str();
   cmd->add_option("--height", a->height, "Image height in pixels")->capture_default_str();
   cmd->add_option("--hfov", a->hfov, "Horizontal field of view (radians, or with a deg suffix)")->capture_default_str();
-  cmd->add_option("--mount-height", a->mount_height, "Camera height above the ground (metres)")->capture_default_str();
+  cmd->add_option("--mount-height", a->mount.height, "Camera height above the ground (metres)")->capture_default_str();
   cmd->add_option("--tilt", a->tilt, "Camera tilt, positive pitches down (radians, or with a deg suffix)")->capture_default_str();
-  cmd->add_option("--threads", a->threads, "Render threads (0: all hardware threads)")->capture_default_str();
-  cmd->add_option("--supersampling", a->supersampling, "rgb samples per pixel side (1: none; depth and labels never)")->capture_default_str();
+  cmd->add_option("--threads", a->render.threads, "Render threads (0: all hardware threads)")->capture_default_str();
+  cmd->add_option("--supersampling", a->render.supersampling, "rgb samples per pixel side (1: none; depth and labels never)")->capture_default_str();
   TrajectoryOptions& t = a->trajectory;
   cmd->add_option("--fps", t.fps, "With --route: frames per second")->capture_default_str();
   cmd->add_option("--speed", t.speed, "With --route: cruise speed on straight runs (m/s)")->capture_default_str();

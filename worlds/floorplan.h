@@ -21,6 +21,7 @@ struct FloorPlanOptions {
   // Rings (regions or holes) with less area than this are dropped (m^2).
   double min_ring_area = 1e-4;
   bool IsValid(std::string* why) const;
+  bool operator==(const FloorPlanOptions&) const = default;
 };
 
 // Union of the pieces. Rings are rotated to start at their canonical vertex

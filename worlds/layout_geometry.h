@@ -49,6 +49,7 @@ struct LayoutOptions {
   // for bit by the junction polygon and the corridor rectangles (metres).
   double vertex_snap_tolerance = 1e-9;
   bool IsValid(std::string* why) const;
+  bool operator==(const LayoutOptions&) const = default;
 };
 
 // One incident edge of a node, seen from the node.

@@ -15,6 +15,7 @@ struct TruthOptions {
   double collinear_angle = 1e-6;
   double collinear_offset = 1e-6;
   bool IsValid(std::string* why) const;
+  bool operator==(const TruthOptions&) const = default;
 };
 
 Psm DerivePsm(const FloorPlan& free_space, const TruthOptions& options = {});

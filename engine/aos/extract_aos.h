@@ -80,6 +80,7 @@ struct AosOptions {
   double epsilon = 1e-6;
 
   bool IsValid(std::string* why) const;
+  bool operator==(const AosOptions&) const = default;
 };
 
 // The star at the robot's position in the model. Throws InputError when the

@@ -56,6 +56,7 @@ struct CameraMount {
   double forward = 0.0;     // metres ahead of the robot origin
   double left = 0.0;        // metres to the left of the robot origin
   bool IsValid(std::string* why) const;
+  bool operator==(const CameraMount&) const = default;
 };
 
 // T_world_camera for a robot at T_world_robot (x, y, theta) carrying `mount`.

@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/random.h"
+#include "sim/trajectory_options_json.h"
 #include "tools/sweep/sweep_layouts.h"
 #include "worlds/generate.h"
 #include "worlds/spec_json.h"
@@ -255,7 +256,6 @@ CaseSpec SampleCase(const Sweep& sweep, int index) {
 }
 
 Json ToJson(const CaseSpec& c) {
-  const TrajectoryOptions& t = c.trajectory;
   return {{"schema", kCaseSchema},
           {"sweep", c.sweep},
           {"index", c.index},
@@ -268,9 +268,7 @@ Json ToJson(const CaseSpec& c) {
           {"backend", c.backend},
           {"camera", {{"height", c.camera_height}, {"tilt", c.camera_tilt}}},
           {"noise", {{"image_sigma", c.image_sigma}, {"blur_samples", c.blur_samples}}},
-          {"trajectory",
-           {{"fps", t.fps}, {"speed", t.speed}, {"turn_rate", t.turn_rate}, {"acceleration", t.acceleration}, {"turn_radius", t.turn_radius},
-            {"end_clearance", t.end_clearance}, {"margin", t.margin}, {"max_frames", t.max_frames}}},
+          {"trajectory", ToJson(c.trajectory)},
           {"engine", ToJson(c.engine)},
           {"testing", {{"fail_above_nodes", c.testing.fail_above_nodes}, {"crash", c.testing.crash}, {"hang", c.testing.hang}}}};
 }
@@ -296,15 +294,7 @@ CaseSpec CaseSpecFromJson(const JsonReader& r) {
   c.camera_tilt = r.At("camera").At("tilt").Number();
   c.image_sigma = r.At("noise").At("image_sigma").NumberAtLeast(0);
   c.blur_samples = static_cast<int>(r.At("noise").At("blur_samples").Int());
-  const JsonReader t = r.At("trajectory");
-  c.trajectory.fps = t.At("fps").Number();
-  c.trajectory.speed = t.At("speed").Number();
-  c.trajectory.turn_rate = t.At("turn_rate").Number();
-  c.trajectory.acceleration = t.At("acceleration").Number();
-  c.trajectory.turn_radius = t.At("turn_radius").Number();
-  c.trajectory.end_clearance = t.At("end_clearance").Number();
-  c.trajectory.margin = t.At("margin").Number();
-  c.trajectory.max_frames = static_cast<int>(t.At("max_frames").Int());
+  c.trajectory = TrajectoryOptionsFromJson(r.At("trajectory"));
   // Case files written before the engine stage hold no "engine": the default.
   if (auto e = r.Find("engine")) c.engine = EngineStageOptionsFromJson(*e);
   const JsonReader x = r.At("testing");
