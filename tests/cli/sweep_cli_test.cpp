@@ -80,12 +80,25 @@ TEST_F(SweepCli, ShardsMergeIntoTheUnshardedSummary) {
   ASSERT_EQ(Run("sweep merge" + shards + " --out " + Path("b.json") + " --no-timing", &err), 0) << err;
   const std::string a = ReadText(dir_ / "a.json"), b = ReadText(dir_ / "b.json");
   EXPECT_EQ(Json::parse(a)["cases"], 8);
+  // The engine stage ran on every case; its pooled figures are in both summaries alike.
+  const Json sa = Json::parse(a);
+  EXPECT_EQ(sa["engine"]["cases"], 8);
+  EXPECT_GT(sa["engine"]["frames"].get<int>(), 8);
+  EXPECT_TRUE(sa["engine"]["psm_percent"].is_number());
+  for (const auto& [family, f] : sa["families"].items()) EXPECT_GT(f["engine"]["frames"].get<int>(), 0) << family;
+  for (const std::string& line : Lines(dir_ / "whole" / "results.jsonl")) {
+    const Json r = Json::parse(line);
+    EXPECT_EQ(r["figures"]["engine_frames"], r["figures"]["frames"]) << line;
+    EXPECT_GT(r["times"]["engine"].get<double>(), 0.0) << line;
+  }
   EXPECT_EQ(a, b);
   EXPECT_EQ(ReadText(dir_ / "a.txt"), ReadText(dir_ / "b.txt"));
   // With timing, the summary also says where the time went.
   ASSERT_EQ(Run("sweep merge" + shards + " --out " + Path("c.json"), &err), 0) << err;
   const Json c = Json::parse(ReadText(dir_ / "c.json"));
   EXPECT_GT(c["timing"]["seconds"]["sequence"].get<double>(), 0.0);
+  EXPECT_GT(c["timing"]["seconds"]["engine_run"].get<double>(), 0.0);
+  EXPECT_GT(c["timing"]["engine_ms_per_frame"].get<double>(), 0.0);
   EXPECT_EQ(c["timing"]["slowest"].size(), 8u);
 }
 
