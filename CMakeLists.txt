@@ -18,6 +18,16 @@ endif()
 option(HALLWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HALLWAY_BUILD_TESTS "Build the tests" ON)
 option(HALLWAY_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Precompiled headers of the heavy third-party headers (nlohmann-json, Eigen,
+# OpenCV core; CLI11 in the binary, GoogleTest in the tests): a fresh build
+# (CI) spends about a fifth less CPU. Off by default under a compiler
+# launcher such as ccache, which caches no precompiled header.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(_hallway_pch_default OFF)
+else()
+  set(_hallway_pch_default ON)
+endif()
+option(HALLWAY_PCH "Precompile the heavy third-party headers" ${_hallway_pch_default})
 # The engine alone (hallway::engine, installable), without the test bed:
 # needs only OpenCV, Eigen and nlohmann-json; no tests, no benchmarks.
 option(HALLWAY_ENGINE_ONLY "Configure and build hallway::engine alone" OFF)

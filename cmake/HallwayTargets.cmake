@@ -23,6 +23,22 @@ if(HALLWAY_SANITIZE)
   target_link_options(hallway_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The heavy third-party headers nearly every source includes, precompiled
+# per target when HALLWAY_PCH is on: nlohmann-json, and Eigen and OpenCV's
+# core for targets that link the engine (ENGINE), then EXTRA (CLI11,
+# GoogleTest). The sources still include what they use.
+function(hallway_precompile target)
+  cmake_parse_arguments(P "ENGINE" "" "EXTRA" ${ARGN})
+  if(NOT HALLWAY_PCH)
+    return()
+  endif()
+  set(headers <nlohmann/json.hpp>)
+  if(P_ENGINE)
+    list(APPEND headers <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp>)
+  endif()
+  target_precompile_headers(${target} PRIVATE ${headers} ${P_EXTRA})
+endfunction()
+
 function(_hallway_glob out dir pattern)
   file(GLOB_RECURSE _files CONFIGURE_DEPENDS ${dir}/${pattern})
   list(SORT _files)
@@ -40,6 +56,11 @@ function(hallway_add_tests name kind label)
   target_link_libraries(${exe} PRIVATE ${T_LIBS} hallway::flags GTest::gtest GTest::gtest_main
     rapidcheck rapidcheck_gtest)
   target_compile_definitions(${exe} PRIVATE HALLWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(T_LIBS MATCHES "hallway::")
+    hallway_precompile(${exe} ENGINE EXTRA <gtest/gtest.h>)
+  else()
+    hallway_precompile(${exe} EXTRA <gtest/gtest.h>)
+  endif()
   # One label per test ("unit-engine", "slow-sim", ...): ctest -L takes a
   # regex, so -L unit selects every unit test and -L 'unit-(engine|sim)' a
   # module's. (gtest_discover_tests does not forward list-valued properties.)
@@ -65,6 +86,7 @@ function(hallway_module name dir)
   add_library(hallway::${name} ALIAS hallway_${name})
   target_include_directories(hallway_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   target_link_libraries(hallway_${name} PUBLIC ${M_LIBS} PRIVATE hallway::flags ${M_PRIVATE_LIBS})
+  hallway_precompile(hallway_${name} ENGINE)
   if(HALLWAY_BUILD_TESTS)
     hallway_add_tests(${name} test unit SOURCES ${tests} LIBS hallway::${name} ${M_TEST_LIBS})
     hallway_add_tests(${name} slowtest slow SOURCES ${slowtests} LIBS hallway::${name} ${M_TEST_LIBS})
@@ -73,6 +95,7 @@ function(hallway_module name dir)
     add_executable(hallway_${name}_bench ${benches})
     target_link_libraries(hallway_${name}_bench PRIVATE hallway::${name} ${M_TEST_LIBS} hallway::flags
       benchmark::benchmark benchmark::benchmark_main)
+    hallway_precompile(hallway_${name}_bench ENGINE)
   endif()
 endfunction()
 

@@ -85,8 +85,13 @@ run_sanitized_tests() {
   # renderer with Embree, the AOS properties, the command line), under
   # AddressSanitizer + UndefinedBehaviorSanitizer.
   local targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests hallway_renderer_tests hallway_property_tests
-                 hallway_cli_tests hallway)
-  configure_and_build "$asan_dir" -DHALLWAY_SANITIZE=ON -DHALLWAY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -- "${targets[@]}"
+                 hallway_engine_stages_tests hallway_sweep_tests hallway_cli_tests hallway)
+  # -O1 -g1 (line tables: the sanitizers' stack traces keep file and line)
+  # instead of RelWithDebInfo's -O2 -g: the same checks for about a third
+  # less compile CPU (measured on three sources: 62.7 -> 39.8 CPU-seconds)
+  # and smaller objects to link.
+  configure_and_build "$asan_dir" -DHALLWAY_SANITIZE=ON -DHALLWAY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -- "${targets[@]}"
   log "unit tests under ASan/UBSan (without the llvmpipe tests)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS="suppressions=$here/scripts/lsan.supp:print_suppressions=0" \

@@ -8,3 +8,4 @@ list(SORT tool_sources)
 add_executable(hallway ${tool_sources})
 target_link_libraries(hallway PRIVATE hallway::sweep hallway::run hallway::sim hallway::renderer hallway::worlds hallway::engine
   CLI11::CLI11 hallway::flags)
+hallway_precompile(hallway ENGINE EXTRA <CLI/CLI.hpp>)
