@@ -147,7 +147,7 @@ SequenceReader SequenceReader::Open(const std::filesystem::path& dir, const std:
     const int n = WithFileContext(mf, [&] {
       const JsonReader m(*r.manifest_, "");
       m.AllowOnly({"schema", "hallway_version", "frames", "fps", "duration", "renderer", "world", "parameters", "files", "summary",
-                   "file_bytes", "frame_bytes"});
+                   "file_bytes", "frame_bytes", "route_nodes"});
       m.ExpectSchema(kSequenceSchema);
       r.fps_ = m.At("fps").NumberAbove(0);
       return m.At("frames").Int32In(0, kMaxSequenceFrames);

@@ -46,6 +46,7 @@ struct SequenceRequest {
   // A folder holding anything else is never cleared.
   bool replace = false;
   bool IsValid(std::string* why) const;
+  bool operator==(const SequenceRequest&) const = default;
 };
 
 // What a written sequence holds, and where the time went.
