@@ -24,6 +24,7 @@ packages=(
   libeigen3-dev libopencv-dev libembree-dev libosmesa6-dev mesa-common-dev
   libassimp-dev assimp-utils libboost-dev nlohmann-json3-dev libcli11-dev
   libopencv-contrib-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  libjs-chart.js
 )
 
 log() { printf '[dev.sh] %s\n' "$*" >&2; }

@@ -23,7 +23,7 @@ hallway_add_tests(e2e slowtest slow SOURCES ${e2e_sources}
 
 # The command line as users run it: the tests start the built binary.
 file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-hallway_add_tests(cli test unit SOURCES ${cli_sources} LIBS nlohmann_json::nlohmann_json)
+hallway_add_tests(cli test unit SOURCES ${cli_sources} LIBS nlohmann_json::nlohmann_json hallway::viz)
 target_compile_definitions(hallway_cli_tests PRIVATE HALLWAY_CLI="$<TARGET_FILE:hallway>")
 add_dependencies(hallway_cli_tests hallway)
 
@@ -41,3 +41,10 @@ add_test(NAME install.EngineAloneInstallsAndIsFoundByAConsumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
           -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.EngineAloneInstallsAndIsFoundByAConsumer PROPERTIES LABELS slow-install TIMEOUT 900)
+
+# The report page in headless Chromium (installs Debian's chromium when
+# missing and run as root): loads without a JavaScript error, its charts
+# drawn and its images loaded, and a screenshot taken.
+add_test(NAME report.PageLoadsInHeadlessChromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:hallway> ${CMAKE_CURRENT_BINARY_DIR}/report_browser_test)
+set_tests_properties(report.PageLoadsInHeadlessChromium PROPERTIES LABELS slow-report TIMEOUT 900)

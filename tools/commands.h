@@ -16,5 +16,6 @@ void AddRunCommand(CLI::App& app);     // cmd_run.cpp:    the engine over a sequ
 void AddEvalCommand(CLI::App& app);    // cmd_eval.cpp:   a run scored against the truth
 void AddVizCommand(CLI::App& app);     // cmd_viz.cpp:    pictures of an engine run
 void AddSweepCommand(CLI::App& app);   // cmd_sweep.cpp:  sweeps of sampled worlds, shards, shrinking
+void AddReportCommand(CLI::App& app);  // cmd_report.cpp: the static report page of runs and sweeps
 
 }  // namespace hallway::tools

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   hallway::tools::AddEvalCommand(app);
   hallway::tools::AddVizCommand(app);
   hallway::tools::AddSweepCommand(app);
+  hallway::tools::AddReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,4 +1,4 @@
-// The engine's command line (`hallway run`, `eval`, `viz`) as users run it.
+// The engine's command line (`hallway run`, `eval`, `viz`, `report`) as users run it.
 // The engine reads only images, intrinsics and poses: a copy of a sequence
 // without depth/, labels/, truth/ and world.json gives the same estimates,
 // byte for byte, and so do 1 and 2 threads.
@@ -13,6 +13,9 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tools/viz/video.h"
 
 namespace hallway {
 namespace {
@@ -113,7 +116,43 @@ TEST_F(EngineCli, EvalScoresAndVizDraws) {
   EXPECT_EQ(score.at("frames").size(), 40u);
   EXPECT_TRUE(score.at("headline").contains("psm_correct"));
   ASSERT_EQ(Run("viz " + P("run_eval") + " --frame 30 --png " + P("f30.png")), 0);
-  EXPECT_GT(fs::file_size(P("f30.png")), 1000u);
+  const cv::Mat row = cv::imread(P("f30.png"));
+  // 241 x 100 images: the image, two 100 x 100 map panels and the rules; notes and legend below.
+  EXPECT_EQ(row.cols, 241 + 2 * 100 + 2 + 1);
+  EXPECT_GT(row.rows, 100);
+
+  // The video: every frame's row at the sequence's rate.
+  std::string err;
+  ASSERT_EQ(Run("viz " + P("run_eval") + " --video " + P("run.mp4"), &err), 0) << err;
+  EXPECT_NE(err.find("40/40 frames"), std::string::npos) << err;  // progress
+  const std::optional<viz::VideoInfo> video = viz::ProbeVideo(P("run.mp4"));
+  ASSERT_TRUE(video.has_value());
+  EXPECT_EQ(video->frames, 40);
+  EXPECT_EQ(video->size, row.size());
+  const auto manifest = nlohmann::json::parse(Slurp(fs::path(P("seq")) / "manifest.json"));
+  EXPECT_NEAR(video->fps, manifest.at("fps").get<double>(), 1e-6);
+
+  // The report page of the run, with its gallery of worst frames.
+  ASSERT_EQ(Run("report " + P("run_eval") + " --out " + P("report") + " --gallery 2", &err), 0) << err;
+  const std::string page = Slurp(fs::path(P("report")) / "index.html");
+  EXPECT_NE(page.find("92.18%"), std::string::npos);
+  EXPECT_TRUE(fs::exists(fs::path(P("report")) / "chart.min.js"));
+  const auto data = nlohmann::json::parse(Slurp(fs::path(P("report")) / "report.json"));
+  EXPECT_EQ(data.at("runs").at(0).at("frames"), 40);
+  for (const auto& g : data.at("gallery")) {
+    const cv::Mat shown = cv::imread((fs::path(P("report")) / g.at("png").get<std::string>()).string());
+    EXPECT_EQ(shown.size(), row.size());
+    EXPECT_NE(page.find(g.at("png").get<std::string>()), std::string::npos);
+  }
+
+  // Bad input: one line, exit 2.
+  EXPECT_EQ(Run("viz " + P("run_eval") + " --frame 30", &err), 2);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(Run("viz " + P("run_eval") + " --video " + P("run.gif"), &err), 2);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(Run("report " + P("t") + " --out " + P("report2"), &err), 2);
+  EXPECT_NE(err.find("EVAL_DIR"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
 TEST_F(EngineCli, BadInputIsOneLineAndExitTwo) {
