@@ -40,9 +40,11 @@ std::string Pct(const Json& x) {
   return b;
 }
 
-std::string Num(double x, const char* format) {
+// json[key] printed with `format` times `scale`; "-" when missing or null (a median of no values).
+std::string Num(const Json& json, const char* key, const char* format, double scale = 1.0) {
+  if (!json.contains(key) || !json.at(key).is_number()) return "-";
   char b[32];
-  std::snprintf(b, sizeof b, format, x);
+  std::snprintf(b, sizeof b, format, json.at(key).get<double>() * scale);
   return b;
 }
 
@@ -59,9 +61,9 @@ std::string HeadlineTable(const Json& data) {
     const Json& hl = r.at("headline");
     h += "<tr><td class=\"l\">" + Escape(r.at("name").get<std::string>()) + "</td><td>" + std::to_string(r.at("frames").get<int>()) + "</td><td>" +
          Pct(hl.value("psm_correct", Json())) + "</td><td>" + Pct(hl.value("aos_correct", Json())) + "</td><td>" +
-         Pct(hl.value("aos_correct_when_psm_wrong", Json())) + "</td><td>" + Num(hl.value("median_angle_error", 0.0) * 57.29577951308232, "%.2f deg") +
-         "</td><td>" + Num(hl.value("median_offset_error", 0.0), "%.3f m") + "</td><td>" + Num(hl.value("median_endpoint_error", 0.0), "%.3f m") +
-         "</td><td>" + Num(r.at("engine_ms_per_frame").get<double>(), "%.1f") + "</td></tr>\n";
+         Pct(hl.value("aos_correct_when_psm_wrong", Json())) + "</td><td>" + Num(hl, "median_angle_error", "%.2f deg", 180.0 / 3.14159265358979323846) +
+         "</td><td>" + Num(hl, "median_offset_error", "%.3f m") + "</td><td>" + Num(hl, "median_endpoint_error", "%.3f m") + "</td><td>" +
+         Num(r, "engine_ms_per_frame", "%.1f") + "</td></tr>\n";
   }
   for (const Json& s : data.at("sweeps")) {
     const Json& sum = s.at("summary");
@@ -148,8 +150,12 @@ ReportResult WriteReport(const std::vector<ReportInput>& inputs, const fs::path&
   };
   std::vector<Json> runs, sweeps;
   for (const ReportInput& in : inputs) {
-    if (in.kind == ReportInputKind::kEval) runs.push_back(EvalRunData(in));
-    else sweeps.push_back(SweepData(in));
+    try {
+      if (in.kind == ReportInputKind::kEval) runs.push_back(EvalRunData(in));
+      else sweeps.push_back(SweepData(in));
+    } catch (const Json::exception& e) {  // a field of the wrong type in a file the writers did not write
+      ThrowInputError(in.dir.string(), std::string("unexpected contents: ") + e.what());
+    }
   }
   Json data = ReportData(runs, sweeps);
   say("read " + std::to_string(runs.size()) + " run(s) and " + std::to_string(sweeps.size()) + " sweep(s)");

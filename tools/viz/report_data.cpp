@@ -95,7 +95,7 @@ Json EvalRunData(const ReportInput& input) {
           {"headline", score.value("headline", Json::object())},
           {"tolerances", score.value("options", Json::object())},
           {"times_ms", summary.value("mean_times_ms", Json::object())},
-          {"engine_ms_per_frame", summary.value("engine_ms_per_frame", 0.0)},
+          {"engine_ms_per_frame", summary.value("engine_ms_per_frame", Json())},
           {"psm", psm},
           {"aos", aos},
           {"reasons", reasons},

@@ -41,7 +41,8 @@ void WriteEvalDir(const fs::path& run, int n, const std::vector<int>& psm_wrong,
                                             {"frames", frames},
                                             {"options", {{"angle_tolerance", 0.087}}},
                                             {"headline", {{"psm_correct", static_cast<double>(psm_ok) / n}, {"aos_correct", static_cast<double>(aos_ok) / n},
-                                                          {"aos_correct_when_psm_wrong", nullptr}, {"median_angle_error", 0.01}}}}
+                                                          {"aos_correct_when_psm_wrong", nullptr}, {"median_angle_error", 0.01},
+                                                          {"median_offset_error", nullptr}}}}
                                               .dump();
   std::ofstream(run / "summary.json") << Json{{"schema", "hallway.run/1"}, {"sequence", (run.parent_path() / "sequence").string()},
                                               {"frames", n}, {"engine_ms_per_frame", 20.5},
