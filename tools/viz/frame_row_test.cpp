@@ -42,7 +42,7 @@ FrameRowInput Input(int width, int height) {
   behind.gateway = {{-2, -1}, Vec2(-2, 1), kPi};
   in.aos.opportunities = {ahead, behind};
   in.aos.paths = 1;
-  in.notes = {"frame 7 (0.7 s): PSM wrong: wall 3 unmatched  |  AOS correct", "posterior: 4 hypotheses, MAP p = 0.81"};
+  in.notes = {"frame 7 (0.7 s): PSM wrong: wall 3 unmatched", "AOS correct", "posterior: 4 hypotheses, MAP p = 0.81"};
   return in;
 }
 

@@ -37,20 +37,21 @@ std::string Verdict(const Json& part, const char* name) {
 std::vector<std::string> RunFolder::Notes(int frame, const Json& estimate) const {
   char head[96];
   std::snprintf(head, sizeof head, "frame %d (%.1f s): ", frame, reader_.Time(frame));
-  std::string verdicts;
+  std::vector<std::string> lines;
   const Json* scored = nullptr;
   if (score_ && score_->contains("frames"))
     for (const Json& f : score_->at("frames"))
       if (f.value("frame", -1) == frame) scored = &f;
-  if (scored) verdicts = Verdict(scored->at("psm"), "PSM") + "  |  " + Verdict(scored->at("aos"), "AOS");
-  else verdicts = reader_.is_hallway_format() ? "not scored (run `hallway eval SEQ RUN`)" : "no truth to score against";
+  if (scored) lines = {head + Verdict(scored->at("psm"), "PSM"), Verdict(scored->at("aos"), "AOS")};
+  else lines = {std::string(head) + (reader_.is_hallway_format() ? "not scored (run `hallway eval SEQ RUN`)" : "no truth to score against")};
   const Json post = estimate.value("posterior", Json::object());
   char line[256];
   std::snprintf(line, sizeof line, "posterior: %d hypotheses, MAP p = %.2f, %d alternatives, state %s; %zu walls, %zu opportunities",
                 post.value("hypotheses", 0), post.value("map_probability", 0.0), post.value("alternatives", 0),
                 estimate.value("state", std::string("?")).c_str(), estimate.at("psm").value("walls", Json::array()).size(),
                 estimate.at("aos").value("opportunities", Json::array()).size());
-  return {head + verdicts, line};
+  lines.push_back(line);
+  return lines;
 }
 
 FrameRowInput RunFolder::Row(int frame) const {

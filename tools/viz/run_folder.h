@@ -33,9 +33,9 @@ class RunFolder {
   // Everything row N shows; throws InputError when the frame is out of
   // range.
   FrameRowInput Row(int frame) const;
-  // The lines under a row: "frame N (t s): PSM correct | AOS wrong: reason;
-  // ..." and "posterior: H hypotheses, MAP p, state, W walls, O
-  // opportunities".
+  // The lines under a row: "frame N (t s): PSM wrong: reason; ...", "AOS
+  // correct" (or why the frame is not scored) and "posterior: H hypotheses,
+  // MAP p, alternatives, state; W walls, O opportunities".
   std::vector<std::string> Notes(int frame, const Json& estimate) const;
 
  private:
