@@ -97,7 +97,7 @@ cv::Size TextSize(const std::string& text, double font_scale) {
   return {ts.width, ts.height + baseline};
 }
 
-// Each wall's index beside each of its segments (the part inside the
+// Each wall's id beside each of its segments (the part inside the
 // image), on its free side.
 void DrawWallIndices(cv::Mat& img, const View& v, const Psm& psm, double font_scale, LabelPlacer& placer) {
   const cv::Rect frame(0, 0, img.cols, img.rows);
