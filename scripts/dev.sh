@@ -83,10 +83,11 @@ llvmpipe_tests='osmesa|Osmesa|RendererParity|BackendsAgree|RendererWorldsDetermi
 
 run_sanitized_tests() {
   # Every unit test that does not depend on llvmpipe (engine, worlds, sim,
-  # renderer with Embree, the AOS properties, the command line), under
+  # renderer with Embree, the AOS properties, the rows, videos and report of
+  # viz, the command line), under
   # AddressSanitizer + UndefinedBehaviorSanitizer.
   local targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests hallway_renderer_tests hallway_property_tests
-                 hallway_cli_tests hallway)
+                 hallway_viz_tests hallway_cli_tests hallway)
   configure_and_build "$asan_dir" -DHALLWAY_SANITIZE=ON -DHALLWAY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -- "${targets[@]}"
   log "unit tests under ASan/UBSan (without the llvmpipe tests)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
