@@ -27,7 +27,7 @@ packages=(
   libeigen3-dev libopencv-dev libembree-dev libosmesa6-dev mesa-common-dev
   libassimp-dev assimp-utils libboost-dev nlohmann-json3-dev libcli11-dev
   libopencv-contrib-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libjs-chart.js
 )
 
 log() { printf '[dev.sh] %s\n' "$*" >&2; }
@@ -86,10 +86,11 @@ llvmpipe_tests='osmesa|Osmesa|RendererParity|BackendsAgree|RendererWorldsDetermi
 
 run_sanitized_tests() {
   # Every unit test that does not depend on llvmpipe (engine, worlds, sim,
-  # renderer with Embree, the AOS properties, the command line), under
+  # renderer with Embree, the AOS properties, the rows, videos and report of
+  # viz, the command line), under
   # AddressSanitizer + UndefinedBehaviorSanitizer.
   local targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests hallway_renderer_tests hallway_property_tests
-                 hallway_engine_stages_tests hallway_sweep_tests hallway_cli_tests hallway)
+                 hallway_engine_stages_tests hallway_sweep_tests hallway_viz_tests hallway_cli_tests hallway)
   # -O1 -g1 (line tables: the sanitizers' stack traces keep file and line)
   # instead of RelWithDebInfo's -O2 -g: the same checks for about a third
   # less compile CPU (measured on three sources: 62.7 -> 39.8 CPU-seconds)
