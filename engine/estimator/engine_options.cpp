@@ -2,6 +2,8 @@
 
 #include <string_view>
 
+#include "engine/aos/aos_options_json.h"
+
 namespace hallway {
 
 bool InputOptions::IsValid(std::string* why) const {
@@ -68,17 +70,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "hidden_fraction", o.filter.hidden_fraction);
   v("filter", "occlusion_margin", o.filter.occlusion_margin);
   v("filter", "reported_hypotheses", o.filter.reported_hypotheses);
-  v("aos", "field_radius", o.aos.field_radius);
-  v("aos", "robot_width", o.aos.robot_width);
-  v("aos", "similar_gateway_angle", o.aos.similar_gateway_angle);
-  v("aos", "similar_gateway_offset", o.aos.similar_gateway_offset);
-  v("aos", "exit_scan_step", o.aos.exit_scan_step);
-  v("aos", "min_exit_arc", o.aos.min_exit_arc);
-  v("aos", "path_similarity_threshold", o.aos.path_similarity_threshold);
-  v("aos", "perpendicular_tolerance", o.aos.perpendicular_tolerance);
-  v("aos", "max_gateway_length", o.aos.max_gateway_length);
-  v("aos", "corner_tolerance", o.aos.corner_tolerance);
-  v("aos", "epsilon", o.aos.epsilon);
+  kAosOptionFields(o.aos, [&](const char* key, auto& value) { v("aos", key, value); });
 }
 
 }  // namespace
