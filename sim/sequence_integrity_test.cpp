@@ -168,6 +168,13 @@ TEST_F(SimSequenceIntegrity, ManifestFieldsAreCheckedStrictly) {
   WriteJsonFile(dir_ / "manifest.json", m);
   e = OpenError(dir_);
   EXPECT_NE(e.find("manifest.json: frames: must be an integer in [0, 10000000] (got 4294967299)"), std::string::npos) << e;
+  // A sequence of an older hallway, written before the sizes were recorded.
+  m = good;
+  m.erase("file_bytes");
+  m.erase("frame_bytes");
+  WriteJsonFile(dir_ / "manifest.json", m);
+  e = OpenError(dir_);
+  EXPECT_NE(e.find("records no file sizes (written by an older hallway): render the sequence again"), std::string::npos) << e;
 }
 
 TEST_F(SimSequenceIntegrity, WriterRefusesAFolderThatHoldsSomethingUnlessReplacing) {

@@ -70,6 +70,10 @@ void CheckSequenceFiles(const std::filesystem::path& dir, const JsonReader& m, i
       incomplete(name + " has " + std::to_string(got) + " bytes, manifest.json says " + std::to_string(expected) + " (cut short or replaced)");
   };
   const JsonReader files = m.At("files");
+  // Sequences of hallway before the sizes were recorded cannot be checked:
+  // say so, rather than that a field is missing.
+  if (!m.Find("file_bytes") || !m.Find("frame_bytes"))
+    ThrowInputError(where, "manifest.json records no file sizes (written by an older hallway): render the sequence again");
   const JsonReader file_bytes = m.At("file_bytes");
   for (const auto& item : file_bytes.value().items()) {
     const std::string name = item.key();
