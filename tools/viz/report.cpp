@@ -70,6 +70,16 @@ std::string HeadlineTable(const Json& data) {
     h += "<tr><td class=\"l\">sweep " + Escape(s.at("name").get<std::string>()) + ": " + std::to_string(sum.at("cases").get<int>()) +
          " cases, checks passed</td><td>-</td><td colspan=\"7\" class=\"l\">" + Pct(sum.at("accuracy")) + " (" + std::to_string(sum.at("passed").get<int>()) +
          " of " + std::to_string(sum.at("cases").get<int>()) + ")</td></tr>\n";
+    // The engine's accuracy over the sweep's frames, when its stage ran.
+    if (const auto e = sum.find("engine"); e != sum.end() && e->value("frames", 0) > 0) {
+      const auto fraction = [&](const char* key) {  // the summary's percent (null: no frames) as Pct's fraction
+        const Json& v = e->at(key);
+        return v.is_number() ? Json(v.get<double>() / 100.0) : Json();
+      };
+      h += "<tr><td class=\"l\">sweep " + Escape(s.at("name").get<std::string>()) + ": the engine</td><td>" +
+           std::to_string(e->at("frames").get<int>()) + "</td><td>" + Pct(fraction("psm_percent")) + "</td><td>" + Pct(fraction("aos_percent")) +
+           "</td><td>" + Pct(fraction("aos_psm_wrong_percent")) + "</td><td colspan=\"4\">-</td></tr>\n";
+    }
   }
   return h + "</table>\n";
 }

@@ -62,6 +62,9 @@ void WriteSweepDir(const fs::path& dir) {
     r.bins = {{"width", i}};
     if (i == 1) sweep::AddFailure(r, {"truth", "found-twice", 3, "two unnavigable opportunities at 90 deg"});
     r.times = {{"gen", 0.1}, {"total", 0.3}, {"process", 1.0}};
+    // The engine's stage: 10 frames a case, 2 of them PSM-correct, all but 3 AOS-correct.
+    r.figures = {{"engine_scored_frames", 10}, {"engine_frames", 10}, {"engine_psm_correct_frames", 2}, {"engine_aos_correct_frames", 7},
+                 {"engine_psm_wrong_frames", 8}, {"engine_aos_correct_psm_wrong_frames", 5}};
     out << sweep::ToJson(r).dump() << "\n";
   }
 }
@@ -156,6 +159,10 @@ TEST_F(Report, PageHoldsTheHeadlineTheDataAndTheChartLibrary) {
   const Json data = Json::parse(Slurp(dir_ / "report" / "report.json"));
   EXPECT_EQ(data.at("runs").size(), 2u);
   EXPECT_EQ(data.at("sweeps").at(0).at("summary").at("cases"), 3);
+  // The engine's accuracy over the sweep's 30 frames in the headline: 20%, 70%, 62.5% of the 24 PSM-wrong ones.
+  const std::size_t engine_row = page.find("sweep: the engine</td><td>30</td>");
+  ASSERT_NE(engine_row, std::string::npos);
+  EXPECT_NE(page.find("20.00%</td><td>70.00%</td><td>62.50%", engine_row), std::string::npos);
 
   options.chart_js = dir_ / "missing.js";
   EXPECT_THROW(WriteReport(FindReportInputs({dir_ / "demo"}), dir_ / "report2", options), InputError);
