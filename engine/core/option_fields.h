@@ -52,9 +52,7 @@ void FieldsFromJson(const JsonReader& reader, T& options, List&& list) {
     if constexpr (std::is_same_v<V, bool>) {
       value = v->Bool();
     } else if constexpr (std::is_same_v<V, int>) {
-      const std::int64_t i = v->Int();
-      if (i < INT32_MIN || i > INT32_MAX) v->Fail("out of range (got " + std::to_string(i) + ")");
-      value = static_cast<int>(i);
+      value = v->Int32();
     } else if constexpr (std::is_same_v<V, std::uint64_t>) {
       value = v->UInt();
     } else if constexpr (std::is_same_v<V, std::string>) {

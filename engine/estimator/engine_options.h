@@ -19,10 +19,11 @@ namespace hallway {
 // What the engine makes of a frame before its stages see it.
 struct InputOptions {
   // Frames wider than this (pixels) are reduced by area averaging (and
-  // the intrinsics with them) before every stage. Measured over the default
-  // and development sequences, 482 (half the seed's 965) is both faster and
-  // more accurate than full size: at full size LSD alone takes three times
-  // the budget of a frame and finds more texture lines that are no boundary.
+  // the intrinsics with them) before every stage. 482 is half the seed's
+  // 965: on the default T sequence at 965 x 400, full-size frames took
+  // LSD alone 86-93 ms (three times a frame's budget) and were right on
+  // 8.3% of frames; reduced to 482, the whole engine took 32 ms a frame
+  // and was right on 20.7% (`hallway bench engine`).
   int max_width = 482;
   bool IsValid(std::string* why) const;
 };

@@ -100,10 +100,13 @@ double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
   return options_.wall_log_prior + (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0);
 }
 
-bool HypothesisFilter::Pickable(const LineCluster& m) const {
-  return m.frames >= options_.min_cluster_frames && m.supported_length() >= options_.min_cluster_length &&
-         !std::binary_search(hidden_.begin(), hidden_.end(), m.id);
+bool HypothesisFilter::Eligible(const LineCluster& m) const {
+  return m.frames >= options_.min_cluster_frames && m.supported_length() >= options_.min_cluster_length;
 }
+
+bool HypothesisFilter::Hidden(const LineCluster& m) const { return std::binary_search(hidden_.begin(), hidden_.end(), m.id); }
+
+bool HypothesisFilter::Pickable(const LineCluster& m) const { return Eligible(m) && !Hidden(m); }
 
 std::vector<int> HypothesisFilter::Picks() const {
   std::vector<int> picks;
@@ -273,8 +276,8 @@ std::vector<ClusterVerdict> HypothesisFilter::Explain() const {
       ClusterVerdict v;
       v.id = m.id;
       v.slot = static_cast<int>(i);
-      v.eligible = m.frames >= options_.min_cluster_frames && m.supported_length() >= options_.min_cluster_length;
-      v.hidden = std::binary_search(hidden_.begin(), hidden_.end(), m.id);
+      v.eligible = Eligible(m);
+      v.hidden = Hidden(m);
       v.picked = picks[i] == static_cast<int>(k);
       v.prior = Prior(s, k);
       v.evidence = Evidence(m.id);

@@ -56,8 +56,9 @@ struct FilterOptions {
   // ... and is weighed (joins a slot, gathers evidence) from this many
   // frames, so that a line the tracks refute is refuted before it can be
   // picked. At most min_cluster_frames. Measured over the default and 12
-  // development sequences: 3 beat 2 and 4 (PSM 9.7% vs 10.1% / 5.5%, AOS
-  // 51.0% vs 49.4% / 49.6% on the development set).
+  // development sequences, 3 against 2 and 4: development set PSM 9.7%
+  // (10.1%, 5.5%), AOS 51.0% (49.4%, 49.6%); defaults PSM 24.0% (23.2%,
+  // 24.8%), AOS 53.1% (49.4%, 52.8%). 3 is best on AOS in both sets.
   int min_evidence_frames = 3;
   // Slot: clusters within slot_angle (rad) and slot_offset (m) whose
   // evidence overlaps by slot_overlap (m, or half the shorter).
@@ -81,7 +82,7 @@ struct FilterOptions {
 // Why the filter holds a cluster to be a wall or not, for diagnostics.
 struct ClusterVerdict {
   int id = 0;
-  int slot = -1;         // index of its slot (-1: not weighed yet)
+  int slot = 0;          // index of its slot (Explain lists weighed clusters only)
   bool eligible = false; // may be picked
   bool hidden = false;   // behind another MAP wall
   bool picked = false;   // a wall of the MAP
@@ -124,7 +125,10 @@ class HypothesisFilter {
   };
   void Regroup(const BoundaryMap& map);
   double Prior(const Slot& slot, std::size_t member) const;
-  // Whether a member may be picked (eligible and not hidden).
+  // Whether a member is old and long enough to be picked, hidden behind
+  // another MAP wall this frame, and so may be picked (eligible, not hidden).
+  bool Eligible(const LineCluster& member) const;
+  bool Hidden(const LineCluster& member) const;
   bool Pickable(const LineCluster& member) const;
   // The MAP pick of each slot (-1: no wall).
   std::vector<int> Picks() const;

@@ -38,10 +38,11 @@ struct LikelihoodOptions {
   // a ceiling point explains its motion exactly, so a floor-tile line at the
   // distance of a row of ceiling-tile corners would win as a wall. Below the
   // horizon every point is on the ground or on a wall. -pi/2 weighs all,
-  // the default: over the default and 12 development sequences, weighing
-  // only points below the horizon (0) lost more walls that only points
-  // above it support than it refuted floor lines (AOS 45.9% vs 52.8% on
-  // the defaults).
+  // the default: weighing only points below the horizon (0) lost more
+  // walls that only points above it support than it refuted floor lines
+  // (all else as now but min_evidence_frames 4: defaults PSM 16.2% vs
+  // 24.8%, AOS 51.9% vs 52.8%; development set PSM 4.8% vs 5.5%, AOS 42.6%
+  // vs 49.6%).
   double min_depression = -1.5707963267948966;
   bool IsValid(std::string* why) const;
 };
