@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace hallway {
 
@@ -45,9 +46,8 @@ void AddInterval(std::vector<Interval>* intervals, Interval in, double gap) {
 BoundaryMap::BoundaryMap(const BoundaryMapOptions& options) : options_(options) {}
 
 const LineCluster* BoundaryMap::Find(int id) const {
-  for (const LineCluster& c : clusters_)
-    if (c.id == id) return &c;
-  return nullptr;
+  const auto it = std::lower_bound(clusters_.begin(), clusters_.end(), id, [](const LineCluster& c, int i) { return c.id < i; });
+  return it != clusters_.end() && it->id == id ? &*it : nullptr;
 }
 
 namespace {
@@ -92,8 +92,8 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   AddInterval(&c.support, {std::min(sa, sb), std::max(sa, sb)}, options_.join_gap);
   // Ends seen inside the image. The candidate runs a -> b along direction()
   // (both have free space on the right), so a is its first end.
-  if (cand.end_inside[0]) c.ends.push_back({sa, false, VerticalRisesAt(frame_evidence, cand.image.a, vertical_join), camera, frame});
-  if (cand.end_inside[1]) c.ends.push_back({sb, true, VerticalRisesAt(frame_evidence, cand.image.b, vertical_join), camera, frame});
+  if (cand.end_inside[0] && VerticalRisesAt(frame_evidence, cand.image.a, vertical_join)) c.ends.push_back({sa, false, camera, frame});
+  if (cand.end_inside[1] && VerticalRisesAt(frame_evidence, cand.image.b, vertical_join)) c.ends.push_back({sb, true, camera, frame});
   c.sightings.push_back({camera, cand.map.midpoint()});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
@@ -128,22 +128,46 @@ void BoundaryMap::Refit(LineCluster& c) const {
 }
 
 std::vector<std::pair<int, int>> BoundaryMap::Add(int frame, const FrameBoundaries& boundaries, double image_scale) {
+  // The clusters by the angle of their free normal, as they were before this
+  // frame, so that a candidate is compared only with clusters of its
+  // direction; those changed this frame are compared as they are now.
+  std::vector<std::pair<double, std::size_t>> by_angle;
+  by_angle.reserve(clusters_.size());
+  for (std::size_t i = 0; i < clusters_.size(); ++i)
+    by_angle.emplace_back(std::atan2(clusters_[i].free_normal.y(), clusters_[i].free_normal.x()), i);
+  std::sort(by_angle.begin(), by_angle.end());
+  std::vector<bool> changed(clusters_.size(), false);
+  std::vector<std::size_t> changed_list;
+  const double cos_angle = std::cos(options_.association_angle);
+  constexpr double kPi = std::numbers::pi;
+  const double window = options_.association_angle + 1e-6;  // the exact test is the dot product below
   for (const BoundaryCandidate& cand : boundaries.candidates) {
     const Vec2 d = (cand.map.b - cand.map.a).normalized();
     const Vec2 n_free = -Perp(d);
     const double tol = options_.association_offset + options_.association_px * cand.metres_per_pixel;
-    LineCluster* best = nullptr;
+    std::size_t best = clusters_.size();
     double best_cost = 1e300;
-    const double cos_angle = std::cos(options_.association_angle);
-    for (LineCluster& c : clusters_) {
-      if (c.free_normal.dot(n_free) < cos_angle) continue;
+    auto consider = [&](std::size_t i) {
+      const LineCluster& c = clusters_[i];
+      if (c.free_normal.dot(n_free) < cos_angle) return;
       const double da = std::abs(c.Distance(cand.map.a)), db = std::abs(c.Distance(cand.map.b));
-      if (da > tol || db > tol) continue;
+      if (da > tol || db > tol) return;
       const double cost = da + db;
-      if (cost < best_cost) best_cost = cost, best = &c;
-    }
+      // The first of equal costs in id order, as a scan by id would find.
+      if (cost < best_cost || (cost == best_cost && c.id < clusters_[best].id)) best_cost = cost, best = i;
+    };
+    auto scan = [&](double lo, double hi) {
+      for (auto it = std::lower_bound(by_angle.begin(), by_angle.end(), std::make_pair(lo, std::size_t{0}));
+           it != by_angle.end() && it->first <= hi; ++it)
+        if (!changed[it->second]) consider(it->second);
+    };
+    const double angle = std::atan2(n_free.y(), n_free.x());
+    scan(angle - window, angle + window);
+    if (angle - window < -kPi) scan(angle - window + 2 * kPi, kPi);
+    if (angle + window > kPi) scan(-kPi, angle + window - 2 * kPi);
+    for (std::size_t i : changed_list) consider(i);
     const double w = CandidateWeight(cand);
-    if (!best) {
+    if (best == clusters_.size()) {
       LineCluster c;
       c.id = next_id_++;
       c.origin = cand.map.midpoint();
@@ -151,18 +175,33 @@ std::vector<std::pair<int, int>> BoundaryMap::Add(int frame, const FrameBoundari
       c.offset = n_free.dot(cand.map.a);
       c.first_frame = frame;
       clusters_.push_back(c);
-      best = &clusters_.back();
+      changed.push_back(false);
     }
-    AddToCluster(*best, cand, boundaries, frame, w, options_.vertical_join_px * image_scale);
+    if (!changed[best]) changed[best] = true, changed_list.push_back(best);
+    AddToCluster(clusters_[best], cand, boundaries, frame, w, options_.vertical_join_px * image_scale);
+    dirty_.push_back(clusters_[best].id);
   }
+  std::sort(dirty_.begin(), dirty_.end());
+  dirty_.erase(std::unique(dirty_.begin(), dirty_.end()), dirty_.end());
   return MergeClusters();
 }
 
 std::vector<std::pair<int, int>> BoundaryMap::MergeClusters() {
   std::vector<std::pair<int, int>> merged;
+  std::vector<int> grown;  // dirty for the next pass
   const double cos_angle = std::cos(options_.merge_angle);
+  auto is_dirty = [&](int id) { return std::binary_search(dirty_.begin(), dirty_.end(), id); };
+  // The index of the first dirty cluster at or after index j.
+  auto next_dirty = [&](std::size_t j) {
+    if (j >= clusters_.size()) return j;
+    for (auto d = std::lower_bound(dirty_.begin(), dirty_.end(), clusters_[j].id); d != dirty_.end(); ++d)
+      if (const LineCluster* c = Find(*d)) return static_cast<std::size_t>(c - clusters_.data());
+    return clusters_.size();
+  };
   for (std::size_t i = 0; i < clusters_.size(); ++i) {
+    bool a_dirty = is_dirty(clusters_[i].id);
     for (std::size_t j = i + 1; j < clusters_.size();) {
+      if (!a_dirty && (j = next_dirty(j)) >= clusters_.size()) break;
       LineCluster& a = clusters_[i];
       LineCluster& b = clusters_[j];
       bool same = a.free_normal.dot(b.free_normal) >= cos_angle && !a.support.empty() && !b.support.empty();
@@ -204,9 +243,14 @@ std::vector<std::pair<int, int>> BoundaryMap::MergeClusters() {
       a.first_frame = std::min(a.first_frame, b.first_frame);
       a.last_frame = std::max(a.last_frame, b.last_frame);
       merged.emplace_back(b.id, a.id);
+      grown.push_back(a.id);
+      a_dirty = true;  // its later pairs see its new state
       clusters_.erase(clusters_.begin() + static_cast<std::ptrdiff_t>(j));
     }
   }
+  std::sort(grown.begin(), grown.end());
+  grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+  dirty_ = std::move(grown);
   return merged;
 }
 

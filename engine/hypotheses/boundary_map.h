@@ -50,12 +50,13 @@ struct Interval {
   double length() const { return hi - lo; }
 };
 
-// A place where boundary evidence of a cluster ended inside the image, and
-// the camera that saw it end there.
+// A place where boundary evidence of a cluster ended inside the image at the
+// foot of a vertical image edge (a wall's end or corner), and the camera that
+// saw it end there. Ends without a vertical edge are not kept: only a wall's
+// own vertical end can make an occluding endpoint (psm_builder.h).
 struct EndSighting {
   double s = 0.0;  // coordinate along the cluster
   bool is_second = false;  // the evidence ended going along direction() (its second end), else its first
-  bool vertical = false;   // a vertical image edge rose from the end in that frame (a wall's end or corner)
   Vec2 camera = Vec2::Zero();
   int frame = 0;
 };
@@ -101,17 +102,24 @@ class BoundaryMap {
   // image_scale: the image width / 965 (pixel options are given at 965 wide).
   std::vector<std::pair<int, int>> Add(int frame, const FrameBoundaries& boundaries, double image_scale = 1.0);
 
+  // Sorted by id (new clusters take the next id; merges keep the order).
   const std::vector<LineCluster>& clusters() const { return clusters_; }
-  const LineCluster* Find(int id) const;
+  const LineCluster* Find(int id) const;  // O(log n)
 
  private:
   void AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const FrameBoundaries& frame_evidence, int frame, double weight,
                     double vertical_join);
   void Refit(LineCluster& c) const;
+  // Merges the pairs of clusters that have become one line. Only pairs with
+  // a dirty member can have become one since the last pass: a pair of
+  // unchanged clusters was compared before, with the same outcome. Dirty:
+  // added to this frame, or grown by a merge in the last pass (after which
+  // some of its pairs were compared with its older state).
   std::vector<std::pair<int, int>> MergeClusters();
 
   BoundaryMapOptions options_;
   std::vector<LineCluster> clusters_;
+  std::vector<int> dirty_;  // ids, sorted
   int next_id_ = 0;
 };
 

@@ -23,6 +23,7 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior)) return fail("filter: log priors must be finite");
   if (!(hidden_fraction >= 0 && hidden_fraction <= 1)) return fail("filter.hidden_fraction must be in [0, 1]");
   if (!(occlusion_margin >= 0 && std::isfinite(occlusion_margin))) return fail("filter.occlusion_margin must be >= 0");
+  if (!(context_radius > 0)) return fail("filter.context_radius must be > 0");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
 }
@@ -45,9 +46,9 @@ int HypothesisFilter::alternatives() const {
 
 namespace {
 
-bool SameSlot(const LineCluster& a, const LineCluster& b, const FilterOptions& o) {
+bool SameSlot(const LineCluster& a, const LineCluster& b, const FilterOptions& o, double cos_slot_angle) {
   if (a.support.empty() || b.support.empty()) return false;
-  if (a.free_normal.dot(b.free_normal) < std::cos(o.slot_angle)) return false;
+  if (a.free_normal.dot(b.free_normal) < cos_slot_angle) return false;
   const double a_lo = a.support.front().lo, a_hi = a.support.back().hi;
   const double b0 = a.Coordinate(b.PointAt(b.support.front().lo)), b1 = a.Coordinate(b.PointAt(b.support.back().hi));
   const double b_lo = std::min(b0, b1), b_hi = std::max(b0, b1);
@@ -55,6 +56,43 @@ bool SameSlot(const LineCluster& a, const LineCluster& b, const FilterOptions& o
   if (overlap < std::min(o.slot_overlap, 0.5 * std::min(a_hi - a_lo, b_hi - b_lo))) return false;
   const double mid = 0.5 * (std::max(a_lo, b_lo) + std::min(a_hi, b_hi));
   return std::abs(b.Distance(a.PointAt(mid))) <= o.slot_offset;
+}
+
+// The axis-aligned box of a cluster's evidence.
+struct Box {
+  Vec2 lo, hi;
+};
+Box EvidenceBox(const LineCluster& c) {
+  const Vec2 p = c.PointAt(c.support.front().lo), q = c.PointAt(c.support.back().hi);
+  return {p.cwiseMin(q), p.cwiseMax(q)};
+}
+
+// Every pair (i, j), i < j, of clusters whose evidence boxes come within
+// `pad` of each other (a sweep). Members of a slot overlap along
+// their lines and lie within slot_offset of each other there (measured to
+// the other's line, whose nearest point lies within slot_offset *
+// sin(slot_angle) of its evidence), so a pad of slot_offset + 1 m misses no
+// pair.
+template <typename Visit>
+void ForNearPairs(const std::vector<const LineCluster*>& clusters, double pad, Visit visit) {
+  std::vector<Box> boxes;
+  boxes.reserve(clusters.size());
+  for (const LineCluster* c : clusters) boxes.push_back(EvidenceBox(*c));
+  // Sweep along the axis the boxes spread most along (a corridor's length).
+  Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
+  for (const Box& b : boxes) lo = lo.cwiseMin(b.lo), hi = hi.cwiseMax(b.hi);
+  const int u = (hi - lo).x() >= (hi - lo).y() ? 0 : 1, v = 1 - u;
+  std::vector<std::size_t> order(clusters.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return boxes[a].lo[u] < boxes[b].lo[u]; });
+  for (std::size_t oi = 0; oi < order.size(); ++oi) {
+    const Box& a = boxes[order[oi]];
+    for (std::size_t oj = oi + 1; oj < order.size() && boxes[order[oj]].lo[u] <= a.hi[u] + pad; ++oj) {
+      const Box& b = boxes[order[oj]];
+      if (b.lo[v] > a.hi[v] + pad || a.lo[v] > b.hi[v] + pad) continue;
+      visit(std::min(order[oi], order[oj]), std::max(order[oi], order[oj]));
+    }
+  }
 }
 
 // How far (m) b's line lies beyond a's, away from free space, at their overlap.
@@ -65,10 +103,10 @@ double Beyond(const LineCluster& a, const LineCluster& b) {
 
 }  // namespace
 
-void HypothesisFilter::Regroup(const BoundaryMap& map) {
+void HypothesisFilter::Regroup(const BoundaryMap& map, const Vec2& camera) {
   std::vector<const LineCluster*> eligible;  // every weighed cluster
   for (const LineCluster& c : map.clusters())
-    if (c.frames >= options_.min_evidence_frames) eligible.push_back(&c);
+    if (c.frames >= options_.min_evidence_frames && !c.support.empty()) eligible.push_back(&c);
   // Connected components of the slot relation (union-find over indices).
   std::vector<std::size_t> parent(eligible.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -76,13 +114,20 @@ void HypothesisFilter::Regroup(const BoundaryMap& map) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  for (std::size_t i = 0; i < eligible.size(); ++i)
-    for (std::size_t j = i + 1; j < eligible.size(); ++j)
-      if (SameSlot(*eligible[i], *eligible[j], options_)) parent[find(i)] = find(j);
-  std::map<std::size_t, Slot> groups;
-  for (std::size_t i = 0; i < eligible.size(); ++i) groups[find(i)].members.push_back(eligible[i]);
+  const double cos_slot_angle = std::cos(options_.slot_angle);
+  ForNearPairs(eligible, options_.slot_offset + 1.0, [&](std::size_t i, std::size_t j) {
+    if (SameSlot(*eligible[i], *eligible[j], options_, cos_slot_angle)) parent[find(i)] = find(j);
+  });
+  // Slots in the order of their first member (eligible is sorted by id).
+  std::map<std::size_t, std::size_t> slot_of_root;
+  std::vector<Slot> groups;
+  for (std::size_t i = 0; i < eligible.size(); ++i) {
+    const auto [it, added] = slot_of_root.emplace(find(i), groups.size());
+    if (added) groups.emplace_back();
+    groups[it->second].members.push_back(eligible[i]);
+  }
   slots_.clear();
-  for (auto& [root, slot] : groups) {
+  for (Slot& slot : groups) {
     std::sort(slot.members.begin(), slot.members.end(), [](const LineCluster* a, const LineCluster* b) { return a->id < b->id; });
     // The preferred member: the foot of the wall by the geometry.
     std::size_t best = 0;
@@ -92,6 +137,11 @@ void HypothesisFilter::Regroup(const BoundaryMap& map) {
       if (prefer) best = k;
     }
     slot.preferred = static_cast<int>(best);
+    for (const LineCluster* m : slot.members) {
+      const Box b = EvidenceBox(*m);
+      slot.member_near.push_back((camera.cwiseMax(b.lo).cwiseMin(b.hi) - camera).norm() <= options_.context_radius);
+      slot.near = slot.near || slot.member_near.back();
+    }
     slots_.push_back(std::move(slot));
   }
 }
@@ -123,6 +173,13 @@ std::vector<int> HypothesisFilter::Picks() const {
   return picks;
 }
 
+std::vector<int> HypothesisFilter::NearPicks() const {
+  std::vector<int> picks = Picks();
+  for (std::size_t i = 0; i < slots_.size(); ++i)
+    if (!slots_[i].near) picks[i] = -1;
+  return picks;
+}
+
 std::vector<int> HypothesisFilter::WallsOf(const std::vector<int>& picks) const {
   std::vector<int> walls;
   for (std::size_t i = 0; i < slots_.size(); ++i)
@@ -132,7 +189,7 @@ std::vector<int> HypothesisFilter::WallsOf(const std::vector<int>& picks) const 
 }
 
 void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<int, int>>& merges, const PinholeIntrinsics& K,
-                            const TrackPairs& pairs) {
+                            const TrackPairs& pairs, const Vec2& camera_now) {
   // 1. Evidence follows merged clusters (the stronger of the two is kept).
   for (const auto& [from, into] : merges) {
     const auto it = evidence_.find(from);
@@ -143,11 +200,11 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
     if (!inserted && std::abs(a) > std::abs(jt->second)) jt->second = a;
   }
   // 2. Slots from the eligible clusters, and what the others hide.
-  Regroup(map);
+  Regroup(map, camera_now);
   FindHidden(map);
-  // 3. Each slot's alternatives against the MAP of the others.
+  // 3. Each near slot's alternatives against the MAP of the other near ones.
   if (!pairs.pairs.empty()) {
-    const std::vector<int> picks = Picks();
+    const std::vector<int> picks = NearPicks();
     const Vec3 c3 = pairs.T_world_before.translation();
     const Vec2 camera(c3.x(), c3.y());
     // Each track's map ray at the earlier frame, and how far it runs before
@@ -169,9 +226,12 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
     const double pad = builder_.corner_snap + 0.1;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
       const Slot& slot = slots_[i];
+      if (!slot.near) continue;
       std::vector<Segment2> extents;
-      for (const LineCluster* m : slot.members)
-        extents.push_back({m->PointAt(m->support.front().lo - pad), m->PointAt(m->support.back().hi + pad)});
+      for (std::size_t k = 0; k < slot.members.size(); ++k) {
+        const LineCluster* m = slot.members[k];
+        if (slot.member_near[k]) extents.push_back({m->PointAt(m->support.front().lo - pad), m->PointAt(m->support.back().hi + pad)});
+      }
       // The tracks whose map ray (up to where it meets the ground) crosses a member.
       TrackPairs relevant;
       relevant.frame_before = pairs.frame_before;
@@ -189,6 +249,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
       alt[i] = -1;
       const double none = TrackLogLikelihood(BuildPsm(map, WallsOf(alt), builder_), K, relevant, likelihood_);
       for (std::size_t k = 0; k < slot.members.size(); ++k) {
+        if (!slot.member_near[k]) continue;
         alt[i] = static_cast<int>(k);
         const double with = TrackLogLikelihood(BuildPsm(map, WallsOf(alt), builder_), K, relevant, likelihood_);
         evidence_[slot.members[k]->id] += likelihood_.tempering * (with - none);
@@ -199,16 +260,24 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
 }
 
 void HypothesisFilter::FindHidden(const BoundaryMap& map) {
-  hidden_.clear();
-  const std::vector<int> picks = Picks();
+  // Near members are tested again; the others keep their last verdict.
+  std::vector<int> kept;
+  for (const Slot& slot : slots_)
+    for (std::size_t k = 0; k < slot.members.size(); ++k)
+      if (!slot.member_near[k] && Hidden(*slot.members[k])) kept.push_back(slot.members[k]->id);
+  std::sort(kept.begin(), kept.end());
+  hidden_ = std::move(kept);
+  const std::vector<int> picks = NearPicks();
   for (std::size_t i = 0; i < slots_.size(); ++i) {
-    // The MAP without this slot: what could hide its members.
+    if (!slots_[i].near) continue;
+    // The near MAP without this slot: what could hide its members.
     std::vector<int> others = picks;
     others[i] = -1;
     const Psm context = BuildPsm(map, WallsOf(others), builder_);
     const PsmRayCaster caster(context);
-    for (const LineCluster* m : slots_[i].members) {
-      if (m->sightings.empty()) continue;
+    for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
+      const LineCluster* m = slots_[i].members[k];
+      if (!slots_[i].member_near[k] || m->sightings.empty()) continue;
       int hidden = 0;
       for (const Sighting& s : m->sightings) {
         const Vec2 ray = s.point - s.camera;

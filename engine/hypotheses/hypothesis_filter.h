@@ -74,6 +74,14 @@ struct FilterOptions {
   // behind another MAP wall by more than occlusion_margin (m).
   double hidden_fraction = 0.5;
   double occlusion_margin = 0.15;
+  // Only clusters with evidence within context_radius (m) of the camera are
+  // weighed and tested for being hidden, against the MAP walls of the
+  // slots near it; a cluster farther away keeps its evidence and its hidden
+  // test until the camera comes back (the boundary evidence reaches 10 m,
+  // so no track of this frame can tell its alternatives apart). This keeps
+  // a frame's work bounded by what is near, not by the length of the
+  // sequence.
+  double context_radius = 20.0;
   // Joint hypotheses reported (the MAP and its nearest rivals).
   int reported_hypotheses = 5;
   bool IsValid(std::string* why) const;
@@ -102,8 +110,10 @@ class HypothesisFilter {
   HypothesisFilter(const FilterOptions& filter = {}, const PsmBuilderOptions& builder = {}, const LikelihoodOptions& likelihood = {});
 
   // One frame: follows the map's merges, regroups the slots, weighs each
-  // slot's alternatives by `pairs` against the MAP of the others.
-  void Step(const BoundaryMap& map, const std::vector<std::pair<int, int>>& merges, const PinholeIntrinsics& K, const TrackPairs& pairs);
+  // slot near `camera` (its map position) by `pairs` against the MAP of
+  // the others near it.
+  void Step(const BoundaryMap& map, const std::vector<std::pair<int, int>>& merges, const PinholeIntrinsics& K, const TrackPairs& pairs,
+            const Vec2& camera);
 
   // The best joint hypotheses, the MAP first.
   const std::vector<Hypothesis>& hypotheses() const { return hypotheses_; }
@@ -122,18 +132,24 @@ class HypothesisFilter {
   struct Slot {
     std::vector<const LineCluster*> members;
     int preferred = -1;  // index into members
+    // Which members have evidence within context_radius of this frame's
+    // camera (a slot along a long wall chains far members too), and whether any.
+    std::vector<bool> member_near;
+    bool near = false;
   };
-  void Regroup(const BoundaryMap& map);
+  void Regroup(const BoundaryMap& map, const Vec2& camera);
   double Prior(const Slot& slot, std::size_t member) const;
   // Whether a member is old and long enough to be picked, hidden behind
   // another MAP wall this frame, and so may be picked (eligible, not hidden).
   bool Eligible(const LineCluster& member) const;
   bool Hidden(const LineCluster& member) const;
   bool Pickable(const LineCluster& member) const;
-  // The MAP pick of each slot (-1: no wall).
+  // The MAP pick of each slot (-1: no wall); NearPicks: of the slots near
+  // the camera only.
   std::vector<int> Picks() const;
+  std::vector<int> NearPicks() const;
   std::vector<int> WallsOf(const std::vector<int>& picks) const;
-  // Marks the members hidden behind other walls of the MAP.
+  // Marks the members of near slots hidden behind other near walls of the MAP.
   void FindHidden(const BoundaryMap& map);
   void Report(const BoundaryMap& map);
 
@@ -142,7 +158,7 @@ class HypothesisFilter {
   LikelihoodOptions likelihood_;
   std::map<int, double> evidence_;  // cluster id -> A_c
   std::vector<Slot> slots_;
-  std::vector<int> hidden_;  // cluster ids hidden this frame, sorted
+  std::vector<int> hidden_;  // cluster ids hidden (as last tested), sorted
   std::vector<Hypothesis> hypotheses_;
   Psm best_psm_;
 };

@@ -128,7 +128,7 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
         const Vec2 x = c.PointAt(e.s);
         bool behind = false;
         for (const EndSighting& s : c.ends) {
-          if (s.is_second != second || !s.vertical || std::abs(s.s - e.s) > o.end_sighting_tolerance) continue;
+          if (s.is_second != second || std::abs(s.s - e.s) > o.end_sighting_tolerance) continue;
           const Vec2 q = x + o.behind_probe * outward;
           const Vec2 ray = q - s.camera;
           const double dist = ray.norm();

@@ -107,12 +107,6 @@ TEST(EngineStages, TrackLikelihoodPrefersTheTruthToLessOrMovedWalls) {
   EXPECT_GT(truth, shifted + 20) << "truth " << truth << " walls moved 0.3 m " << shifted;
 }
 
-}  // namespace
-}  // namespace hallway
-
-namespace hallway {
-namespace {
-
 // The filter on a hand-made alternative: a boundary line laid across the
 // corridor 3 m ahead, where the rendered floor runs on. Its prior says
 // "wall" (boundary evidence is evidence of a wall); the tracks on the floor
@@ -140,7 +134,8 @@ TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
     b.candidates.push_back(fake);
     const auto merges = map.Add(f.frame.index, b, run.K.width / 965.0);
     poses.emplace_back(f.frame.index, f.frame.T_world_camera);
-    filter.Step(map, merges, run.K, PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap));
+    const Vec3 camera = f.frame.T_world_camera.translation();
+    filter.Step(map, merges, run.K, PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap), Vec2(camera.x(), camera.y()));
   }
   for (const LineCluster& c : map.clusters())
     if (c.Distance(ahead) < 0.05 && std::abs(c.direction().dot(across)) > 0.99) fake_id = c.id;
@@ -149,6 +144,42 @@ TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
       << "the tracks beyond the line must outweigh its prior";
   for (const Wall& w : filter.BestPsm().walls) EXPECT_NE(w.id, fake_id);
   EXPECT_GE(filter.BestPsm().walls.size(), 2u) << "the corridor's walls stay";
+}
+
+// A frame's work is bounded by what is near: clusters farther than
+// context_radius from the camera are not weighed (their evidence stays as it
+// was) while near ones are.
+TEST(EngineStages, FilterWeighsOnlyClustersNearTheCamera) {
+  const testing::RenderedRun run = testing::RenderDefaultWorld("T", 30, 10, 1);
+  BoundaryMap map;
+  HypothesisFilter filter;
+  PointTracker tracker;
+  const LikelihoodOptions likelihood;
+  std::deque<std::pair<int, Isometry3>> poses;
+  TrackPairs last;
+  Vec2 camera_last = Vec2::Zero();
+  for (const auto& f : run.frames) {
+    const cv::Mat gray = Gray(f.frame.image);
+    tracker.Update(f.frame.index, gray);
+    const auto merges = map.Add(f.frame.index, ExtractBoundaries(DetectLineSegments(gray), run.K, f.frame.T_world_camera), run.K.width / 965.0);
+    poses.emplace_back(f.frame.index, f.frame.T_world_camera);
+    last = PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap);
+    const Vec3 camera = f.frame.T_world_camera.translation();
+    camera_last = Vec2(camera.x(), camera.y());
+    filter.Step(map, merges, run.K, last, camera_last);
+  }
+  ASSERT_FALSE(last.pairs.empty());
+  std::vector<double> before;
+  for (const LineCluster& c : map.clusters()) before.push_back(filter.Evidence(c.id));
+  HypothesisFilter far = filter, near = filter;
+  far.Step(map, {}, run.K, last, camera_last + Vec2(1000, 0));
+  near.Step(map, {}, run.K, last, camera_last);
+  int changed = 0;
+  for (std::size_t i = 0; i < map.clusters().size(); ++i) {
+    EXPECT_EQ(far.Evidence(map.clusters()[i].id), before[i]) << "cluster " << map.clusters()[i].id;
+    changed += near.Evidence(map.clusters()[i].id) != before[i];
+  }
+  EXPECT_GT(changed, 0) << "near the camera the same tracks weigh clusters";
 }
 
 }  // namespace

@@ -1,0 +1,92 @@
+#include "engine/hypotheses/boundary_map.h"
+
+#include <gtest/gtest.h>
+
+namespace hallway {
+namespace {
+
+// A candidate from map point a to b (free space on its right), seen whole.
+BoundaryCandidate Candidate(Vec2 a, Vec2 b) {
+  BoundaryCandidate c;
+  c.map = {a, b};
+  c.range = 1.0;
+  c.metres_per_pixel = 0.01;
+  return c;
+}
+
+FrameBoundaries Frame(std::vector<BoundaryCandidate> candidates) {
+  FrameBoundaries f;
+  f.candidates = std::move(candidates);
+  return f;
+}
+
+TEST(EngineBoundaryMap, PiecesOfOneLineSeenInTwoFramesAreOneCluster) {
+  BoundaryMap map;
+  map.Add(0, Frame({Candidate({0, 1}, {2, 1})}));
+  const auto merges = map.Add(1, Frame({Candidate({1.5, 1.01}, {4, 1.01})}));
+  EXPECT_TRUE(merges.empty()) << "the second piece joins the cluster directly";
+  ASSERT_EQ(map.clusters().size(), 1u);
+  const LineCluster& c = map.clusters().front();
+  EXPECT_EQ(c.frames, 2);
+  ASSERT_EQ(c.support.size(), 1u);
+  EXPECT_NEAR(c.support.front().length(), 4.0, 0.02);
+  EXPECT_NEAR(c.Distance({0, 0}), 1.0, 0.02) << "free space (the camera's side) is on the positive side";
+}
+
+TEST(EngineBoundaryMap, AParallelLineBehindAndTheOppositeSideAreClustersOfTheirOwn) {
+  BoundaryMap map;
+  map.Add(0, Frame({Candidate({0, 1}, {2, 1}), Candidate({0, 1.3}, {2, 1.3}), Candidate({2, 1.1}, {0, 1.1})}));
+  EXPECT_EQ(map.clusters().size(), 3u) << "0.3 m behind, and free space on the other side, are other lines";
+}
+
+// Free normals at angles just either side of +-pi are 0.02 rad apart: the
+// association must see them as neighbours, not as 2 pi apart.
+TEST(EngineBoundaryMap, DirectionsEitherSideOfPiAssociate) {
+  BoundaryMap map;
+  map.Add(0, Frame({Candidate({1.0, 2}, {1.02, 0})}));  // free normal angle -pi + 0.01
+  const auto merges = map.Add(1, Frame({Candidate({1.02, 2}, {1.0, 0})}));  // +pi - 0.01
+  EXPECT_TRUE(merges.empty()) << "joined at once, not made a cluster and merged after";
+  EXPECT_EQ(map.clusters().size(), 1u);
+}
+
+TEST(EngineBoundaryMap, ClustersAreFoundById) {
+  BoundaryMap map;
+  map.Add(0, Frame({Candidate({0, 1}, {2, 1}), Candidate({0, 3}, {2, 3}), Candidate({0, 5}, {2, 5})}));
+  ASSERT_EQ(map.clusters().size(), 3u);
+  for (std::size_t i = 1; i < map.clusters().size(); ++i) EXPECT_LT(map.clusters()[i - 1].id, map.clusters()[i].id);
+  for (const LineCluster& c : map.clusters()) EXPECT_EQ(map.Find(c.id), &c);
+  EXPECT_EQ(map.Find(99), nullptr);
+  EXPECT_EQ(map.Find(-1), nullptr);
+}
+
+// Only an end at the foot of a vertical image edge can be a wall's own end.
+TEST(EngineBoundaryMap, EndsAreKeptWhereAVerticalEdgeRises) {
+  BoundaryCandidate c = Candidate({0, 1}, {2, 1});
+  c.end_inside[0] = c.end_inside[1] = true;
+  c.image = {{100, 300}, {400, 320}};
+  VerticalEdge v;
+  v.image = {{401, 150}, {402, 321}};  // its lower end at the candidate's end b
+  FrameBoundaries f = Frame({c});
+  f.verticals.push_back(v);
+  BoundaryMap map;
+  map.Add(0, f);
+  ASSERT_EQ(map.clusters().size(), 1u);
+  const LineCluster& cluster = map.clusters().front();
+  ASSERT_EQ(cluster.ends.size(), 1u) << "end a has no vertical edge";
+  EXPECT_TRUE(cluster.ends.front().is_second);
+  EXPECT_NEAR(cluster.ends.front().s, cluster.Coordinate({2, 1}), 1e-9);
+}
+
+TEST(EngineBoundaryMap, IntervalsJoinAcrossSmallGaps) {
+  std::vector<Interval> v;
+  AddInterval(&v, {0, 1}, 0.3);
+  AddInterval(&v, {2, 3}, 0.3);
+  ASSERT_EQ(v.size(), 2u);
+  AddInterval(&v, {1.2, 1.8}, 0.3);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_DOUBLE_EQ(v.front().lo, 0);
+  EXPECT_DOUBLE_EQ(v.front().hi, 3);
+}
+
+}  // namespace
+}  // namespace hallway
