@@ -12,6 +12,8 @@
 #include "engine/geometry/back_projection.h"
 #include "engine/hypotheses/hypothesis_filter.h"
 #include "engine/hypotheses/track_likelihood.h"
+#include "engine/hypotheses/wall_refiner.h"
+#include "engine/geometry/psm_ray_caster.h"
 #include "engine/vision/boundary_evidence.h"
 #include "engine/vision/line_segments.h"
 #include "engine/vision/point_tracker.h"
@@ -105,6 +107,49 @@ TEST(EngineStages, TrackLikelihoodPrefersTheTruthToLessOrMovedWalls) {
   const double shifted = TrackLogLikelihood(moved, run.K, pairs, o);
   EXPECT_GT(truth, empty + 20) << "truth " << truth << " empty " << empty;
   EXPECT_GT(truth, shifted + 20) << "truth " << truth << " walls moved 0.3 m " << shifted;
+}
+
+// The quantitative refinement: the wall most tracks lie on, moved 0.2 m
+// (either way) or turned 1.5 degrees, is put back by the tracks alone.
+TEST(EngineStages, RefinementRecoversAWallMovedBy20cm) {
+  const testing::RenderedRun run = testing::RenderDefaultWorld("T", 30, 13, 1);
+  PointTracker tracker;
+  const LikelihoodOptions likelihood;
+  std::deque<std::pair<int, Isometry3>> poses;
+  std::vector<TrackPairs> window;  // each frame's pairs with the frame 4 before
+  for (const auto& f : run.frames) {
+    tracker.Update(f.frame.index, Gray(f.frame.image));
+    poses.emplace_back(f.frame.index, f.frame.T_world_camera);
+    TrackPairs p = PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap);
+    if (!p.pairs.empty()) window.push_back(std::move(p));
+  }
+  ASSERT_GE(window.size(), 8u);
+  // The wall most tracks lie on, and the points of it they see.
+  std::vector<std::vector<Vec2>> seen(run.truth.walls.size());
+  const PsmRayCaster caster(run.truth);
+  for (const TrackPairs& pairs : window)
+    for (const TrackPair& p : pairs.pairs)
+      if (const PixelSurface s = caster.SurfaceAt(run.K, pairs.T_world_before, p.uv_before); s.kind == PixelSurface::Kind::kWall)
+        seen[static_cast<std::size_t>(s.wall)].push_back(s.p_world.head<2>());
+  const std::size_t wall = static_cast<std::size_t>(
+      std::max_element(seen.begin(), seen.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); }) - seen.begin());
+  ASSERT_GT(seen[wall].size(), 100u);
+  // Where the tracks see it the wall is put back within 5 cm (measured: 4.1
+  // cm after either shift, 4.5 after the turn: at 482 px wide the tracks'
+  // own optimum lies there, 13 frames at 10 Hz); its far part, which they
+  // do not see, is not asked for.
+  auto error_where_seen = [&](const Psm& psm) {
+    std::vector<double> e;
+    for (const Vec2& p : seen[wall]) e.push_back(std::abs(psm.walls[wall].line.SignedDistance(p)));
+    return Median(e);
+  };
+  for (const auto& [shift, turn] : {std::pair{0.2, 0.0}, {-0.2, 0.0}, {0.0, 0.026}}) {
+    const Psm moved = MoveWall(run.truth, wall, shift, turn);
+    ASSERT_GT(error_where_seen(moved), 0.05);
+    const RefinedWall r = RefineWall(moved, wall, run.K, window, likelihood);
+    EXPECT_LT(error_where_seen(r.psm), 0.05) << "moved " << shift << " m, turned " << turn << " rad";
+    EXPECT_GT(r.gain, 0);
+  }
 }
 
 // The filter on a hand-made alternative: a boundary line laid across the
