@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "engine/core/error.h"
 #include "engine/geometry/convex.h"
@@ -77,6 +78,36 @@ bool ScoreOptions::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+
+// Whether estimated wall e matches truth wall t within the tolerances; the
+// cost of the match (normalised angle + offset).
+std::optional<double> MatchCost(const ClippedWall& t, const ClippedWall& e, const ScoreOptions& o, double* angle_out = nullptr,
+                                double* offset_out = nullptr) {
+  const Vec2 mid = 0.5 * (t.segments.front().p[0] + t.segments.back().p[1]);
+  const double angle = AngleBetween(t.free_normal, e.free_normal);
+  if (angle > o.angle_tolerance) return std::nullopt;
+  const double offset = std::abs(e.line.SignedDistance(mid));
+  if (offset > o.offset_tolerance) return std::nullopt;
+  if (angle_out) *angle_out = angle;
+  if (offset_out) *offset_out = offset;
+  return angle / o.angle_tolerance + offset / o.offset_tolerance;
+}
+
+}  // namespace
+
+Coverage CoverTruthWalls(const Psm& candidates, const Psm& truth, const std::vector<Vec2>& region, const ScoreOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) ThrowInputError("score", why);
+  const std::vector<ClippedWall> t = Clip(truth, region, o.endpoint_tolerance);
+  const std::vector<ClippedWall> e = Clip(candidates, region, o.endpoint_tolerance);
+  Coverage c;
+  c.truth_walls = static_cast<int>(t.size());
+  for (const ClippedWall& tw : t)
+    c.covered += std::any_of(e.begin(), e.end(), [&](const ClippedWall& ew) { return MatchCost(tw, ew, o).has_value(); });
+  return c;
+}
+
 PsmScore ScorePsm(const Psm& estimate, const Psm& truth, const std::vector<Vec2>& region, const ScoreOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) ThrowInputError("score", why);
@@ -92,16 +123,11 @@ PsmScore ScorePsm(const Psm& estimate, const Psm& truth, const std::vector<Vec2>
     double angle, offset, cost;
   };
   std::vector<Pair> pairs;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const Vec2 mid = 0.5 * (t[i].segments.front().p[0] + t[i].segments.back().p[1]);
+  for (std::size_t i = 0; i < t.size(); ++i)
     for (std::size_t j = 0; j < e.size(); ++j) {
-      const double angle = AngleBetween(t[i].free_normal, e[j].free_normal);
-      if (angle > o.angle_tolerance) continue;
-      const double offset = std::abs(e[j].line.SignedDistance(mid));
-      if (offset > o.offset_tolerance) continue;
-      pairs.push_back({i, j, angle, offset, angle / o.angle_tolerance + offset / o.offset_tolerance});
+      double angle = 0, offset = 0;
+      if (const auto cost = MatchCost(t[i], e[j], o, &angle, &offset)) pairs.push_back({i, j, angle, offset, *cost});
     }
-  }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
   std::vector<int> t_match(t.size(), -1), e_match(e.size(), -1);
   std::vector<const Pair*> chosen;

@@ -77,6 +77,17 @@ struct SequenceScore {
 };
 
 PsmScore ScorePsm(const Psm& estimate, const Psm& truth, const std::vector<Vec2>& region, const ScoreOptions& options = {});
+
+// How many of the truth's walls inside the region some wall of `candidates`
+// matches (the same free side, angle and offset tolerances as ScorePsm; one
+// candidate may match several): whether an engine's hypothesis set holds the
+// truth's walls at all, whichever hypothesis it then picks.
+struct Coverage {
+  int truth_walls = 0;
+  int covered = 0;
+  bool complete() const { return covered == truth_walls; }
+};
+Coverage CoverTruthWalls(const Psm& candidates, const Psm& truth, const std::vector<Vec2>& region, const ScoreOptions& options = {});
 AosScore ScoreAos(const Aos& estimate, const Aos& truth, const ScoreOptions& options = {});
 // Fills the summary fields from the frames.
 SequenceScore Summarize(std::vector<FrameScore> frames);

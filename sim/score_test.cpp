@@ -199,5 +199,28 @@ TEST(SimRegion, IsTheVisionConeDilatedByFourMetres) {
   EXPECT_TRUE(InConvexPolygon(5.0 * UnitVector(a) + 3.9 * normal, region));
 }
 
+// The hypothesis set's coverage: a set holds a truth wall when one of its
+// walls matches it (one may match several); extra walls cost nothing, a
+// missing or moved one is counted.
+TEST(SimScore, CoverageCountsTheTruthWallsASetHolds) {
+  const Fixture f = MainCorridorView();
+  const Coverage all = CoverTruthWalls(f.truth, f.truth, f.region);
+  ASSERT_GE(all.truth_walls, 3);
+  EXPECT_TRUE(all.complete());
+  Psm more = f.truth;
+  Wall extra = f.truth.walls.front();
+  extra.id = 99;
+  for (WallSegment& s : extra.segments) s.first.p += 0.5 * s.free_normal(), s.second.p += 0.5 * s.free_normal();
+  extra.line.d += 0.5 * (extra.line.normal().dot(extra.segments.front().free_normal()));
+  more.walls.push_back(extra);
+  EXPECT_TRUE(CoverTruthWalls(more, f.truth, f.region).complete()) << "an extra alternative costs nothing";
+  Psm fewer = f.truth;
+  fewer.walls.erase(fewer.walls.begin());
+  const Coverage c = CoverTruthWalls(fewer, f.truth, f.region);
+  EXPECT_EQ(c.covered, all.truth_walls - 1);
+  EXPECT_FALSE(c.complete());
+  EXPECT_EQ(CoverTruthWalls(Psm{}, f.truth, f.region).covered, 0);
+}
+
 }  // namespace
 }  // namespace hallway

@@ -22,7 +22,7 @@ Json ToJson(const Estimate& e) {
   for (const HypothesisSummary& h : e.top)
     top.push_back({{"flipped_cluster", h.flipped_cluster}, {"log_posterior", h.log_posterior}, {"probability", h.probability}, {"walls", h.walls}});
   j["posterior"] = {{"slots", e.slots}, {"alternatives", e.alternatives}, {"hypotheses", e.hypotheses}, {"map_probability", e.map_probability},
-                    {"top", top}};
+                    {"top", top}, {"hypothesis_set", ToJson(e.hypothesis_set)}};
   j["features"] = {{"tracks", e.tracks}, {"segments", e.segments}, {"boundary_candidates", e.boundary_candidates}, {"clusters", e.clusters}};
   return j;
 }
@@ -33,6 +33,8 @@ EstimateModels EstimateModelsFromJson(const JsonReader& r) {
   m.frame = static_cast<int>(r.At("frame").Int());
   m.psm = PsmFromJson(r.At("psm"));
   m.aos = AosFromJson(r.At("aos"));
+  if (const auto p = r.Find("posterior"))
+    if (const auto set = p->Find("hypothesis_set")) m.hypothesis_set = PsmFromJson(*set);
   return m;
 }
 

@@ -118,6 +118,7 @@ Estimate PsmEstimator::Step(const EngineFrame& frame) {
     const Hypothesis& h = filter_.hypotheses()[i];
     e.top.push_back({h.flipped_cluster, h.log_posterior, p[i], h.walls});
   }
+  e.hypothesis_set = filter_.HypothesisSet(map_);
   e.state = e.psm.walls.empty() ? EstimatorState::kNoModelYet : EstimatorState::kOk;
   return e;
 }

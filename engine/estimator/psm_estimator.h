@@ -51,6 +51,7 @@ struct Estimate {
   int hypotheses = 0;    // joint hypotheses reported
   double map_probability = 1.0;
   std::vector<HypothesisSummary> top;  // best first
+  Psm hypothesis_set;  // every wall some hypothesis near the camera may pick (HypothesisFilter::HypothesisSet)
   int tracks = 0;
   int segments = 0;
   int boundary_candidates = 0;

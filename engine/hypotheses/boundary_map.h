@@ -33,7 +33,13 @@ struct BoundaryMapOptions {
   double association_px = 0.0;
   // A vertical edge whose lower end lies within this many pixels (at 965
   // wide) of a candidate's end marks that end as a wall's vertical edge.
-  double vertical_join_px = 8.0;
+  // LSD stops a corner's vertical short of the floor line (the skirting,
+  // the corner's shading), so a tight join misses most real ends and types
+  // them indefinite. Measured over the default and 20 development
+  // sequences (6,276 frames), 8 / 20 / 30 / 45 / 60: AOS 53.4 / 58.5 /
+  // 63.8 / 66.3 / 65.6%, PSM 16.6 / 16.6 / 16.5 / 16.5 / 15.6%; 45 is best
+  // on AOS in both sets without the PSM loss of 60 on the defaults.
+  double vertical_join_px = 45.0;
   // Evidence intervals of a cluster closer than this (m) along the line join.
   double join_gap = 0.3;
   // Two clusters whose lines are this close (rad, m) and whose evidence

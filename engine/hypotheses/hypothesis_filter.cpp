@@ -356,6 +356,16 @@ std::vector<ClusterVerdict> HypothesisFilter::Explain() const {
   return out;
 }
 
+Psm HypothesisFilter::HypothesisSet(const BoundaryMap& map) const {
+  Psm set;
+  for (const Slot& s : slots_)
+    for (std::size_t k = 0; k < s.members.size(); ++k)
+      if (s.member_near[k] && Pickable(*s.members[k]))
+        for (Wall& w : BuildPsm(map, {s.members[k]->id}, builder_).walls) set.walls.push_back(std::move(w));
+  std::sort(set.walls.begin(), set.walls.end(), [](const Wall& a, const Wall& b) { return a.id < b.id; });
+  return set;
+}
+
 std::vector<double> HypothesisFilter::Probabilities() const {
   std::vector<double> p;
   double sum = 0;

@@ -127,6 +127,10 @@ class HypothesisFilter {
   double Evidence(int cluster) const;
   // Every weighed cluster's standing, by slot.
   std::vector<ClusterVerdict> Explain() const;
+  // The hypothesis set near the camera as walls: every wall some hypothesis
+  // may pick (each pickable member of a near slot, as BuildPsm draws it
+  // alone), so that a scorer can ask whether the set holds the truth's walls.
+  Psm HypothesisSet(const BoundaryMap& map) const;
 
  private:
   struct Slot {

@@ -225,6 +225,12 @@ TEST(EngineStages, FilterWeighsOnlyClustersNearTheCamera) {
     changed += near.Evidence(map.clusters()[i].id) != before[i];
   }
   EXPECT_GT(changed, 0) << "near the camera the same tracks weigh clusters";
+  // The hypothesis set near the camera holds every wall of the MAP, and more.
+  const Psm set = filter.HypothesisSet(map);
+  EXPECT_FALSE(ValidatePsm(set));
+  for (const Wall& w : filter.BestPsm().walls)
+    EXPECT_TRUE(std::any_of(set.walls.begin(), set.walls.end(), [&](const Wall& s) { return s.id == w.id; })) << "wall " << w.id;
+  EXPECT_GT(set.walls.size(), filter.BestPsm().walls.size());
 }
 
 }  // namespace

@@ -109,6 +109,7 @@ std::string EvalSummary::OneLine() const {
   std::snprintf(b, sizeof b, "PSM %s  AOS %s  AOS|PSM wrong %s (seed: 92.18%%, 73.72%%)  angle %.2f deg  offset %.3f m  endpoint %.3f m  (%d frames)",
                 Percent(psm_correct).c_str(), Percent(aos_correct).c_str(), Percent(aos_correct_when_psm_wrong).c_str(),
                 median_angle_error * 180.0 / 3.14159265358979323846, median_offset_error, median_endpoint_error, frames);
+  if (hypothesis_set_frames > 0) return std::string(b) + "  hypothesis set holds the truth " + Percent(hypothesis_set_complete);
   return b;
 }
 
@@ -116,6 +117,7 @@ namespace {
 
 struct Pooled {
   int frames = 0, psm_ok = 0, aos_ok = 0, psm_wrong = 0, aos_ok_psm_wrong = 0;
+  int set_frames = 0, set_complete = 0, set_truth_walls = 0, set_covered = 0;
   std::vector<double> angle, offset, endpoint;
   EvalSummary Summary() const {
     EvalSummary s;
@@ -127,6 +129,9 @@ struct Pooled {
     s.median_angle_error = Median(angle);
     s.median_offset_error = Median(offset);
     s.median_endpoint_error = Median(endpoint);
+    s.hypothesis_set_frames = set_frames;
+    s.hypothesis_set_complete = set_frames ? static_cast<double>(set_complete) / set_frames : std::nan("");
+    s.hypothesis_set_walls = set_truth_walls ? static_cast<double>(set_covered) / set_truth_walls : std::nan("");
     return s;
   }
 };
@@ -149,6 +154,15 @@ EvalSummary EvaluateRun(const std::filesystem::path& sequence, const std::filesy
     f.frame = i;
     f.psm = ScorePsm(est.psm, truth->psm, truth->region, options);
     f.aos = ScoreAos(est.aos, truth->aos, options);
+    if (est.hypothesis_set) {
+      const Coverage c = CoverTruthWalls(*est.hypothesis_set, truth->psm, truth->region, options);
+      if (c.truth_walls > 0) {
+        ++pool.set_frames;
+        pool.set_complete += c.complete();
+        pool.set_truth_walls += c.truth_walls;
+        pool.set_covered += c.covered;
+      }
+    }
     ++pool.frames;
     pool.psm_ok += f.psm.correct;
     pool.aos_ok += f.aos.correct;
@@ -170,6 +184,9 @@ EvalSummary EvaluateRun(const std::filesystem::path& sequence, const std::filesy
                      {"median_angle_error", summary.median_angle_error},
                      {"median_offset_error", summary.median_offset_error},
                      {"median_endpoint_error", summary.median_endpoint_error},
+                     {"hypothesis_set_frames", summary.hypothesis_set_frames},
+                     {"hypothesis_set_complete", std::isnan(summary.hypothesis_set_complete) ? Json(nullptr) : Json(summary.hypothesis_set_complete)},
+                     {"hypothesis_set_walls", std::isnan(summary.hypothesis_set_walls) ? Json(nullptr) : Json(summary.hypothesis_set_walls)},
                      {"seed_psm_correct", 0.9218},
                      {"seed_aos_correct_when_psm_wrong", 0.7372}};
   WriteJsonFile(out ? *out : run / "score.json", doc);
@@ -179,10 +196,15 @@ EvalSummary EvaluateRun(const std::filesystem::path& sequence, const std::filesy
 EvalSummary Pool(const std::vector<EvalSummary>& parts) {
   // Medians cannot be pooled exactly from medians; frame-weighted means of them are reported.
   EvalSummary s;
-  double psm = 0, aos = 0, aos_w = 0, angle = 0, offset = 0, endpoint = 0;
+  double psm = 0, aos = 0, aos_w = 0, angle = 0, offset = 0, endpoint = 0, set_complete = 0, set_walls = 0;
   int wrong = 0, nm = 0;
   for (const EvalSummary& p : parts) {
     s.frames += p.frames;
+    if (p.hypothesis_set_frames > 0) {
+      s.hypothesis_set_frames += p.hypothesis_set_frames;
+      set_complete += p.hypothesis_set_complete * p.hypothesis_set_frames;
+      set_walls += p.hypothesis_set_walls * p.hypothesis_set_frames;
+    }
     psm += p.psm_correct * p.frames;
     aos += p.aos_correct * p.frames;
     if (p.psm_wrong_frames > 0) aos_w += p.aos_correct_when_psm_wrong * p.psm_wrong_frames;
@@ -201,6 +223,8 @@ EvalSummary Pool(const std::vector<EvalSummary>& parts) {
   s.median_angle_error = nm ? angle / nm : std::nan("");
   s.median_offset_error = nm ? offset / nm : std::nan("");
   s.median_endpoint_error = nm ? endpoint / nm : std::nan("");
+  s.hypothesis_set_complete = s.hypothesis_set_frames ? set_complete / s.hypothesis_set_frames : std::nan("");
+  s.hypothesis_set_walls = s.hypothesis_set_frames ? set_walls / s.hypothesis_set_frames : std::nan("");
   return s;
 }
 

@@ -47,7 +47,15 @@ struct EvalSummary {
   double median_angle_error = 0.0;     // rad
   double median_offset_error = 0.0;    // m
   double median_endpoint_error = 0.0;  // m
-  // "PSM 91.2%  AOS 95.0%  AOS|PSM wrong 80.0% (seed: 92.18%, 73.72%)  angle 0.8 deg  offset 0.04 m  endpoint 0.10 m"
+  // Among frames with truth walls in view whose estimate holds its
+  // hypothesis set: the fraction whose set holds every truth wall
+  // (CoverTruthWalls; NaN when no frame does), and the fraction of truth
+  // walls it holds.
+  int hypothesis_set_frames = 0;
+  double hypothesis_set_complete = 0.0;
+  double hypothesis_set_walls = 0.0;
+  // "PSM 91.2%  AOS 95.0%  AOS|PSM wrong 80.0% (seed: 92.18%, 73.72%)  angle 0.8 deg  offset 0.04 m  endpoint 0.10 m
+  //  (300 frames)  hypothesis set holds the truth 97.0%"
   std::string OneLine() const;
 };
 
