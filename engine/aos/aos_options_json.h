@@ -21,6 +21,10 @@ inline constexpr auto kAosOptionFields = [](auto& o, auto&& field) {
   field("max_gateway_length", o.max_gateway_length);
   field("corner_tolerance", o.corner_tolerance);
   field("epsilon", o.epsilon);
+  field("frontier_min_side", o.frontier_min_side);
+  field("edge_on_tolerance", o.edge_on_tolerance);
+  field("exit_min_tangent", o.exit_min_tangent);
+  field("pocket_inset", o.pocket_inset);
 };
 
 Json ToJson(const AosOptions& options);

@@ -1,21 +1,26 @@
 #pragma once
 // Extracting the Action Opportunity Star from a Planar Semantic Model (seed
-// section 3). ExtractAos is a pure function of (psm, robot, options):
-//  1. gateways anchored at PSM endpoints near the robot, along the free
-//     directions parallel and perpendicular to the endpoint's wall; p2 across
-//     an opening of the same wall, or where the ray first meets a wall end or
-//     a perpendicular wall (a first meeting with an oblique wall means the
-//     gateway would cross it: not in free space); undetermined if nothing;
-//     plus frontiers between indefinite endpoints facing each other;
-//  2. narrow gateways, near-duplicates and rays that reach an observed
-//     gateway before any wall removed; of the rest, those the
-//     robot sees without crossing a wall or another gateway are kept (the
-//     gateways that bound the robot's region of free space);
-//  3. types from the anchor type, p2 and the robot's side;
-//  4. exiting opportunities from the arcs of the field's circle that no
-//     wall segment or gateway explains (computed exactly, not sampled);
-//  5. paths by the similarity of eq. 6 (mutual single matches only), an
-//     unnavigable opportunity opposite every lone one, CCW order by psi.
+// section 3). ExtractAos is a pure function of (psm, robot, options), a
+// sequence of the steps below, each a function of its own under engine/aos/
+// with the number docs/aos.md gives it:
+//  1. the field of interest and the walls (aos_scene.h);
+//  2. gateways anchored at the Psm's endpoints in the field, along the free
+//     directions across and past the end of each endpoint's wall, plus
+//     frontiers between indefinite endpoints facing each other;
+//  3. p2 where the gateway ray first meets a wall end or a perpendicular
+//     wall (undetermined when it meets nothing), narrow gateways dropped;
+//  4. types from the anchor type, p2 and the robot's side
+//     (anchored_gateways.h);
+//  5. one way found twice keeps one gateway; rays through a region whose
+//     whole boundary is known are dropped (similar_gateways.h);
+//  6. crossing gateways, then the gateways the robot sees: the boundary of
+//     its region of free space (robot_region.h);
+//  7. exiting opportunities from the arcs of the field's circle that no
+//     wall segment or gateway explains, computed exactly
+//     (exiting_gateways.h);
+//  8. paths by eq. 6 (the unambiguous match), an unnavigable opportunity
+//     opposite every lone one;
+//  9. the counter-clockwise order by psi (aos_paths.h).
 // docs/aos.md explains every choice and its default.
 //
 // Frames: psm, robot and the result are on the world map (psi is a world
@@ -78,6 +83,30 @@ struct AosOptions {
 
   // Geometric tolerance (m) for "on", "touching" and parallel tests.
   double epsilon = 1e-6;
+
+  // Step 2: a frontier between two indefinite endpoints needs at least one
+  // of their walls to leave its line by this much (the sine of the angle,
+  // 0.05: about 3 degrees): a wall along the line says nothing about which
+  // side is observed, and estimated walls are a few degrees off.
+  double frontier_min_side = 0.05;
+
+  // Step 6: the robot within this distance (m) of a gateway's line, past
+  // its end, sees it edge-on: the sight line only grazes the corner it hangs
+  // on, and it bounds no region of the robot's. 1 mm: ten corner
+  // tolerances, far below any gateway's width.
+  double edge_on_tolerance = 1e-3;
+
+  // Step 7: an exiting gateway leaves its element into the arc; when the
+  // cosine between its direction and the circle's tangent into the arc is
+  // below this (0.1: within about 6 degrees of pointing at the robot), the
+  // element points at the robot and gives no way out.
+  double exit_min_tangent = 0.1;
+
+  // Step 7: a pocket (an end wall just beyond an exiting gateway) is tested
+  // by rays from the gateway's centre and from its ends moved this far (m)
+  // inwards, so a ray from an end does not start on the wall it hangs on.
+  // 1 mm: ten corner tolerances.
+  double pocket_inset = 1e-3;
 
   bool IsValid(std::string* why) const;
   bool operator==(const AosOptions&) const = default;

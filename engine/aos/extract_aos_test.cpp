@@ -11,44 +11,19 @@
 #include "engine/core/error.h"
 #include "engine/model/model_json.h"
 #include "tests/testing/aos_checks.h"
+#include "tests/testing/aos_models.h"
 
 namespace hallway {
 namespace {
 
 using testing::ExpectAosInvariants;
 using testing::PsmFromPolygon;
+using namespace testing::aos_models;
 constexpr double kPi = std::numbers::pi;
-constexpr double h = 1.0;   // half width of every corridor here
-constexpr double L = 20.0;  // arm length
+constexpr double h = kHalfWidth;
+constexpr double L = kArmLength;
 
 using OT = OpportunityType;
-
-Psm Plus() {
-  return PsmFromPolygon({{h, -h}, {L, -h}, {L, h}, {h, h}, {h, L}, {-h, L}, {-h, h}, {-L, h}, {-L, -h}, {-h, -h}, {-h, -L}, {h, -L}});
-}
-Psm Tee() { return PsmFromPolygon({{h, -h}, {L, -h}, {L, h}, {-L, h}, {-L, -h}, {-h, -h}, {-h, -L}, {h, -L}}); }
-Psm Ell() { return PsmFromPolygon({{h, -h}, {h, L}, {-h, L}, {-h, h}, {-L, h}, {-L, -h}}); }
-Psm Corridor(double x0 = -L, double x1 = L) { return PsmFromPolygon({{x0, -h}, {x1, -h}, {x1, h}, {x0, h}}); }
-
-// A junction of straight corridors leaving the origin at the given angles
-// (CCW order, every gap below 180 degrees), width 2 h.
-Psm Junction(const std::vector<double>& angles) {
-  const int n = static_cast<int>(angles.size());
-  auto corner = [&](int i) {  // left wall of branch i meets right wall of branch i+1
-    const Vec2 ui = UnitVector(angles[i]), uj = UnitVector(angles[(i + 1) % n]);
-    const Vec2 pi = h * Perp(ui), pj = -h * Perp(uj);
-    const double t = Cross(pj - pi, uj) / Cross(ui, uj);
-    return Vec2(pi + t * ui);
-  };
-  std::vector<Vec2> poly;
-  for (int i = 0; i < n; ++i) {
-    const Vec2 u = UnitVector(angles[i]);
-    poly.push_back(corner((i + n - 1) % n));
-    poly.push_back(L * u - h * Perp(u));
-    poly.push_back(L * u + h * Perp(u));
-  }
-  return PsmFromPolygon(poly);
-}
 
 std::vector<OT> Types(const Aos& aos) {
   std::vector<OT> t;
@@ -71,42 +46,6 @@ Aos Extract(const Psm& psm, Pose2 at) {
   EXPECT_TRUE(ExpectAosInvariants(psm, at, aos));
   if (::testing::Test::HasFailure()) std::cerr << DumpJson(ToJson(aos));
   return aos;
-}
-
-// Gives every endpoint at p (within 1e-9 m) the type t.
-void SetTypeAt(Psm& psm, const Vec2& p, EndpointType t) {
-  for (Wall& w : psm.walls)
-    for (WallSegment& s : w.segments)
-      for (Endpoint* e : {&s.first, &s.second})
-        if ((e->p - p).norm() < 1e-9) e->type = t;
-}
-
-// The model with every segment that `cut` selects removed, and every
-// endpoint at an end of a removed segment made indefinite (what a robot that
-// has not seen those walls knows).
-template <typename Cut>
-Psm CutAway(const Psm& psm, Cut cut) {
-  std::vector<Vec2> exposed;
-  for (const Wall& w : psm.walls)
-    for (const WallSegment& s : w.segments)
-      if (cut(s)) exposed.insert(exposed.end(), {s.first.p, s.second.p});
-  Psm out;
-  for (const Wall& w : psm.walls) {
-    std::vector<WallSegment> keep;
-    for (WallSegment s : w.segments) {
-      if (cut(s)) continue;
-      keep.push_back(s);
-    }
-    if (!keep.empty()) out.walls.push_back(MakeWall(w.id, keep));
-  }
-  for (const Vec2& q : exposed) SetTypeAt(out, q, EndpointType::kIndefinite);
-  return out;
-}
-
-// The segments of Plus()'s east arm (its walls from the corners at x = h
-// on, and its end wall).
-bool InEastArm(const WallSegment& s) {
-  return std::min(s.first.p.x(), s.second.p.x()) > h - 1e-9 && std::max(std::abs(s.first.p.y()), std::abs(s.second.p.y())) < h + 1e-9;
 }
 
 TEST(AosExtract, PlusHasFourObservedOnTwoPaths) {

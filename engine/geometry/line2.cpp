@@ -57,12 +57,22 @@ double DistanceToSegment(const Vec2& p, const Segment2& s) {
 std::optional<double> RaySegmentHit(const Vec2& p, const Vec2& dir, const Segment2& s) {
   const Vec2 e = s.b - s.a;
   const double denom = Cross(dir, e);
-  if (std::abs(denom) < 1e-15) return std::nullopt;
+  if (std::abs(denom) <= 1e-12 * dir.norm() * e.norm()) return std::nullopt;  // parallel, relative to the lengths
   const Vec2 w = s.a - p;
   const double t = Cross(w, e) / denom;
   const double u = Cross(w, dir) / denom;
   if (t < 0.0 || u < 0.0 || u > 1.0) return std::nullopt;
   return t;
+}
+
+double SegmentDistance(const Segment2& s, const Segment2& r) {
+  const Vec2 d = s.b - s.a, e = r.b - r.a;
+  const double den = Cross(d, e);
+  if (std::abs(den) > 1e-15) {
+    const double t = Cross(r.a - s.a, e) / den, u = Cross(r.a - s.a, d) / den;
+    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return 0.0;
+  }
+  return std::min({DistanceToSegment(s.a, r), DistanceToSegment(s.b, r), DistanceToSegment(r.a, s), DistanceToSegment(r.b, s)});
 }
 
 bool CrossProperly(const Segment2& s, const Segment2& r, double tol) {

@@ -49,8 +49,14 @@ struct Segment2 {
 double DistanceToSegment(const Vec2& p, const Segment2& s);
 
 // Ray p + t * dir (t >= 0, dir need not be unit) against segment s: the ray
-// parameter t of the hit, or nullopt.
+// parameter t of the hit, or nullopt. A ray parallel to s (|dir x e| at most
+// 1e-12 |dir| |e|) never hits it, so a ray along a wall's line does not meet
+// the wall at a point chosen by rounding. The one ray/segment test: the
+// PsmRayCaster, the AOS's rays and the checkers use it.
 std::optional<double> RaySegmentHit(const Vec2& p, const Vec2& dir, const Segment2& s);
+
+// Distance between the closed segments s and r (0 when they cross or touch).
+double SegmentDistance(const Segment2& s, const Segment2& r);
 
 // True when the open segments s and r cross at a point interior to both,
 // farther than tol (metres) from each of their four ends: touching, ending

@@ -107,6 +107,19 @@ TEST(GeometryLine2, SegmentDistanceAndRayHit) {
   EXPECT_DOUBLE_EQ(*t, 2.5);
   EXPECT_FALSE(RaySegmentHit({2, 5}, {0, 1}, s).has_value());
   EXPECT_FALSE(RaySegmentHit({5, 5}, {0, -1}, s).has_value());
+  // Parallel relative to the lengths: a ray along a 20 m wall's line, off by
+  // rounding, never meets it at a point chosen by that rounding.
+  const Segment2 wall{{0, 1}, {20, 1 + 1e-14}};
+  EXPECT_FALSE(RaySegmentHit({-1, 1}, {1, 0}, wall).has_value());
+  EXPECT_TRUE(RaySegmentHit({-1, 1}, {1, 1e-3}, wall).has_value());
+}
+
+TEST(GeometryLine2, SegmentToSegmentDistance) {
+  const Segment2 s{{0, 0}, {4, 0}};
+  EXPECT_DOUBLE_EQ(SegmentDistance(s, {{2, -1}, {2, 1}}), 0.0);  // crossing
+  EXPECT_DOUBLE_EQ(SegmentDistance(s, {{5, 0}, {5, 3}}), 1.0);   // beyond the end
+  EXPECT_DOUBLE_EQ(SegmentDistance(s, {{1, 2}, {3, 2}}), 2.0);   // parallel
+  EXPECT_DOUBLE_EQ(SegmentDistance({{1, 2}, {3, 2}}, s), 2.0);   // symmetric
 }
 
 TEST(GeometryLine2, CrossProperlyOnlyForInteriorCrossings) {

@@ -15,19 +15,10 @@ constexpr double kSameGap = 0.5;
 
 bool Navigable(const Opportunity& o) { return o.type != OpportunityType::kUnnavigable; }
 
-bool ProperlyCrosses(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
-  const Vec2 d = q - p, e = b - a;
-  const double den = Cross(d, e);
-  const double dl = d.norm(), el = e.norm();
-  if (std::abs(den) <= 1e-12 * dl * el) return false;
-  const double t = Cross(a - p, e) / den, s = Cross(a - p, d) / den;
-  return t * dl > kTol && (1 - t) * dl > kTol && s * el > kTol && (1 - s) * el > kTol;
-}
-
 bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
   for (const Wall& w : psm.walls)
     for (const WallSegment& s : w.segments)
-      if (ProperlyCrosses(p, q, s.first.p, s.second.p)) return true;
+      if (CrossProperly({p, q}, s.segment(), kTol)) return true;
   return false;
 }
 

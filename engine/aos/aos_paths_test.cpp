@@ -1,0 +1,87 @@
+// Steps 8 and 9 of the star: paths by the unambiguous match of eq. 6, the
+// unnavigable opposite of a lone opportunity, and the CCW order.
+#include "engine/aos/aos_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "tests/testing/aos_models.h"
+
+namespace hallway {
+namespace {
+
+using namespace testing::aos_models;
+constexpr double kPi = std::numbers::pi;
+
+// The mouths of the hand-built T (east, west, stem) as seen from its centre.
+std::vector<AosGateway> TeeMouths() { return {MakeGateway({1, -1}, {1, 1}), MakeGateway({-1, 1}, {-1, -1}), MakeGateway({-1, -1}, {1, -1})}; }
+
+TEST(AosPaths, TheThroughCorridorOfATIsAnUnambiguousMatch) {
+  const AosOptions o;
+  const AosScene scene(Tee(), {0, 0, 0}, o);
+  std::vector<AosGateway> mouths = TeeMouths();
+  const PathCandidates c = FindPathCandidates(scene, mouths);
+  EXPECT_EQ(c.count, (std::vector<int>{1, 1, 0}));
+  EXPECT_EQ(c.only[0], 1);
+  EXPECT_EQ(c.only[1], 0);
+  EXPECT_EQ(MatchPaths(c, mouths), 2);
+  EXPECT_EQ(mouths[0].path, mouths[1].path);
+  EXPECT_NE(mouths[2].path, mouths[0].path);
+}
+
+TEST(AosPaths, AmbiguousCandidatesLeaveEveryOpportunityAlone) {
+  // A symmetric Y: each mouth's candidates are the other two once the
+  // threshold admits 120 degrees (seed figure 3b), so none is unambiguous.
+  AosOptions o;
+  o.path_similarity_threshold = 0.3;
+  const AosScene scene(Junction({kPi / 2, kPi / 2 + 2 * kPi / 3, kPi / 2 + 4 * kPi / 3}), {0, 0, 0}, o);
+  std::vector<AosGateway> mouths;
+  for (double a : {kPi / 2, kPi / 2 + 2 * kPi / 3, kPi / 2 + 4 * kPi / 3}) {
+    const Vec2 u = UnitVector(a), c = 1.5 * u;
+    mouths.push_back(MakeGateway(c - Perp(u), c + Perp(u)));
+  }
+  const PathCandidates c = FindPathCandidates(scene, mouths);
+  EXPECT_EQ(c.count, (std::vector<int>{2, 2, 2}));
+  EXPECT_EQ(MatchPaths(c, mouths), 3);
+}
+
+TEST(AosPaths, TheUnnavigableOppositeMeetsTheFirstWall) {
+  const AosOptions o;
+  const AosScene scene(Tee(), {0, 0, 0}, o);
+  const AosGateway stem = TeeMouths()[2];
+  const AosGateway u = UnnavigableOpposite(scene, stem);
+  EXPECT_EQ(u.type, OpportunityType::kUnnavigable);
+  EXPECT_FALSE(u.has_p2);
+  EXPECT_NEAR((u.p1 - Vec2(0, 1)).norm(), 0, 1e-12);  // the far wall of the through corridor
+  EXPECT_NEAR((u.psi_v - Vec2(0, 1)).norm(), 0, 1e-12);
+  // No wall near: the lone gateway's centre mirrored across the robot.
+  const AosGateway mirrored = UnnavigableOpposite(AosScene(Psm{}, {0, 0, 0}, o), stem);
+  EXPECT_NEAR((mirrored.p1 - Vec2(0, 1)).norm(), 0, 1e-12);
+
+  std::vector<AosGateway> mouths = TeeMouths();
+  const int paths = MatchPaths(FindPathCandidates(scene, mouths), mouths);
+  AddUnnavigableOpposites(scene, paths, mouths);
+  ASSERT_EQ(mouths.size(), 4u);
+  EXPECT_EQ(mouths[3].path, mouths[2].path);
+}
+
+TEST(AosPaths, OrderedStarIsCounterClockwiseWithPathsByFirstAppearance) {
+  std::vector<AosGateway> g = TeeMouths();  // psi 0, pi, -pi/2
+  g[0].path = g[1].path = 2;  // renumbered 1: the stem comes first
+  g[2].path = 0;
+  const Aos aos = OrderedStar(g);
+  ASSERT_EQ(aos.opportunities.size(), 3u);
+  EXPECT_EQ(aos.paths, 2);
+  EXPECT_NEAR(aos.opportunities[0].gateway.psi, -kPi / 2, 1e-12);
+  EXPECT_NEAR(aos.opportunities[1].gateway.psi, 0, 1e-12);
+  EXPECT_NEAR(aos.opportunities[2].gateway.psi, kPi, 1e-12);
+  EXPECT_EQ(aos.opportunities[0].path, 0);
+  EXPECT_EQ(aos.opportunities[1].path, 1);
+  EXPECT_EQ(aos.opportunities[2].path, 1);
+  EXPECT_EQ(aos.opportunities[1].direction, PathDirection::kPlus);
+  EXPECT_EQ(aos.opportunities[2].direction, PathDirection::kMinus);
+}
+
+}  // namespace
+}  // namespace hallway

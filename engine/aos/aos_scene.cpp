@@ -1,0 +1,131 @@
+#include "engine/aos/aos_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace hallway {
+
+AosScene::AosScene(const Psm& psm, const Pose2& robot, const AosOptions& options)
+    : o_(options), r_(robot.position()), heading_(robot.theta), caster_(psm) {
+  // Every segment: a gateway ray is decided by the first wall it meets,
+  // however far (a closed world leaves no ray undetermined).
+  segs_.reserve(psm.SegmentCount());
+  int wall_index = 0;
+  for (const Wall& w : psm.walls) {
+    ++wall_index;
+    for (const WallSegment& s : w.segments) {
+      const double len = s.length();
+      if (!(len > 0)) continue;
+      const Vec2 u = (s.second.p - s.first.p) / len;
+      segs_.push_back({s.first.p, s.second.p, u, -Perp(u), len, s.first.type, s.second.type, wall_index});
+    }
+  }
+  cos_perp_ = std::sin(o_.perpendicular_tolerance);  // |cos| of the angle to a perpendicular wall
+  cos_along_ = std::cos(o_.perpendicular_tolerance);  // a direction this close to a wall's runs along it
+  cos_similar_ = std::cos(o_.similar_gateway_angle);
+}
+
+bool AosScene::FreeDirection(const Vec2& p, const Vec2& d) const {
+  const double tol = o_.corner_tolerance;
+  int count = 0;
+  double best_delta = 10.0;
+  bool best_free = false;
+  Vec2 single_n = Vec2::Zero();
+  for (const AosSegment& s : segs_) {
+    for (int end = 0; end < 2; ++end) {
+      const Vec2& q = end == 0 ? s.a : s.b;
+      if (std::abs(q.x() - p.x()) > tol || std::abs(q.y() - p.y()) > tol) continue;
+      const Vec2 e = end == 0 ? s.u : Vec2(-s.u);
+      if (e.dot(d) > cos_along_) return false;  // runs along this segment (within perpendicular_tolerance)
+      ++count;
+      single_n = s.n;
+      // CCW angle from e to d in (0, 2 pi); the smallest names the sector.
+      double delta = std::atan2(Cross(e, d), e.dot(d));
+      if (delta <= 0) delta += 2.0 * std::numbers::pi;
+      if (delta < best_delta) {
+        best_delta = delta;
+        best_free = Cross(e, s.n) > 0;  // free space turns CCW off e
+      }
+    }
+  }
+  if (count <= 1) return count == 1 && d.dot(single_n) > -1e-9;
+  return best_free;
+}
+
+GatewayRayHit AosScene::CastGatewayRay(const Vec2& p, const Vec2& d) const {
+  using Kind = GatewayRayHit::Kind;
+  const double tol = o_.corner_tolerance;
+  GatewayRayHit best;
+  best.t = std::numeric_limits<double>::infinity();
+  auto offer = [&](double t, bool valid, int same_line_wall) {
+    if (t < best.t - tol) {
+      best.t = t;
+      best.kind = valid ? Kind::kValid : Kind::kBlocked;
+      best.same_line_wall = same_line_wall;
+    } else if (t <= best.t + tol) {
+      if (valid && best.kind == Kind::kBlocked) {
+        best.kind = Kind::kValid;
+        best.t = std::min(best.t, t);
+      }
+      if (same_line_wall >= 0) best.same_line_wall = same_line_wall;
+    }
+  };
+  for (const AosSegment& s : segs_) {
+    const Vec2 w = s.a - p;
+    const Vec2 e = s.b - s.a;
+    // Distances of the segment's ends from the ray's line (d is a unit
+    // vector). An end within tol of the line is met there, whatever the
+    // angle: a wall nearly collinear with the ray (the mouth of an arm
+    // that continues an adjacent arm's wall) would otherwise be crossed a
+    // millimetre short of its end, and read as an oblique wall in the way.
+    const double off_a = Cross(d, w), off_b = Cross(d, s.b - p);
+    const bool on_a = std::abs(off_a) <= tol, on_b = std::abs(off_b) <= tol;
+    if (on_a && on_b) {
+      // Collinear: only a segment ahead matters (its nearer end).
+      const double ta = w.dot(d), tb = (s.b - p).dot(d);
+      const double lo = std::min(ta, tb), hi = std::max(ta, tb);
+      if (hi <= tol) continue;                          // behind, or ends at p
+      if (lo <= tol) return {Kind::kBlocked, 0.0, -1};  // p inside a wall
+      offer(lo, true, s.wall);
+      continue;
+    }
+    if (on_a || on_b) {
+      const double t_end = (on_a ? w : Vec2(s.b - p)).dot(d);
+      if (t_end > tol) offer(t_end, true, -1);
+      continue;
+    }
+    const double den = Cross(d, e);
+    if (std::abs(den) < 1e-12 * s.len) continue;  // parallel, off the line
+    const double t = Cross(w, e) / den;
+    if (t <= tol || t > best.t + tol) continue;
+    const double u = Cross(w, d) / den;  // along the segment, 0..1
+    const double ul = u * s.len;
+    if (ul < -tol || ul > s.len + tol) continue;
+    const bool at_end = ul < tol || ul > s.len - tol;
+    const bool perpendicular = std::abs(d.dot(s.u)) < cos_perp_;
+    offer(t, at_end || perpendicular, -1);
+  }
+  if (best.kind == Kind::kValid && best.t > o_.max_gateway_length) best.kind = Kind::kBlocked;
+  return best;
+}
+
+double AosScene::FirstWall(const Vec2& p, const Vec2& d) const {
+  const auto hit = caster_.Cast(p, d, o_.corner_tolerance);
+  return hit ? hit->t : std::numeric_limits<double>::infinity();
+}
+
+bool AosScene::OnOneSegment(const Vec2& x, const Vec2& y) const {
+  const double tol = o_.corner_tolerance;
+  for (const AosSegment& s : segs_)
+    if (DistanceToSegment(x, {s.a, s.b}) < tol && DistanceToSegment(y, {s.a, s.b}) < tol) return true;
+  return false;
+}
+
+bool AosScene::SightCrossesWall(const Vec2& q) const {
+  for (const AosSegment& s : segs_)
+    if (CrossProperly({r_, q}, {s.a, s.b}, o_.corner_tolerance)) return true;
+  return false;
+}
+
+}  // namespace hallway

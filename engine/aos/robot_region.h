@@ -1,0 +1,29 @@
+#pragma once
+// Step 6 of the star (docs/aos.md): gateways bound regions of free space,
+// and the star describes the region the robot is in (seed figure 2). Two
+// gateways that cross cannot both be boundaries; of the rest, those the
+// robot sees are the boundary of its region.
+
+#include <vector>
+
+#include "engine/aos/aos_gateway.h"
+#include "engine/aos/aos_scene.h"
+
+namespace hallway {
+
+// True when the sight line from the robot to q properly crosses no wall
+// segment and no gateway of `gateways` other than `self`.
+bool RobotSees(const AosScene& scene, const std::vector<AosGateway>& gateways, const Vec2& q, const AosGateway* self);
+
+// Greedily by length (determined first, ties in order), drops every gateway
+// that properly crosses one already kept: the longer one is a ray along a
+// corridor or a slanted cut through a junction.
+void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gateways);
+
+// Keeps the gateways whose centre the robot sees (RobotSees against all of
+// them) and that it does not see edge-on (the robot within
+// edge_on_tolerance of the gateway's line, past its end: the sight line only
+// grazes the corner the gateway hangs on).
+void KeepRobotRegion(const AosScene& scene, std::vector<AosGateway>& gateways);
+
+}  // namespace hallway

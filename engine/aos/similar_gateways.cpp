@@ -1,0 +1,121 @@
+#include "engine/aos/similar_gateways.h"
+
+#include <cmath>
+#include <optional>
+#include <utility>
+
+namespace hallway {
+namespace {
+
+// When two determined gateways share an end (the first such pair, p1 or p2
+// of each): their other ends, a's first.
+std::optional<std::pair<Vec2, Vec2>> OtherEnds(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      if ((ea[i] - eb[j]).norm() < scene.options().corner_tolerance) return std::make_pair(ea[1 - i], eb[1 - j]);
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  const AosOptions& o = scene.options();
+  const double nominal = o.robot_width;
+  if (a.psi_v.dot(b.psi_v) < scene.cos_similar()) return false;
+  if (a.has_p2 && b.has_p2 && a.full_knowledge && b.full_knowledge) {
+    if (const auto others = OtherEnds(scene, a, b)) {
+      if ((others->first - others->second).norm() < o.corner_tolerance) return true;  // the same segment
+      return scene.OnOneSegment(others->first, others->second);
+    }
+  }
+  return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;
+}
+
+bool InSeries(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  if (a.has_p2 == b.has_p2) return false;
+  const AosGateway& open = a.has_p2 ? b : a;
+  const AosGateway& closed = a.has_p2 ? a : b;
+  const double tol = scene.options().corner_tolerance;
+  for (const AosSegment& s : scene.segments()) {
+    if ((open.p1 - s.a).norm() >= tol && (open.p1 - s.b).norm() >= tol) continue;
+    if (DistanceToSegment(closed.p1, {s.a, s.b}) < tol || DistanceToSegment(closed.p2, {s.a, s.b}) < tol) return true;
+  }
+  return false;
+}
+
+bool SpanOnePassage(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  if (!a.has_p2 || !b.has_p2 || a.across == b.across) return false;
+  if (!(a.across ? b : a).full_knowledge) return false;  // a frontier, not an opening
+  const auto others = OtherEnds(scene, a, b);
+  return others && scene.OnOneSegment(others->first, others->second);
+}
+
+bool Better(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  const AosOptions& o = scene.options();
+  if (a.has_p2 != b.has_p2) return a.has_p2;
+  if (a.has_p2 && a.full_knowledge != b.full_knowledge) {
+    // A potential frontier beyond a mouth of full knowledge (the arm's
+    // walls are seen a little way past its corners and then end): the way
+    // leads into unobserved space, and the frontier says where.
+    const AosGateway& frontier = a.full_knowledge ? b : a;
+    const AosGateway& mouth = a.full_knowledge ? a : b;
+    const auto depth = [&](const AosGateway& c) { return (c.Centre(o.robot_width) - scene.robot()).dot(c.psi_v); };
+    if (frontier.type == OpportunityType::kPotential && depth(frontier) > depth(mouth) + o.corner_tolerance) return &frontier == &a;
+  }
+  if (a.has_p2 && std::abs(a.length - b.length) > o.epsilon) return a.length < b.length;
+  if (a.full_knowledge != b.full_knowledge) return a.full_knowledge;
+  if (a.across != b.across) return a.across;
+  return true;
+}
+
+void RemoveSimilarGateways(const AosScene& scene, std::vector<AosGateway>& gateways) {
+  const double cos_similar = scene.cos_similar();
+  std::vector<char> dead(gateways.size(), 0);
+  for (std::size_t i = 0; i < gateways.size(); ++i) {
+    if (dead[i]) continue;
+    for (std::size_t j = i + 1; j < gateways.size(); ++j) {
+      if (dead[j]) continue;
+      const AosGateway& a = gateways[i];
+      const AosGateway& b = gateways[j];
+      const double cos_ab = a.psi_v.dot(b.psi_v);
+      const bool same_way = SameGap(scene, a, b) || (cos_ab >= cos_similar && InSeries(scene, a, b)) ||
+                            (-cos_ab >= cos_similar && SpanOnePassage(scene, a, b));
+      if (!same_way) continue;
+      if (Better(scene, a, b)) {
+        dead[j] = 1;
+      } else {
+        dead[i] = 1;
+        break;
+      }
+    }
+  }
+  CompactGateways(gateways, dead);
+}
+
+void RemoveRaysIntoObservedMouths(const AosScene& scene, std::vector<AosGateway>& gateways) {
+  std::vector<char> dead(gateways.size(), 0);
+  for (std::size_t i = 0; i < gateways.size(); ++i) {
+    const AosGateway& ray = gateways[i];
+    if (ray.has_p2 || !ray.full_knowledge) continue;
+    const double wall = scene.CastGatewayRay(ray.p1, ray.g).t;  // the first wall met (infinity: none)
+    for (const AosGateway& mouth : gateways) {
+      if (!mouth.has_p2 || mouth.type != OpportunityType::kObserved) continue;
+      const auto t = RaySegmentHit(ray.p1, ray.g, {mouth.p1, mouth.p2});
+      if (t && *t > scene.options().corner_tolerance && *t < wall) {
+        dead[i] = 1;
+        break;
+      }
+    }
+  }
+  CompactGateways(gateways, dead);
+}
+
+void CompactGateways(std::vector<AosGateway>& gateways, const std::vector<char>& dead) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < gateways.size(); ++i)
+    if (!dead[i]) gateways[out++] = gateways[i];
+  gateways.resize(out);
+}
+
+}  // namespace hallway
