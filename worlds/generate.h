@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "worlds/layout_ranges.h"
 #include "worlds/world.h"
 
 namespace hallway {
@@ -17,6 +18,10 @@ inline constexpr std::string_view kLayoutKinds[] = {"corridor", "L", "T", "plus"
 // within the documented ranges (docs/worlds.md). Throws InputError for an
 // unknown kind.
 WorldSpec SampleSpec(std::string_view layout, std::uint64_t seed);
+// The same from other ranges (worlds/layout_ranges.h; kRareRanges for the
+// rare layouts property tests and sweeps stress). SampleSpec(layout, seed)
+// is SampleSpec(layout, seed, kDefaultRanges), draw for draw.
+WorldSpec SampleSpec(std::string_view layout, std::uint64_t seed, const SampleRanges& ranges);
 
 // The free space and complete-knowledge truth a spec describes, without the
 // mesh and materials (cheap: for planners, AOS tests, visibility). Throws

@@ -22,12 +22,14 @@ namespace {
 
 constexpr double kTol = 1e-7;
 
-// One spec of every layout kind from one random seed: each property sees
-// as many specs of each kind as RapidCheck runs cases (100 by default).
+// One spec of every layout kind from one random seed, from the default and
+// from the rare ranges (worlds/layout_ranges.h): each property sees twice as
+// many specs of each kind as RapidCheck runs cases (100 by default).
 std::vector<WorldSpec> SpecsOfEveryKind() {
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, std::numeric_limits<std::uint64_t>::max());
   std::vector<WorldSpec> specs;
   for (std::string_view kind : kLayoutKinds) specs.push_back(SampleSpec(kind, seed));
+  for (std::string_view kind : kLayoutKinds) specs.push_back(SampleSpec(kind, seed, kRareRanges));
   return specs;
 }
 
@@ -99,6 +101,23 @@ RC_GTEST_PROP(WorldsLayoutProperty, TruthIsValidAndIsExactlyTheBoundary, ()) {
   }
 }
 
+// True when nothing but node i's own corridors comes within r of it: no
+// corridor it is not on (a jog's neighbouring stem, the parallel arm of a
+// U) and none of its arms ending inside the circle (a stub of a metre).
+// The circle's count of openings is about node i alone only then.
+bool AloneWithin(const WorldSpec& spec, std::size_t i, double r) {
+  const GraphNode& n = spec.graph.nodes[i];
+  for (const GraphEdge& e : spec.graph.edges) {
+    const Vec2 a = spec.graph.FindNode(e.a)->p, b = spec.graph.FindNode(e.b)->p;
+    if (e.a == n.id || e.b == n.id) {
+      if (((e.a == n.id ? b : a) - n.p).norm() - e.width < r) return false;
+    } else if (DistanceToSegment(n.p, {a, b}) - e.width / 2 < r) {
+      return false;
+    }
+  }
+  return true;
+}
+
 RC_GTEST_PROP(WorldsLayoutProperty, OpeningCountsMatchTheNodeKinds, ()) {
   for (const WorldSpec& spec : SpecsOfEveryKind()) {
     const World world = GenerateLayout(spec);
@@ -107,6 +126,7 @@ RC_GTEST_PROP(WorldsLayoutProperty, OpeningCountsMatchTheNodeKinds, ()) {
       const int expected = n.kind == NodeKind::kPlus ? 4 : n.kind == NodeKind::kT || n.kind == NodeKind::kY ? 3 : n.kind == NodeKind::kL ? 2 : 1;
       RC_ASSERT(static_cast<int>(spec.graph.Neighbours(n.id).size()) == expected);
       const double r = JunctionRadius(spec, i) + 0.25;
+      if (!AloneWithin(spec, i, r)) continue;
       RC_ASSERT(CountOpenings(world.free_space, n.p, r) == expected);
       // The truth agrees: the circle crosses two wall segments per opening.
       int crossings = 0;

@@ -1,7 +1,8 @@
 // Properties of the star against the knowledge it is extracted from (issue
-// 11), over sampled worlds of every kind plus stress layouts the sampler does
-// not reach (acute forks down to the smallest accepted branch angle, right
-// angles at any rotation, mixed widths 0.9 - 5 m, jogs), at every node and at
+// 11), over sampled worlds of every kind from the default ranges and from the
+// rare ones (kRareRanges: acute forks down to the smallest accepted branch
+// angle, exact right angles at any rotation, widths 0.9 - 5 m, stubs of a
+// metre, jogs, two L turns joined by a short connector), at every node and at
 // random free poses under complete knowledge, and at every frame of sampled
 // sequences (knowledge accumulated by sim's TruthTracker, nothing rendered):
 // navigable gateways lie in free space the knowledge allows, and one gap
@@ -63,58 +64,6 @@ WorldSpec Star(const std::string& layout, NodeKind kind, const std::vector<doubl
     spec.graph.edges.push_back({0, static_cast<int>(k + 1), widths[k]});
   }
   return spec;
-}
-
-// Layouts outside the sampler's ranges (issue 11): acute or wide Y, rotated
-// right-angled plus of mixed widths, T stems at 30 - 150 deg, L from 30 to
-// 170 deg, two L turns joined by a short connector, jogs. Throws InputError for a
-// draw the worlds refuse.
-WorldSpec StressSpec(std::uint64_t seed) {
-  std::uint64_t s = seed * 7919 + 17;
-  const int kind = static_cast<int>(seed % 6);
-  const Rigid2 T{Uniform(s, -20, 20), Uniform(s, -20, 20), Uniform(s, -kPi, kPi)};
-  const double len = Uniform(s, 8, 14);
-  auto width = [&] { return Uniform(s, 0.9, 5.0); };
-  switch (kind) {
-    case 0: {  // acute or wide Y: two gaps drawn, the third what is left
-      const double g0 = Uniform(s, 30, 165) * kPi / 180, g1 = Uniform(s, 30, 165) * kPi / 180;
-      const double n = Uniform(s, 0.9, 2.5);
-      return Star("Y", NodeKind::kY, {0, g0, g0 + g1}, {n * Uniform(s, 0.8, 1.2), n * Uniform(s, 0.8, 1.2), n}, len, T);
-    }
-    case 1: {  // right-angled plus, mixed widths, any rotation
-      const double wa = width(), wb = width();
-      return Star("plus", NodeKind::kPlus, {0, kPi / 2, kPi, 3 * kPi / 2}, {wa, wb, wa, wb}, len + 3, T);
-    }
-    case 2: {  // T with its stem at 30 - 150 deg
-      const double stem = Uniform(s, 30, 150) * kPi / 180, w = width();
-      return Star("T", NodeKind::kT, {0, stem, kPi}, {w, width(), w}, len + 3, T);
-    }
-    case 3: {  // L from a sharp turn to a 10-degree bend
-      const double a = Uniform(s, 30, 170) * kPi / 180;
-      return Star("L", NodeKind::kL, {0, a}, {width(), width()}, len + 3, T);
-    }
-    case 5: {  // two adjacent L turns joined by a short connector (a Z or a U)
-      const double w = Uniform(s, 0.9, 3), c = w + Uniform(s, 0.5, 4), side = Uniform(s, 0, 1) < 0.5 ? 1.0 : -1.0;
-      WorldSpec spec;
-      spec.layout = "network";
-      spec.ceiling_height = 2.5;
-      spec.graph.nodes = {Node(0, NodeKind::kL, T * Vec2(0, 0)), Node(1, NodeKind::kL, T * Vec2(0, c)),
-                          Node(2, NodeKind::kDeadEnd, T * Vec2(-len, 0)), Node(3, NodeKind::kDeadEnd, T * Vec2(side * len, c))};
-      spec.graph.edges = {{0, 1, w}, {0, 2, w}, {1, 3, Uniform(s, 0.9, 3)}};
-      return spec;
-    }
-    default: {  // a jog: two T junctions on opposite sides whose mouths meet
-      const double w = Uniform(s, 0.9, 3), ws = Uniform(s, 0.9, 3), gap = ws;
-      WorldSpec spec;
-      spec.layout = "network";
-      spec.ceiling_height = 2.5;
-      spec.graph.nodes = {Node(0, NodeKind::kT, T * Vec2(0, 0)),      Node(1, NodeKind::kT, T * Vec2(gap, 0)),
-                          Node(2, NodeKind::kDeadEnd, T * Vec2(-len, 0)), Node(3, NodeKind::kDeadEnd, T * Vec2(0, len)),
-                          Node(4, NodeKind::kDeadEnd, T * Vec2(gap + len, 0)), Node(5, NodeKind::kDeadEnd, T * Vec2(gap, -len))};
-      spec.graph.edges = {{0, 1, w}, {0, 2, w}, {0, 3, ws}, {1, 4, w}, {1, 5, ws}};
-      return spec;
-    }
-  }
 }
 
 struct SweepResult {
@@ -183,14 +132,15 @@ long EnvCount(const char* name, long fallback) {
   return v ? std::atol(v) : fallback;
 }
 
-// One sweep: n_worlds worlds (sampled kinds and stress layouts alternating)
-// and n_sequences sequences over the same families.
+// One sweep: n_worlds worlds (every kind, drawn from the default and the rare
+// ranges of worlds/layout_ranges.h alternately) and n_sequences sequences
+// over the same families.
 SweepResult Sweep(long n_worlds, long n_sequences, int max_frames) {
   SweepResult r;
   const std::vector<std::string_view> kinds(std::begin(kLayoutKinds), std::end(kLayoutKinds));
   for (long i = 0; i < n_worlds; ++i) {
     const std::uint64_t seed = static_cast<std::uint64_t>(i / 2);
-    const WorldSpec spec = i % 2 == 0 ? SampleSpec(kinds[static_cast<std::size_t>(seed % kinds.size())], seed) : StressSpec(seed);
+    const WorldSpec spec = SampleSpec(kinds[static_cast<std::size_t>(seed % kinds.size())], seed, i % 2 == 0 ? kDefaultRanges : kRareRanges);
     const auto world = Generate(spec);
     if (!world) {
       ++r.refused;
@@ -201,7 +151,7 @@ SweepResult Sweep(long n_worlds, long n_sequences, int max_frames) {
   }
   for (long i = 0; i < n_sequences; ++i) {
     const std::uint64_t seed = static_cast<std::uint64_t>(i / 2);
-    const WorldSpec spec = i % 2 == 0 ? SampleSpec(kinds[static_cast<std::size_t>(seed % kinds.size())], seed) : StressSpec(seed);
+    const WorldSpec spec = SampleSpec(kinds[static_cast<std::size_t>(seed % kinds.size())], seed, i % 2 == 0 ? kDefaultRanges : kRareRanges);
     const auto world = Generate(spec);
     if (!world) continue;
     CheckSequence(*world, seed, max_frames, r);

@@ -35,20 +35,23 @@ struct Case {
   World world;
 };
 
-// A world of a random kind; its spec is logged for replay.
-Case AnyWorld(const std::vector<std::string>& kinds = {"corridor", "L", "T", "plus", "Y", "deadend", "network"}) {
+// A world of a random kind from the given ranges (worlds/layout_ranges.h);
+// its spec is logged for replay.
+Case AnyWorld(const SampleRanges& ranges = kDefaultRanges,
+              const std::vector<std::string>& kinds = {"corridor", "L", "T", "plus", "Y", "deadend", "network"}) {
   const std::string layout = *rc::gen::elementOf(kinds);
   const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const bool rare = &ranges == &kRareRanges;
   Case c;
-  c.spec = SampleSpec(layout, seed);
-  RC_LOG() << "layout " << layout << " seed " << seed << "\nspec.json:\n" << DumpJson(ToJson(c.spec));
+  c.spec = SampleSpec(layout, seed, ranges);
+  RC_LOG() << "layout " << layout << (rare ? " (kRareRanges)" : "") << " seed " << seed << "\nspec.json:\n" << DumpJson(ToJson(c.spec));
   c.world = GenerateLayout(c.spec);
   return c;
 }
 
 // Runs one check on kWorldsPerCase random worlds (one RapidCheck case).
-void ForEachWorld(void (*check)(const Case&)) {
-  for (int k = 0; k < kWorldsPerCase; ++k) check(AnyWorld());
+void ForEachWorld(void (*check)(const Case&), const SampleRanges& ranges = kDefaultRanges) {
+  for (int k = 0; k < kWorldsPerCase; ++k) check(AnyWorld(ranges));
 }
 
 std::string Replay(const Pose2& at) {
@@ -284,6 +287,31 @@ void CheckBeginnings(const Case& c) {
 
 RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
   ForEachWorld(CheckBeginnings);
+}
+
+// The same properties over the rare ranges (kRareRanges: acute and mixed-width
+// junctions, exact right angles at any rotation, jogs, connected turns). The
+// ones that hold there run by default; the DISABLED_ ones fail on rare
+// layouts (issue 11, still open) and are kept to be run by hand:
+//   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests \
+//     --gtest_also_run_disabled_tests --gtest_filter='AosRareProperty.*'
+RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
+  ForEachWorld(CheckInvariantsInFreeSpace, kRareRanges);
+}
+RC_GTEST_PROP(AosRareProperty, DISABLED_SignatureMatchesTheGraphInEveryKind, ()) {
+  ForEachWorld(CheckSignatures, kRareRanges);
+}
+RC_GTEST_PROP(AosRareProperty, DISABLED_RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
+  ForEachWorld(CheckRigidMotionAndMirror, kRareRanges);
+}
+RC_GTEST_PROP(AosRareProperty, DISABLED_SameStarWithinAJunctionRegionAndADifferentOneAcrossItsBoundary, ()) {
+  ForEachWorld(CheckRegions, kRareRanges);
+}
+RC_GTEST_PROP(AosRareProperty, DISABLED_CuttingAnArmMakesItsOpportunityPotential, ()) {
+  ForEachWorld(CheckCutArms, kRareRanges);
+}
+RC_GTEST_PROP(AosRareProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
+  ForEachWorld(CheckBeginnings, kRareRanges);
 }
 
 }  // namespace
