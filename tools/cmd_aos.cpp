@@ -1,9 +1,11 @@
 // `hallway aos PSM.json --at X,Y,THETA`: the Action Opportunity Star of a
 // Psm at a pose, printed as hallway.aos/1 JSON; `--png FILE` also draws the
-// map figure (docs/aos.md).
+// map figure (docs/aos.md) with its legend beneath.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+
+#include <opencv2/core.hpp>
 
 #include "engine/aos/extract_aos.h"
 #include "engine/core/error.h"
@@ -50,7 +52,11 @@ int RunAos(const AosArgs& args) {
     MapFigureOptions fig;
     fig.field_radius = args.options.field_radius;
     fig.view_radius = args.view_radius;
-    WriteImage(args.png, DrawMapFigure(psm, &aos, &robot, fig));
+    fig.avoid_overlaps = true;  // a crowded star keeps its labels apart
+    const cv::Mat map = DrawMapFigure(psm, &aos, &robot, fig);
+    cv::Mat with_legend;
+    cv::vconcat(map, DrawMapLegend(map.cols, fig.font_scale), with_legend);
+    WriteImage(args.png, with_legend);
   }
   std::fputs(DumpJson(ToJson(aos)).c_str(), stdout);
   return kExitOk;
