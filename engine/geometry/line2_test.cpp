@@ -111,7 +111,7 @@ TEST(GeometryLine2, SegmentDistanceAndRayHit) {
   // rounding, never meets it at a point chosen by that rounding.
   const Segment2 wall{{0, 1}, {20, 1 + 1e-14}};
   EXPECT_FALSE(RaySegmentHit({-1, 1}, {1, 0}, wall).has_value());
-  EXPECT_TRUE(RaySegmentHit({-1, 1}, {1, 1e-3}, wall).has_value());
+  EXPECT_NEAR(RaySegmentHit({-1, 0.99}, {1, 1e-3}, wall).value_or(0), 10.0, 1e-9);  // a slanted ray meets it
 }
 
 TEST(GeometryLine2, SegmentToSegmentDistance) {
