@@ -1,4 +1,5 @@
-// `hallway gen`: a world from a layout kind and a seed, or from a spec file.
+// `hallway gen`: a world from a layout kind and a seed (from the default or
+// the rare sampling ranges), or from a spec file.
 // Writes DIR/world.json (the full spec; generating from it again gives
 // identical files), DIR/psm.json (the complete-knowledge truth) and
 // DIR/world.<format> (the mesh with its materials), then prints a summary.
@@ -25,6 +26,7 @@ struct GenArgs {
   std::string spec_file;
   std::string out;
   std::string format = "glb";
+  std::string ranges = "default";  // default | rare (worlds/layout_ranges.h)
 };
 
 
@@ -40,9 +42,12 @@ int RunGen(const GenArgs& args) {
   }
   if (args.out.empty()) ThrowInputError("--out", "required (the output directory)");
   if (from_spec && args.seed_given) ThrowInputError("--seed", "cannot be combined with --spec (the spec holds its seed)");
+  if (args.ranges != "default" && args.ranges != "rare") ThrowInputError("--ranges", "must be default or rare (got " + Quoted(args.ranges) + ")");
+  if (from_spec && args.ranges != "default") ThrowInputError("--ranges", "cannot be combined with --spec (the spec holds every parameter)");
+  const SampleRanges& ranges = args.ranges == "rare" ? kRareRanges : kDefaultRanges;
   const auto format = MeshFormatFromString(args.format);
   if (!format) ThrowInputError("--format", "must be one of glb, obj, ply (got " + Quoted(args.format) + ")");
-  const WorldSpec spec = from_spec ? ReadWorldSpecFile(args.spec_file) : SampleSpec(args.layout, ParseSeed(args.seed, "--seed"));
+  const WorldSpec spec = from_spec ? ReadWorldSpecFile(args.spec_file) : SampleSpec(args.layout, ParseSeed(args.seed, "--seed"), ranges);
   const World world = GenerateWorld(spec);
   const std::filesystem::path out = args.out;
   CreateDirectories(out);
@@ -65,6 +70,8 @@ void AddGenCommand(CLI::App& app) {
   cmd->add_option("--spec", args->spec_file, "A hallway.world/1 spec file to generate from (instead of --layout/--seed)");
   cmd->add_option("--out", args->out, "Output directory (created if missing); required");
   cmd->add_option("--format", args->format, "Mesh format: glb (default), obj or ply");
+  cmd->add_option("--ranges", args->ranges,
+                  "Sampling ranges with --layout: default, or rare (acute forks, exact right angles, widths 0.9-5 m, jogs; docs/worlds.md)");
   cmd->callback([args] { RunCommand("gen", [args] { return RunGen(*args); }); });
 }
 

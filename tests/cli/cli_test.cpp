@@ -100,10 +100,22 @@ TEST_F(Cli, GenWritesTheWorldAndRegeneratesItBytewiseFromItsSpec) {
 TEST_F(Cli, GenRefusesBadInput) {
   ExpectRefused("gen --layout zigzag --seed 1 --out " + Path("x"), "--layout");
   ExpectRefused("gen --layout T --out " + Path("x"), "--seed");
+  ExpectRefused("gen --layout T --seed 1 --ranges wide --out " + Path("x"), "--ranges");
   std::ofstream(Path("bad.json")) << R"({"schema": "hallway.world/1", "bogus": 1})";
   ExpectRefused("gen --spec " + Path("bad.json") + " --out " + Path("x"), "bogus");
   std::ofstream(Path("broken.json")) << "{";
   ExpectRefused("gen --spec " + Path("broken.json") + " --out " + Path("x"), "broken.json");
+}
+
+TEST_F(Cli, GenSamplesTheRareRanges) {
+  // The same seed from the rare ranges is another world; its world.json
+  // regenerates it exactly, and --ranges does not go with --spec.
+  ASSERT_EQ(Run("gen --layout Y --seed 3 --ranges rare --format ply --out " + Path("rare")).status, 0);
+  ASSERT_EQ(Run("gen --layout Y --seed 3 --format ply --out " + Path("default")).status, 0);
+  EXPECT_NE(Slurp(Path("rare") + "/world.json"), Slurp(Path("default") + "/world.json"));
+  ASSERT_EQ(Run("gen --spec " + Path("rare") + "/world.json --format ply --out " + Path("again")).status, 0);
+  EXPECT_EQ(Slurp(Path("rare") + "/psm.json"), Slurp(Path("again") + "/psm.json"));
+  ExpectRefused("gen --spec " + Path("rare") + "/world.json --ranges rare --out " + Path("x"), "--ranges");
 }
 
 TEST_F(Cli, AosPrintsTheStarAndRefusesBadInput) {
