@@ -8,7 +8,7 @@
 // sim/noise_options_json.h, sim/frame_truth_options_json.h).
 
 #include "engine/core/json_reader.h"
-#include "sim/sequence_writer.h"
+#include "sim/sequence_request.h"
 
 namespace hallway {
 

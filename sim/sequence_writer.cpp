@@ -144,25 +144,6 @@ class FrameWriter {
   std::thread thread_;
 };
 
-// Averages sub-frame renders into the centre frame's rgb.
-void ApplyMotionBlur(Renderer& renderer, const SequenceRequest& r, const Trajectory& traj, double t, RenderedImage* image) {
-  const int n = r.noise.blur_samples;
-  if (n <= 1) return;
-  cv::Mat sum;
-  image->rgb.convertTo(sum, CV_32FC3);
-  const double exposure = r.noise.shutter / traj.fps();
-  for (int k = 0; k < n - 1; ++k) {
-    // Sub-frame times spread evenly over the exposure, skipping the centre.
-    const double dt = exposure * ((k + 0.5) / (n - 1) - 0.5);
-    const RenderedImage sub = renderer.Render(r.rig.intrinsics, r.rig.CameraPose(traj.PoseAt(t + dt)));
-    cv::Mat f;
-    sub.rgb.convertTo(f, CV_32FC3);
-    sum += f;
-  }
-  sum.convertTo(image->rgb, CV_8UC3, 1.0 / n);
-}
-
-
 // A text file built in memory and written whole at Close (WriteFileAtomically).
 class TextFile {
  public:
@@ -219,24 +200,6 @@ void PrepareOutputFolder(const std::filesystem::path& out_dir, bool replace) {
 
 }  // namespace
 
-bool SequenceRequest::IsValid(std::string* why) const {
-  std::string w;
-  auto fail = [&](const std::string& prefix) {
-    if (why) *why = prefix + w;
-    return false;
-  };
-  if (!render.IsValid(&w)) return fail("render: ");
-  if (!trajectory.IsValid(&w)) return fail("trajectory: ");
-  if (!rig.IsValid(&w)) return fail("rig: ");
-  if (!noise.IsValid(&w)) return fail("noise: ");
-  if (!truth.IsValid(&w)) return fail("truth: ");
-  w = "must be in [0, 9]";
-  if (png_compression < 0 || png_compression > 9) return fail("png_compression ");
-  w = "must be in [1, 64]";
-  if (queue_frames < 1 || queue_frames > 64) return fail("queue_frames ");
-  return true;
-}
-
 std::string SequenceSummary::OneLine() const {
   std::map<OpportunityType, int> counts;
   for (const Opportunity& o : final_aos.opportunities) ++counts[o.type];
@@ -249,6 +212,129 @@ std::string SequenceSummary::OneLine() const {
   return buf;
 }
 
+// The folder, its text files and the writer thread of one sequence.
+class SequenceFolderSink::Impl {
+ public:
+  Impl(const World& world, const SequenceRequest& request, const FrameSource& source, const std::filesystem::path& out_dir)
+      : world_(world),
+        request_(request),
+        source_(source),
+        out_dir_(out_dir),
+        groundtruth_(out_dir / "groundtruth.txt", "# ground truth trajectory: T_world_camera of each frame\n# timestamp tx ty tz qx qy qz qw\n"),
+        poses_(out_dir / "pose.txt", "# robot pose on the map of each frame (T_world_robot)\n# id x y theta\n"),
+        rgb_list_(out_dir / "rgb.txt", "# color images\n# timestamp filename\n"),
+        depth_list_(out_dir / "depth.txt", "# depth maps (16-bit PNG, metres x 5000)\n# timestamp filename\n") {
+    PrepareOutputFolder(out_dir, request.replace);
+    for (const char* sub : {"rgb", "depth", "labels", "truth"}) CreateDirectories(out_dir / sub);
+    WriteJson("camera.json", CameraJson(request.rig));
+    WriteJson("world.json", ToJson(world.spec));
+    if (request.noise.odometry_enabled())
+      odometry_ = std::make_unique<TextFile>(out_dir / "odometry.txt", "# noisy odometry of the robot (see manifest.json noise)\n# id x y theta\n");
+    writer_ = std::make_unique<FrameWriter>(out_dir, request_);
+  }
+
+  void Consume(const SimFrame& f) {
+    HALLWAY_CHECK(f.index == frames_) << "frames out of order";
+    ++frames_;
+    FrameJob job;
+    job.index = f.index;
+    job.image = f.image;  // cv::Mat shares the pixels; the source never touches a frame it handed out
+    job.truth_json = DumpJson(ToJson(f.truth));
+    final_aos_ = f.truth.aos;
+    observed_walls_ = static_cast<int>(f.truth.psm.walls.size());
+    const std::string stem = FrameStem(f.index);
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "%.6f", f.t);
+    groundtruth_.Line(TumLine(f.t, f.T_world_camera));
+    poses_.Line(PoseLine(f.index, f.T_world_robot));
+    rgb_list_.Line(std::string(stamp) + " rgb/" + stem + ".png");
+    depth_list_.Line(std::string(stamp) + " depth/" + stem + ".png");
+    if (odometry_) {
+      HALLWAY_CHECK(f.odometry.has_value()) << "odometry enabled but the frame has none";
+      odometry_->Line(PoseLine(f.index, *f.odometry));
+    }
+    seconds_wait_ += writer_->Push(std::move(job));
+  }
+
+  SequenceSummary Finish() {
+    HALLWAY_CHECK(!finished_) << "SequenceFolderSink::Finish called twice";
+    finished_ = true;
+    SequenceSummary summary;
+    summary.fps = request_.trajectory.fps;
+    summary.route = source_.route().ToString();
+    summary.truth_walls = static_cast<int>(world_.truth.walls.size());
+    summary.final_aos = final_aos_;
+    summary.observed_walls = observed_walls_;
+    summary.seconds_wait = seconds_wait_;
+    summary.seconds_encode = writer_->Finish();
+    file_bytes_["groundtruth.txt"] = groundtruth_.Close();
+    file_bytes_["pose.txt"] = poses_.Close();
+    file_bytes_["rgb.txt"] = rgb_list_.Close();
+    file_bytes_["depth.txt"] = depth_list_.Close();
+    if (odometry_) file_bytes_["odometry.txt"] = odometry_->Close();
+    const int n = frames_;
+    const Trajectory& traj = source_.trajectory();
+    summary.frames = n;
+    summary.seconds_render = source_.seconds_render();
+    summary.seconds_truth = source_.seconds_truth();
+    summary.seconds_total = source_.seconds_since_start();
+
+    Json manifest = {{"schema", kSequenceSchema},
+                     {"hallway_version", kVersion},
+                     {"frames", n},
+                     {"fps", request_.trajectory.fps},
+                     {"duration", n > 0 ? traj.frames()[static_cast<std::size_t>(n - 1)].t : 0.0},
+                     {"renderer", source_.renderer_name()},
+                     {"world", {{"layout", world_.spec.layout}, {"seed", world_.spec.seed}}},
+                     {"parameters", ToJson(request_)},  // every option (sim/sequence_request_json.h)
+                     {"route_nodes", source_.route().nodes},
+                     {"files", {{"rgb", "rgb/NNNNNN.png"}, {"depth", "depth/NNNNNN.png"}, {"labels", "labels/NNNNNN.png"},
+                                {"truth", "truth/NNNNNN.json"}, {"groundtruth", "groundtruth.txt"}, {"pose", "pose.txt"},
+                                {"camera", "camera.json"}, {"world", "world.json"}}},
+                     {"summary", summary.OneLine()}};
+    if (request_.write_float_depth) manifest["files"]["depth_float"] = "depth/NNNNNN.tiff";
+    if (odometry_) manifest["files"]["odometry"] = "odometry.txt";
+    // The sizes of every file, so that a reader can tell a complete sequence
+    // from an interrupted or altered one (SequenceReader checks them).
+    manifest["file_bytes"] = file_bytes_;
+    manifest["frame_bytes"] = writer_->sizes();
+    for (const char* key : {"rgb", "depth", "labels", "truth"})
+      if (!manifest["frame_bytes"].contains(key)) manifest["frame_bytes"][key] = Json::array();
+    if (request_.write_float_depth && !manifest["frame_bytes"].contains("depth_float")) manifest["frame_bytes"]["depth_float"] = Json::array();
+    // Last, whole, by rename: a folder without it is an unfinished sequence.
+    WriteJsonFile(out_dir_ / "manifest.json", manifest);
+    return summary;
+  }
+
+ private:
+  void WriteJson(const char* name, const Json& doc) {
+    const std::string text = DumpJson(doc);
+    WriteFileAtomically(out_dir_ / name, text);
+    file_bytes_[name] = text.size();
+  }
+
+  const World& world_;
+  SequenceRequest request_;
+  const FrameSource& source_;
+  std::filesystem::path out_dir_;
+  std::map<std::string, std::uintmax_t> file_bytes_;  // the files outside the frame folders
+  TextFile groundtruth_, poses_, rgb_list_, depth_list_;
+  std::unique_ptr<TextFile> odometry_;
+  std::unique_ptr<FrameWriter> writer_;  // last: its thread stops before the rest goes
+  int frames_ = 0;
+  int observed_walls_ = 0;
+  Aos final_aos_;
+  double seconds_wait_ = 0.0;
+  bool finished_ = false;
+};
+
+SequenceFolderSink::SequenceFolderSink(const World& world, const SequenceRequest& request, const FrameSource& source,
+                                       const std::filesystem::path& out_dir)
+    : impl_(std::make_unique<Impl>(world, request, source, out_dir)) {}
+SequenceFolderSink::~SequenceFolderSink() = default;
+void SequenceFolderSink::Consume(const SimFrame& frame) { impl_->Consume(frame); }
+SequenceSummary SequenceFolderSink::Finish() { return impl_->Finish(); }
+
 SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, const std::filesystem::path& out_dir) {
   std::string why;
   if (!request.IsValid(&why)) ThrowInputError("sequence", why);
@@ -257,106 +343,10 @@ SequenceSummary WriteSequence(const World& world, const SequenceRequest& request
 }
 
 SequenceSummary WriteSequence(const World& world, const SequenceRequest& request, Renderer& renderer, const std::filesystem::path& out_dir) {
-  const auto t_start = Clock::now();
-  std::string why;
-  if (!request.IsValid(&why)) ThrowInputError("sequence", why);
-  const Route route = RouteFromText(request.route, world.spec.graph, request.seed, "route");
-  const Trajectory traj = PlanTrajectory(world.spec.graph, route, request.trajectory);
-  CheckInFreeSpace(traj, world.free_space, route, request.trajectory.margin);
-
-  PrepareOutputFolder(out_dir, request.replace);
-  for (const char* sub : {"rgb", "depth", "labels", "truth"}) CreateDirectories(out_dir / sub);
-  std::map<std::string, std::uintmax_t> file_bytes;  // the files outside the frame folders
-  const auto write_json = [&](const char* name, const Json& doc) {
-    const std::string text = DumpJson(doc);
-    WriteFileAtomically(out_dir / name, text);
-    file_bytes[name] = text.size();
-  };
-  write_json("camera.json", CameraJson(request.rig));
-  write_json("world.json", ToJson(world.spec));
-
-  TextFile groundtruth(out_dir / "groundtruth.txt", "# ground truth trajectory: T_world_camera of each frame\n# timestamp tx ty tz qx qy qz qw\n");
-  TextFile poses(out_dir / "pose.txt", "# robot pose on the map of each frame (T_world_robot)\n# id x y theta\n");
-  TextFile rgb_list(out_dir / "rgb.txt", "# color images\n# timestamp filename\n");
-  TextFile depth_list(out_dir / "depth.txt", "# depth maps (16-bit PNG, metres x 5000)\n# timestamp filename\n");
-  std::unique_ptr<TextFile> odometry;
-  if (request.noise.odometry_enabled())
-    odometry = std::make_unique<TextFile>(out_dir / "odometry.txt", "# noisy odometry of the robot (see manifest.json noise)\n# id x y theta\n");
-  NoisyOdometry noisy(request.noise, request.seed);
-
-  TruthTracker tracker(world.truth, request.rig.intrinsics, request.truth);
-  SequenceSummary summary;
-  summary.fps = request.trajectory.fps;
-  summary.route = route.ToString();
-  summary.truth_walls = static_cast<int>(world.truth.walls.size());
-  const int n = static_cast<int>(traj.frames().size());
-  FrameWriter writer(out_dir, request);
-  int next_report = 1;
-  for (int i = 0; i < n; ++i) {
-    const TimedPose& f = traj.frames()[static_cast<std::size_t>(i)];
-    const Isometry3 T_world_camera = request.rig.CameraPose(f.pose);
-    auto t0 = Clock::now();
-    FrameJob job;
-    job.index = i;
-    job.image = renderer.Render(request.rig.intrinsics, T_world_camera);
-    ApplyMotionBlur(renderer, request, traj, f.t, &job.image);
-    AddImageNoise(&job.image.rgb, request.noise.image_sigma, Rng(request.seed, Stream::kImageNoise).Fork(static_cast<std::uint64_t>(i)));
-    auto t1 = Clock::now();
-    summary.seconds_render += Seconds(t0, t1);
-    FrameTruth truth = tracker.Step(i, f.pose, T_world_camera);
-    job.truth_json = DumpJson(ToJson(truth));
-    if (i + 1 == n) summary.final_aos = truth.aos, summary.observed_walls = static_cast<int>(truth.psm.walls.size());
-    summary.seconds_truth += Seconds(t1, Clock::now());
-
-    const std::string stem = FrameStem(i);
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "%.6f", f.t);
-    groundtruth.Line(TumLine(f.t, T_world_camera));
-    poses.Line(PoseLine(i, f.pose));
-    rgb_list.Line(std::string(stamp) + " rgb/" + stem + ".png");
-    depth_list.Line(std::string(stamp) + " depth/" + stem + ".png");
-    if (odometry) odometry->Line(PoseLine(i, noisy.Next(i, f.pose)));
-    summary.seconds_wait += writer.Push(std::move(job));
-    if (request.progress && (i + 1) * 10 >= next_report * n) {
-      const double elapsed = Seconds(t_start, Clock::now());
-      std::fprintf(stderr, "sequence: %d/%d frames (%d%%), %.1f frames/s\n", i + 1, n, (i + 1) * 100 / n, (i + 1) / elapsed);
-      while ((i + 1) * 10 >= next_report * n) ++next_report;
-    }
-  }
-  summary.seconds_encode = writer.Finish();
-  file_bytes["groundtruth.txt"] = groundtruth.Close();
-  file_bytes["pose.txt"] = poses.Close();
-  file_bytes["rgb.txt"] = rgb_list.Close();
-  file_bytes["depth.txt"] = depth_list.Close();
-  if (odometry) file_bytes["odometry.txt"] = odometry->Close();
-  summary.frames = n;
-  summary.seconds_total = Seconds(t_start, Clock::now());
-
-  Json manifest = {{"schema", kSequenceSchema},
-                   {"hallway_version", kVersion},
-                   {"frames", n},
-                   {"fps", request.trajectory.fps},
-                   {"duration", n > 0 ? traj.frames().back().t : 0.0},
-                   {"renderer", std::string(renderer.name())},
-                   {"world", {{"layout", world.spec.layout}, {"seed", world.spec.seed}}},
-                   {"parameters", ToJson(request)},  // every option (sim/sequence_request_json.h)
-                   {"route_nodes", route.nodes},
-                   {"files", {{"rgb", "rgb/NNNNNN.png"}, {"depth", "depth/NNNNNN.png"}, {"labels", "labels/NNNNNN.png"},
-                              {"truth", "truth/NNNNNN.json"}, {"groundtruth", "groundtruth.txt"}, {"pose", "pose.txt"},
-                              {"camera", "camera.json"}, {"world", "world.json"}}},
-                   {"summary", summary.OneLine()}};
-  if (request.write_float_depth) manifest["files"]["depth_float"] = "depth/NNNNNN.tiff";
-  if (odometry) manifest["files"]["odometry"] = "odometry.txt";
-  // The sizes of every file, so that a reader can tell a complete sequence
-  // from an interrupted or altered one (SequenceReader checks them).
-  manifest["file_bytes"] = file_bytes;
-  manifest["frame_bytes"] = writer.sizes();
-  for (const char* key : {"rgb", "depth", "labels", "truth"})
-    if (!manifest["frame_bytes"].contains(key)) manifest["frame_bytes"][key] = Json::array();
-  if (request.write_float_depth && !manifest["frame_bytes"].contains("depth_float")) manifest["frame_bytes"]["depth_float"] = Json::array();
-  // Last, whole, by rename: a folder without it is an unfinished sequence.
-  WriteJsonFile(out_dir / "manifest.json", manifest);
-  return summary;
+  FrameSource source(world, request, renderer);
+  SequenceFolderSink folder(world, request, source, out_dir);
+  DriveFrames(source, {&folder}, request.progress ? "sequence" : nullptr);
+  return folder.Finish();
 }
 
 SequenceRequest ShortSequenceRequest() {

@@ -3,51 +3,23 @@
 // the world's layout graph, rendered frame by frame with exact poses and the
 // per-frame truth of what has been observed so far.
 //
-// Frames stream with bounded memory: each frame is rendered, its truth
-// computed, and handed to one writer thread through a queue of at most
-// `queue_frames` frames (PNG encoding runs beside the next render); nothing
-// per frame is kept. Progress goes to stderr (a line every 10%).
+// The frames come from a FrameSource (sim/frame_source.h); the folder is
+// one consumer of them, SequenceFolderSink, so another consumer (the engine
+// in memory) can take the same frames in the same drive. Frames stream with
+// bounded memory: each is handed to one writer thread through a queue of at
+// most `queue_frames` frames (PNG encoding runs beside the next render);
+// nothing per frame is kept. Progress goes to stderr (a line every 10%).
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "engine/model/aos.h"
-#include "renderer/renderer.h"
-#include "sim/frame_truth.h"
-#include "sim/rig.h"
-#include "sim/trajectory.h"
+#include "sim/frame_source.h"
+#include "sim/sequence_request.h"
 #include "worlds/world.h"
 
 namespace hallway {
-
-struct SequenceRequest {
-  std::string route = "auto";  // "auto" or comma-separated junction ids
-  std::uint64_t seed = 0;      // for --route auto and the noise streams
-  Backend backend = Backend::kEmbree;
-  RenderOptions render;
-  // Speed, turn rate, frame rate, margin and an optional frame limit.
-  TrajectoryOptions trajectory;
-  // Intrinsics and mounting.
-  CameraRig rig;
-  // Image noise, motion blur, noisy odometry (all off by default).
-  NoiseOptions noise;
-  // Visibility range, endpoint typing, scoring region, AOS extraction.
-  FrameTruthOptions truth;
-  // zlib level of the PNGs (0-9); 1 is fast and nearly as small.
-  int png_compression = 1;
-  // Also write depth/NNNNNN.tiff (exact 32-bit float z-depth).
-  bool write_float_depth = true;
-  // Frames waiting for the writer thread (bounds memory).
-  int queue_frames = 3;
-  // Progress lines on stderr.
-  bool progress = true;
-  // out_dir must be new or empty; with `replace` (`render --force`) a
-  // sequence already there is removed first (the manifest before the rest).
-  // A folder holding anything else is never cleared.
-  bool replace = false;
-  bool IsValid(std::string* why) const;
-  bool operator==(const SequenceRequest&) const = default;
-};
 
 // What a written sequence holds, and where the time went.
 struct SequenceSummary {
@@ -64,6 +36,25 @@ struct SequenceSummary {
   double seconds_wait = 0.0;    // main thread blocked on a full queue
   // e.g. "120 frames (10 Hz, 3.1 s of wall clock), route 0,1,2, 7/9 walls observed, final truth AOS: 3 opportunities (observed, observed, observed) at a place"
   std::string OneLine() const;
+};
+
+// The sequence folder as a consumer of a drive's frames. The constructor
+// prepares out_dir (new, empty, or a sequence replaced with
+// `request.replace`) and writes camera.json and world.json; Consume queues a
+// frame's images and truth for the writer thread and adds its lines to the
+// text files; Finish writes the text files and, last, manifest.json. Throws
+// OutputError for a folder or file that cannot be written.
+class SequenceFolderSink final : public FrameConsumer {
+ public:
+  SequenceFolderSink(const World& world, const SequenceRequest& request, const FrameSource& source, const std::filesystem::path& out_dir);
+  ~SequenceFolderSink() override;
+  void Consume(const SimFrame& frame) override;
+  // Call once, after the last frame: the sequence is complete only then.
+  SequenceSummary Finish();
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // Renders and writes the sequence; prints progress to stderr. Throws
