@@ -33,6 +33,7 @@ struct SweepArgs {
   int jobs = 1;
   double timeout = 120.0;
   bool no_shrink = false;
+  bool write_sequences = false;  // sweep --write-sequences, sweep case --write-sequence
   int shrink_attempts = 40;
   // case
   int index = -1;
@@ -59,6 +60,7 @@ int RunSweepCommand(const SweepArgs& a) {
   o.timeout = a.timeout;
   o.shrink = !a.no_shrink;
   o.shrink_attempts = a.shrink_attempts;
+  o.write_sequences = a.write_sequences;
   const RunStats s = RunSweep(sweep, o);
   std::printf("sweep %s shard %d/%d: %d cases (%d done before), ran %d in %.1f s (%.1f cases/min), %d failed, %d shrunk -> %s/results.jsonl\n",
               sweep.name.c_str(), o.shard, o.shards, s.shard_cases, s.skipped, s.ran, s.seconds, s.seconds > 0 ? s.ran / s.seconds * 60 : 0.0,
@@ -91,7 +93,7 @@ int RunCaseCommand(const SweepArgs& a) {
   }
   if (sampled) {
     if (a.case_file.empty() || fs::absolute(a.case_file) != fs::absolute(out / "case.json")) WriteJsonFile(out / "case.json", ToJson(c));
-    r = RunCase(c, out, StagesFor(c));
+    r = RunCase(c, out, a.write_sequences ? CaseMode::kOnDisk : CaseMode::kInMemory);
   }
   WriteJsonFile(out / "result.json", ToJson(r));
   std::printf("case %d (%s): %s%s%s\n", r.index, r.family.c_str(), r.passed ? "pass" : "FAIL ", r.reason.c_str(),
@@ -145,12 +147,15 @@ void AddSweepCommand(CLI::App& app) {
   cmd->add_option("--timeout", a->timeout, "Seconds a case may run before it is killed and recorded as a timeout")->capture_default_str();
   cmd->add_flag("--no-shrink", a->no_shrink, "Do not shrink the failures");
   cmd->add_option("--shrink-attempts", a->shrink_attempts, "Candidate cases tried per failure when shrinking")->capture_default_str();
+  cmd->add_flag("--write-sequences", a->write_sequences,
+                "Write each case's sequence and engine run to disk and check them there (default: the frames go to the checks and the engine in memory)");
 
-  CLI::App* one = cmd->add_subcommand("case", "Run one case: SWEEP.json --index I, or --case CASE.json; writes case.json, result.json, sequence/");
+  CLI::App* one = cmd->add_subcommand("case", "Run one case: SWEEP.json --index I, or --case CASE.json; writes case.json, result.json (and sequence/, run/ with --write-sequence)");
   one->add_option("sweep", a->sweep_file, "Sweep file");
   one->add_option("--index", a->index, "Case number in the sweep (0-based)");
   one->add_option("--case", a->case_file, "A case file (hallway.sweep-case/1) instead");
   one->add_option("--out", a->out, "Output folder (created)")->required();
+  one->add_flag("--write-sequence", a->write_sequences, "Write the case's sequence/ and run/ and check them there (default: in memory, nothing written)");
   one->callback([a] { RunCommand("sweep case", [a] { return RunCaseCommand(*a); }); });
 
   CLI::App* shrink = cmd->add_subcommand("shrink", "Shrink a failed case (a folder with case.json and result.json) into --out");

@@ -12,16 +12,10 @@
 #include "sim/frame_truth.h"
 #include "sim/sequence_format.h"
 #include "sim/sequence_reader.h"
+#include "tools/run/run_tally.h"
 
 namespace hallway::tools {
 namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::string Percent(double f) {
   if (std::isnan(f)) return "  n/a";
@@ -54,9 +48,7 @@ RunSummary RunEngine(const std::filesystem::path& sequence, const std::filesyste
   const int n = request.max_frames > 0 ? std::min(request.max_frames, reader.size()) : reader.size();
   if (request.threads > 0) cv::setNumThreads(request.threads);
   PsmEstimator estimator(request.engine);
-  RunSummary summary;
-  summary.frames = n;
-  double engine_ms = 0;
+  RunTally tally;
   Json frames = Json::array();
   int next_report = 1;
   for (int i = 0; i < n; ++i) {
@@ -69,28 +61,16 @@ RunSummary RunEngine(const std::filesystem::path& sequence, const std::filesyste
     frame.image = reader.ReadRgb(i);
     const auto s0 = std::chrono::steady_clock::now();
     const Estimate e = estimator.Step(frame);
-    engine_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
-    summary.mean_times.tracking_ms += e.times.tracking_ms;
-    summary.mean_times.lines_ms += e.times.lines_ms;
-    summary.mean_times.boundaries_ms += e.times.boundaries_ms;
-    summary.mean_times.filter_ms += e.times.filter_ms;
-    summary.mean_times.aos_ms += e.times.aos_ms;
-    summary.max_hypotheses = std::max(summary.max_hypotheses, e.alternatives);
+    tally.Add(e, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count());
     WriteJsonFile(run / (FrameStem(i) + ".json"), ToJson(e));
     frames.push_back({{"frame", i}, {"state", ToString(e.state)}, {"walls", e.psm.walls.size()}, {"opportunities", e.aos.opportunities.size()},
                       {"slots", e.slots}, {"map_probability", e.map_probability}, {"times_ms", TimesToJson(e.times)}});
     if (request.progress && (i + 1) * 10 >= next_report * n) {
-      std::fprintf(stderr, "hallway run: %d/%d frames (%.0f%%), %.1f ms a frame\n", i + 1, n, 100.0 * (i + 1) / n, engine_ms / (i + 1));
+      std::fprintf(stderr, "hallway run: %d/%d frames (%.0f%%), %.1f ms a frame\n", i + 1, n, 100.0 * (i + 1) / n, tally.Summary(0).engine_ms_per_frame);
       while ((i + 1) * 10 >= next_report * n) ++next_report;
     }
   }
-  if (n > 0) {
-    summary.engine_ms_per_frame = engine_ms / n;
-    for (double* v : {&summary.mean_times.tracking_ms, &summary.mean_times.lines_ms, &summary.mean_times.boundaries_ms, &summary.mean_times.filter_ms,
-                      &summary.mean_times.aos_ms})
-      *v /= n;
-  }
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const RunSummary summary = tally.Summary(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   Json doc;
   doc["schema"] = "hallway.run/1";
   doc["sequence"] = sequence.string();
@@ -112,66 +92,22 @@ std::string EvalSummary::OneLine() const {
   return b;
 }
 
-namespace {
-
-struct Pooled {
-  int frames = 0, psm_ok = 0, aos_ok = 0, psm_wrong = 0, aos_ok_psm_wrong = 0;
-  std::vector<double> angle, offset, endpoint;
-  EvalSummary Summary() const {
-    EvalSummary s;
-    s.frames = frames;
-    s.psm_correct = frames ? static_cast<double>(psm_ok) / frames : std::nan("");
-    s.aos_correct = frames ? static_cast<double>(aos_ok) / frames : std::nan("");
-    s.psm_wrong_frames = psm_wrong;
-    s.aos_correct_when_psm_wrong = psm_wrong ? static_cast<double>(aos_ok_psm_wrong) / psm_wrong : std::nan("");
-    s.median_angle_error = Median(angle);
-    s.median_offset_error = Median(offset);
-    s.median_endpoint_error = Median(endpoint);
-    return s;
-  }
-};
-
-}  // namespace
-
 EvalSummary EvaluateRun(const std::filesystem::path& sequence, const std::filesystem::path& run, const std::optional<std::filesystem::path>& out,
                         const ScoreOptions& options) {
   const SequenceReader reader = SequenceReader::Open(sequence);
   if (!reader.is_hallway_format()) ThrowInputError(sequence.string(), "not a hallway sequence (no manifest.json): it holds no truth to score against");
-  std::vector<FrameScore> scores;
-  Pooled pool;
+  ScorePool pool(options);
   for (int i = 0; i < reader.size(); ++i) {
     const std::filesystem::path file = run / (FrameStem(i) + ".json");
     if (!std::filesystem::exists(file)) break;  // a run cut short (--max-frames) scores its frames
     const std::optional<FrameTruth> truth = reader.ReadTruth(i);
     if (!truth) ThrowInputError((sequence / "truth" / (FrameStem(i) + ".json")).string(), "missing");
     const EstimateModels est = ReadEstimateFile(file);
-    FrameScore f;
-    f.frame = i;
-    f.psm = ScorePsm(est.psm, truth->psm, truth->region, options);
-    f.aos = ScoreAos(est.aos, truth->aos, options);
-    ++pool.frames;
-    pool.psm_ok += f.psm.correct;
-    pool.aos_ok += f.aos.correct;
-    if (!f.psm.correct) {
-      ++pool.psm_wrong;
-      pool.aos_ok_psm_wrong += f.aos.correct;
-    }
-    pool.angle.insert(pool.angle.end(), f.psm.angle_errors.begin(), f.psm.angle_errors.end());
-    pool.offset.insert(pool.offset.end(), f.psm.offset_errors.begin(), f.psm.offset_errors.end());
-    pool.endpoint.insert(pool.endpoint.end(), f.psm.endpoint_errors.begin(), f.psm.endpoint_errors.end());
-    scores.push_back(std::move(f));
+    pool.Add(i, est.psm, est.aos, *truth);
   }
-  if (scores.empty()) ThrowInputError(run.string(), "holds no estimate (000000.json) to score");
+  if (pool.scores().empty()) ThrowInputError(run.string(), "holds no estimate (000000.json) to score");
   const EvalSummary summary = pool.Summary();
-  Json doc = ToJson(Summarize(std::move(scores)), options);
-  doc["headline"] = {{"psm_correct", summary.psm_correct},
-                     {"aos_correct", summary.aos_correct},
-                     {"aos_correct_when_psm_wrong", std::isnan(summary.aos_correct_when_psm_wrong) ? Json(nullptr) : Json(summary.aos_correct_when_psm_wrong)},
-                     {"median_angle_error", summary.median_angle_error},
-                     {"median_offset_error", summary.median_offset_error},
-                     {"median_endpoint_error", summary.median_endpoint_error},
-                     {"seed_psm_correct", 0.9218},
-                     {"seed_aos_correct_when_psm_wrong", 0.7372}};
+  const Json doc = pool.ScoreJson();
   WriteJsonFile(out ? *out : run / "score.json", doc);
   return summary;
 }

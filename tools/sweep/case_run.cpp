@@ -43,35 +43,64 @@ Json TruthFigures(const FrameTruth& truth, const Pose2& pose) {
           {"types", types}};
 }
 
-StageOutcome TruthChecks::Run(const std::filesystem::path& sequence_dir, const World& /*world*/) const {
-  StageOutcome out;
-  const SequenceReader reader = SequenceReader::Open(sequence_dir);
-  int walls_last = 0, opportunities = 0;
-  for (int i = 0; i < reader.size(); ++i) {
-    const std::optional<FrameTruth> truth = reader.ReadTruth(i);
-    if (!truth) {
-      out.failures.push_back({"truth", "missing", i, "truth of frame " + std::to_string(i) + " missing"});
-      continue;
-    }
-    const Pose2 pose = reader.RobotPose(i);
-    std::vector<testing::Violation> found = testing::PsmViolations(truth->psm);
-    // The star's invariants assume a valid model (ExtractAos's precondition).
-    if (found.empty()) found = testing::AosInvariantViolations(truth->psm, pose, truth->aos);
-    for (testing::Violation& v : found) out.failures.push_back({"truth", v.rule, i, std::move(v.detail)});
-    if (!found.empty() && out.frame_figures.size() < 4) out.frame_figures[i] = TruthFigures(*truth, pose);
-    walls_last = static_cast<int>(truth->psm.walls.size());
-    opportunities += static_cast<int>(truth->aos.opportunities.size());
+// The truth checks of each frame, and the stage's figures, whichever way
+// the frames come.
+class TruthTally {
+ public:
+  void Missing(int i) {
+    ++frames_;
+    out_.failures.push_back({"truth", "missing", i, "truth of frame " + std::to_string(i) + " missing"});
   }
-  out.figures["truth_frames"] = reader.size();
-  out.figures["observed_walls"] = walls_last;
-  out.figures["mean_opportunities"] = reader.size() > 0 ? static_cast<double>(opportunities) / reader.size() : 0.0;
-  return out;
+  void Add(int i, const FrameTruth& truth, const Pose2& pose) {
+    ++frames_;
+    std::vector<testing::Violation> found = testing::PsmViolations(truth.psm);
+    // The star's invariants assume a valid model (ExtractAos's precondition).
+    if (found.empty()) found = testing::AosInvariantViolations(truth.psm, pose, truth.aos);
+    for (testing::Violation& v : found) out_.failures.push_back({"truth", v.rule, i, std::move(v.detail)});
+    if (!found.empty() && out_.frame_figures.size() < 4) out_.frame_figures[i] = TruthFigures(truth, pose);
+    walls_last_ = static_cast<int>(truth.psm.walls.size());
+    opportunities_ += static_cast<int>(truth.aos.opportunities.size());
+  }
+  StageOutcome Finish() {
+    out_.figures["truth_frames"] = frames_;
+    out_.figures["observed_walls"] = walls_last_;
+    out_.figures["mean_opportunities"] = frames_ > 0 ? static_cast<double>(opportunities_) / frames_ : 0.0;
+    return std::move(out_);
+  }
+
+ private:
+  StageOutcome out_;
+  int frames_ = 0, walls_last_ = 0, opportunities_ = 0;
+};
+
+TruthFrameChecks::TruthFrameChecks() : tally_(std::make_unique<TruthTally>()) {}
+TruthFrameChecks::~TruthFrameChecks() = default;
+void TruthFrameChecks::Consume(const SimFrame& f) { tally_->Add(f.index, f.truth, f.T_world_robot); }
+StageOutcome TruthFrameChecks::Finish() { return tally_->Finish(); }
+
+StageOutcome TruthChecks::Run(const std::filesystem::path& sequence_dir, const World& /*world*/) const {
+  const SequenceReader reader = SequenceReader::Open(sequence_dir);
+  TruthTally tally;
+  for (int i = 0; i < reader.size(); ++i) {
+    if (const std::optional<FrameTruth> truth = reader.ReadTruth(i))
+      tally.Add(i, *truth, reader.RobotPose(i));
+    else
+      tally.Missing(i);
+  }
+  return tally.Finish();
 }
 
 std::vector<std::unique_ptr<SequenceStage>> StagesFor(const CaseSpec& c) {
   std::vector<std::unique_ptr<SequenceStage>> stages;
   stages.push_back(std::make_unique<TruthChecks>());
   if (c.engine.run) stages.push_back(std::make_unique<EngineStage>(c.engine));
+  return stages;
+}
+
+std::vector<std::unique_ptr<FrameStage>> FrameStagesFor(const CaseSpec& c) {
+  std::vector<std::unique_ptr<FrameStage>> stages;
+  stages.push_back(std::make_unique<TruthFrameChecks>());
+  if (c.engine.run) stages.push_back(std::make_unique<EngineFrameStage>(c.engine, c.Request().rig.intrinsics));
   return stages;
 }
 
@@ -129,7 +158,7 @@ CaseResult CaseResultFromJson(const JsonReader& j) {
   return r;
 }
 
-CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, const std::vector<std::unique_ptr<SequenceStage>>& stages) {
+CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, CaseMode mode) {
   const auto t_case = Clock::now();
   CaseResult result;
   result.index = c.index;
@@ -186,31 +215,68 @@ CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, cons
     }
     result.times["route"] = Since(t0);
 
-    // sequence
-    t0 = Clock::now();
-    const std::filesystem::path seq = out_dir / "sequence";
-    try {
-      const SequenceSummary s = WriteSequence(world, request, seq);
-      result.figures["frames"] = s.frames;
-      result.times["render"] = s.seconds_render;
-      result.times["truth_track"] = s.seconds_truth;
-      result.times["encode"] = s.seconds_encode;
-    } catch (const InputError& e) {
-      AddFailure(result, {"sequence", "error", -1, e.what()});
-      return finish();
-    }
-    result.times["sequence"] = Since(t0);
-
-    // the stages on the written folder
     std::map<int, Json> frame_figures;
-    for (const auto& stage : stages) {
-      t0 = Clock::now();
-      StageOutcome o = stage->Run(seq, world);
-      result.times[stage->name()] = Since(t0);
+    const auto add_outcome = [&](const std::string& stage, StageOutcome o) {
       for (const auto& [k, v] : o.times) result.times[k] = v;
       for (const auto& [k, v] : o.figures) result.figures[k] = v;
       for (Failure& f : o.failures) AddFailure(result, std::move(f));
-      for (auto& [frame, figures] : o.frame_figures) frame_figures[frame][stage->name()] = std::move(figures);
+      for (auto& [frame, figures] : o.frame_figures) frame_figures[frame][stage] = std::move(figures);
+    };
+    if (mode == CaseMode::kInMemory) {
+      // the drive, each frame to every stage as it is rendered
+      t0 = Clock::now();
+      const std::vector<std::unique_ptr<FrameStage>> stages = FrameStagesFor(c);
+      std::vector<double> stage_seconds(stages.size(), 0.0);
+      std::vector<StageOutcome> outcomes;
+      try {
+        std::unique_ptr<Renderer> renderer = MakeRenderer(request.backend, world, request.render);
+        FrameSource source(world, request, *renderer);
+        while (!source.done()) {
+          const SimFrame frame = source.Next();
+          for (std::size_t k = 0; k < stages.size(); ++k) {
+            const auto s0 = Clock::now();
+            stages[k]->Consume(frame);
+            stage_seconds[k] += Since(s0);
+          }
+        }
+        result.figures["frames"] = source.size();
+        result.times["render"] = source.seconds_render();
+        result.times["truth_track"] = source.seconds_truth();
+        result.times["sequence"] = source.seconds_render() + source.seconds_truth();
+      } catch (const InputError& e) {
+        AddFailure(result, {"sequence", "error", -1, e.what()});
+        return finish();
+      }
+      for (std::size_t k = 0; k < stages.size(); ++k) {
+        const auto s0 = Clock::now();
+        StageOutcome o = stages[k]->Finish();
+        result.times[stages[k]->name()] = stage_seconds[k] + Since(s0);
+        add_outcome(stages[k]->name(), std::move(o));
+      }
+      result.times["drive"] = Since(t0);
+    } else {
+      // sequence
+      t0 = Clock::now();
+      const std::filesystem::path seq = out_dir / "sequence";
+      try {
+        const SequenceSummary s = WriteSequence(world, request, seq);
+        result.figures["frames"] = s.frames;
+        result.times["render"] = s.seconds_render;
+        result.times["truth_track"] = s.seconds_truth;
+        result.times["encode"] = s.seconds_encode;
+      } catch (const InputError& e) {
+        AddFailure(result, {"sequence", "error", -1, e.what()});
+        return finish();
+      }
+      result.times["sequence"] = Since(t0);
+
+      // the stages on the written folder
+      for (const auto& stage : StagesFor(c)) {
+        t0 = Clock::now();
+        StageOutcome o = stage->Run(seq, world);
+        result.times[stage->name()] = Since(t0);
+        add_outcome(stage->name(), std::move(o));
+      }
     }
     if (!frame_figures.empty()) {
       result.first_failing_frame = frame_figures.begin()->second;

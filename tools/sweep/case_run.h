@@ -1,9 +1,14 @@
 #pragma once
-// One case of a sweep, run in this process: gen -> route -> sequence ->
-// the stages that check the written sequence (the truth checks, then the
-// engine's run and eval: engine_stage.h). Every failure
-// is recorded with its stage, rule and frame; the pipeline stops only where
-// a later stage cannot run (no world, no route, no sequence).
+// One case of a sweep, run in this process: gen -> route -> the drive's
+// frames -> the stages that check them (the truth checks, then the engine
+// and its score: engine_stage.h). Every failure is recorded with its stage,
+// rule and frame; the pipeline stops only where a later stage cannot run
+// (no world, no route, no frames).
+//
+// The frames reach the stages in one of two ways (CaseMode): in memory,
+// each frame handed to every stage as it is rendered (FrameStage, nothing
+// written), or through a sequence folder that the stages read back
+// (SequenceStage; the folder and the engine's run/ stay for people).
 
 #include <filesystem>
 #include <map>
@@ -12,6 +17,7 @@
 #include <vector>
 
 #include "engine/core/json_reader.h"
+#include "sim/frame_source.h"
 #include "sim/frame_truth.h"
 #include "tools/sweep/sweep_spec.h"
 #include "worlds/world.h"
@@ -56,9 +62,41 @@ class TruthChecks final : public SequenceStage {
   StageOutcome Run(const std::filesystem::path& sequence_dir, const World& world) const override;
 };
 
+// A check of a drive's frames as they are made: the same checks as a
+// SequenceStage, fed in memory (TruthFrameChecks here, EngineFrameStage in
+// engine_stage.h). Finish, after the last frame, gives what it found.
+class FrameStage : public FrameConsumer {
+ public:
+  virtual std::string name() const = 0;
+  virtual StageOutcome Finish() = 0;
+};
+
+class TruthTally;  // the per-frame truth checks both TruthChecks and TruthFrameChecks run
+
+// TruthChecks on each frame's truth and exact robot pose.
+class TruthFrameChecks final : public FrameStage {
+ public:
+  TruthFrameChecks();
+  ~TruthFrameChecks() override;
+  std::string name() const override { return "truth"; }
+  void Consume(const SimFrame& frame) override;
+  StageOutcome Finish() override;
+
+ private:
+  std::unique_ptr<TruthTally> tally_;
+};
+
 // The stages case `c` runs after its sequence is written, in order: the
 // truth checks, then the engine stage unless c.engine.run is false.
 std::vector<std::unique_ptr<SequenceStage>> StagesFor(const CaseSpec& c);
+// The same stages fed in memory.
+std::vector<std::unique_ptr<FrameStage>> FrameStagesFor(const CaseSpec& c);
+
+// How a case's frames reach its stages.
+enum class CaseMode {
+  kInMemory,  // each frame to FrameStagesFor(c) as it is rendered; nothing written
+  kOnDisk,    // out_dir/sequence written, then StagesFor(c) on it (and out_dir/run)
+};
 
 // What the truth of one frame holds, for people reading a failure.
 Json TruthFigures(const FrameTruth& truth, const Pose2& pose);
@@ -87,9 +125,9 @@ void AddFailure(CaseResult& result, Failure failure);
 Json ToJson(const CaseResult& result);
 CaseResult CaseResultFromJson(const JsonReader& reader);
 
-// Runs the case, writing its sequence to out_dir/sequence. Never throws
-// for a failing case: every error becomes a Failure.
-CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir,
-                   const std::vector<std::unique_ptr<SequenceStage>>& stages);
+// Runs the case (kOnDisk: writing its sequence to out_dir/sequence). Never
+// throws for a failing case: every error becomes a Failure. Both modes give
+// the same verdicts and figures (the times aside).
+CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, CaseMode mode = CaseMode::kInMemory);
 
 }  // namespace hallway::sweep

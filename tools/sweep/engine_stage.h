@@ -1,8 +1,13 @@
 #pragma once
-// The engine stage of a sweep case: the engine runs on the written sequence
-// (RunEngine: images and poses only, into the case's run/ folder beside
-// sequence/), its outputs are checked against the model invariants, and the
-// run is scored against the sequence's truth (EvaluateRun).
+// The engine stage of a sweep case, in two forms with one verdict:
+//   EngineStage       on the written sequence: RunEngine (images and poses
+//                     only, into the case's run/ folder beside sequence/),
+//                     then EvaluateRun against the sequence's truth;
+//   EngineFrameStage  fed in memory as the frames are rendered: EngineScorer
+//                     (tools/run/engine_scorer.h; the engine gets RobotView,
+//                     image, K and poses, and the scorer the truth).
+// In both, every estimate is checked against the model invariants and the
+// run is scored against the truth.
 //
 // What fails a case here (docs/sweep.md, "What an engine failure is"):
 //   engine/error            the run or the scoring threw (the engine's Step
@@ -21,6 +26,8 @@
 #include "tools/sweep/case_run.h"
 #include "tools/sweep/sweep_spec.h"
 
+#include <memory>
+
 namespace hallway::sweep {
 
 class EngineStage final : public SequenceStage {
@@ -31,6 +38,22 @@ class EngineStage final : public SequenceStage {
 
  private:
   EngineStageOptions options_;
+};
+
+class EngineFrameStage final : public FrameStage {
+ public:
+  // K: the intrinsics of the case's camera (what camera.json would hold).
+  // Sets OpenCV to one thread, as EngineStage does: a sweep runs its cases
+  // in parallel.
+  EngineFrameStage(EngineStageOptions options, const PinholeIntrinsics& K);
+  ~EngineFrameStage() override;
+  std::string name() const override { return "engine"; }
+  void Consume(const SimFrame& frame) override;
+  StageOutcome Finish() override;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace hallway::sweep

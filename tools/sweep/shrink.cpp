@@ -171,7 +171,9 @@ CaseResult RunCaseInChild(const CaseSpec& c, const fs::path& out_dir, const fs::
   const fs::path case_file = out_dir / "case.json";
   WriteJsonFile(case_file, ToJson(c));
   const ChildOutcome outcome =
-      RunChild({executable.string(), "sweep", "case", "--case", case_file.string(), "--out", out_dir.string()}, out_dir / "log.txt", timeout);
+      // --write-sequence: the shrunk failure keeps its sequence/ and run/ for people to look at.
+      RunChild({executable.string(), "sweep", "case", "--case", case_file.string(), "--out", out_dir.string(), "--write-sequence"}, out_dir / "log.txt",
+               timeout);
   const fs::path result_file = out_dir / "result.json";
   if (outcome.kind == ChildOutcome::Kind::kExited && (outcome.code == 0 || outcome.code == 1) && fs::exists(result_file)) {
     try {

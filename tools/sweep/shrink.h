@@ -46,7 +46,7 @@ struct ShrinkOutcome {
 ShrinkOutcome Shrink(const CaseSpec& failing, const CaseResult& failure, const std::filesystem::path& work_dir, const ShrinkOptions& options);
 
 // Runs one case in a child process: `hallway sweep case --case out/case.json
-// --out out`. A child that ends without a result (crash, hang) gets one
+// --out out --write-sequence` (the attempt's sequence/ and run/ are kept). A child that ends without a result (crash, hang) gets one
 // recording that (stage crash or timeout).
 CaseResult RunCaseInChild(const CaseSpec& c, const std::filesystem::path& out_dir, const std::filesystem::path& executable, double timeout);
 

@@ -150,9 +150,9 @@ RunStats RunSweep(const Sweep& sweep, const RunOptions& o) {
       const fs::path dir = o.out / "scratch" / CaseName(i);
       fs::remove_all(dir);
       fs::create_directories(dir);
-      running.push_back({i, Child::Spawn({o.executable.string(), "sweep", "case", sweep_file, "--index", std::to_string(i), "--out", dir.string()},
-                                         dir / "log.txt"),
-                         dir});
+      std::vector<std::string> args = {o.executable.string(), "sweep", "case", sweep_file, "--index", std::to_string(i), "--out", dir.string()};
+      if (o.write_sequences) args.push_back("--write-sequence");
+      running.push_back({i, Child::Spawn(args, dir / "log.txt"), dir});
     }
     bool any = false;
     for (std::size_t k = 0; k < running.size();) {

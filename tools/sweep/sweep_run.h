@@ -27,6 +27,9 @@ struct RunOptions {
   bool shrink = true;
   int shrink_attempts = 40;
   bool progress = true;
+  // Each case writes its sequence (and the engine's run/) to disk and checks
+  // it there (CaseMode::kOnDisk), instead of feeding its stages in memory.
+  bool write_sequences = false;
 };
 
 struct RunStats {

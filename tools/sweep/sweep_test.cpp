@@ -87,7 +87,7 @@ TEST(SweepCase, ASmallCasePassesItsTruthChecks) {
   const fs::path dir = fs::temp_directory_path() / "hallway_sweep_case_test";
   fs::remove_all(dir);
   const CaseSpec c = SampleCase(s, 2);  // an L
-  const CaseResult r = RunCase(c, dir, StagesFor(c));
+  const CaseResult r = RunCase(c, dir, CaseMode::kOnDisk);
   EXPECT_TRUE(r.passed) << r.reason << (r.failures.empty() ? "" : ": " + r.failures[0].detail);
   EXPECT_GT(r.figures.at("frames"), 0);
   EXPECT_EQ(r.figures.at("frames"), r.figures.at("truth_frames"));
@@ -103,7 +103,7 @@ TEST(SweepCase, TheEngineStageScoresEveryFrameAndFailsOnlyBelowAThreshold) {
   const fs::path dir = fs::temp_directory_path() / "hallway_sweep_engine_test";
   fs::remove_all(dir);
   const CaseSpec c = SampleCase(s, 3);  // a T, no threshold
-  const CaseResult r = RunCase(c, dir / "free", StagesFor(c));
+  const CaseResult r = RunCase(c, dir / "free", CaseMode::kOnDisk);
   ASSERT_TRUE(r.passed) << r.reason << (r.failures.empty() ? "" : ": " + r.failures[0].detail);
   const double frames = r.figures.at("frames");
   EXPECT_GT(frames, 0);
@@ -125,8 +125,8 @@ TEST(SweepCase, TheEngineStageScoresEveryFrameAndFailsOnlyBelowAThreshold) {
   CaseSpec at = c, above = c;
   at.engine.min_psm_percent = p;
   above.engine.min_psm_percent = p + 0.1;
-  const CaseResult r_at = RunCase(at, dir / "at", StagesFor(at));
-  const CaseResult r_above = RunCase(above, dir / "above", StagesFor(above));
+  const CaseResult r_at = RunCase(at, dir / "at", CaseMode::kOnDisk);
+  const CaseResult r_above = RunCase(above, dir / "above", CaseMode::kOnDisk);
   EXPECT_TRUE(r_at.passed) << r_at.reason;
   ASSERT_FALSE(r_above.passed);
   EXPECT_EQ(r_above.reason, "engine/psm-accuracy");
@@ -141,6 +141,51 @@ TEST(SweepCase, TheEngineStageScoresEveryFrameAndFailsOnlyBelowAThreshold) {
   }
   // An accuracy failure keeps its frames when shrunk: fewer frames would change what is measured.
   for (const ShrinkCandidate& k : ShrinkCandidates(above, r_above)) EXPECT_EQ(k.spec.trajectory.max_frames, above.trajectory.max_frames) << k.step;
+  fs::remove_all(dir);
+}
+
+TEST(SweepCase, InMemoryAndOnDiskGiveTheSameVerdictsAndFigures) {
+  // The frames straight from the renderer to the truth checks and the engine
+  // (FrameStagesFor) against the same frames written, read back, run and
+  // scored (StagesFor): the same verdicts and figures, the times aside, and
+  // nothing on disk in memory.
+  const Sweep s = ExampleSweep("small.json");
+  const fs::path dir = fs::temp_directory_path() / "hallway_sweep_modes_test";
+  fs::remove_all(dir);
+  for (int index : {0, 2, 3}) {
+    CaseSpec c = SampleCase(s, index);
+    if (index == 2) c.engine.min_aos_percent = 100.0;  // an accuracy failure, with its frame figures
+    const fs::path mem = dir / ("mem" + std::to_string(index)), disk = dir / ("disk" + std::to_string(index));
+    const CaseResult m = RunCase(c, mem, CaseMode::kInMemory);
+    const CaseResult d = RunCase(c, disk, CaseMode::kOnDisk);
+    EXPECT_EQ(m.passed, d.passed) << index;
+    EXPECT_EQ(m.reason, d.reason) << index;
+    EXPECT_EQ(m.failure_counts, d.failure_counts) << index;
+    EXPECT_EQ(m.failing_frames, d.failing_frames) << index;
+    // The pose files on disk hold 9 decimals; in memory the pose is exact.
+    Json mf = m.first_failing_frame, df = d.first_failing_frame;
+    for (const std::string stage : {"truth", "engine"}) {
+      if (!mf.contains(stage) || !mf[stage].contains("truth")) continue;
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(mf[stage]["truth"]["pose"][k].get<double>(), df[stage]["truth"]["pose"][k].get<double>(), 1e-9);
+      mf[stage]["truth"].erase("pose");
+      df[stage]["truth"].erase("pose");
+    }
+    EXPECT_EQ(mf.dump(), df.dump()) << index;
+    EXPECT_EQ(m.route, d.route);
+    ASSERT_GT(m.figures.count("engine_scored_frames"), 0u) << index;
+    EXPECT_EQ(m.figures.size(), d.figures.size()) << index;
+    for (const auto& [k, v] : d.figures)
+      if (k.find("_ms") == std::string::npos) EXPECT_EQ(m.figures.at(k), v) << index << " " << k;
+    for (const char* stage : {"render", "sequence", "truth", "engine", "engine_run", "engine_checks", "engine_eval"})
+      EXPECT_GT(m.times.count(stage), 0u) << stage;
+    EXPECT_FALSE(fs::exists(mem / "sequence")) << "nothing written in memory";
+    EXPECT_FALSE(fs::exists(mem / "run"));
+    EXPECT_TRUE(fs::exists(disk / "sequence" / "manifest.json"));
+    if (index == 2) {
+      EXPECT_EQ(m.reason, "engine/aos-accuracy");
+      EXPECT_TRUE(m.first_failing_frame["engine"].contains("truth")) << m.first_failing_frame.dump();
+    }
+  }
   fs::remove_all(dir);
 }
 
@@ -170,8 +215,8 @@ TEST(SweepCase, TheInjectedCheckFailsOnLargeWorldsOnly) {
   const fs::path dir = fs::temp_directory_path() / "hallway_sweep_inject_test";
   s.engine.run = false;  // the truth-only pipeline
   const CaseSpec a = SampleCase(s, 0), b = SampleCase(s, 4);
-  const CaseResult corridor = RunCase(a, dir / "a", StagesFor(a));
-  const CaseResult plus = RunCase(b, dir / "b", StagesFor(b));
+  const CaseResult corridor = RunCase(a, dir / "a", CaseMode::kOnDisk);
+  const CaseResult plus = RunCase(b, dir / "b", CaseMode::kOnDisk);
   EXPECT_EQ(corridor.times.count("engine"), 0u);
   EXPECT_EQ(corridor.figures.count("engine_frames"), 0u);
   EXPECT_TRUE(corridor.passed) << corridor.reason;
