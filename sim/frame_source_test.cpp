@@ -19,20 +19,8 @@ using simtest::PsmRenderer;
 using simtest::SmallCamera;
 using simtest::TWorld;
 
-std::filesystem::path TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hallway_frames_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
-SequenceRequest SmallRequest(const std::string& route, int frames) {
-  SequenceRequest r;
-  r.route = route;
-  r.rig.intrinsics = SmallCamera();
-  r.trajectory.max_frames = frames;
-  r.progress = false;
-  return r;
-}
+std::filesystem::path TempDir(const std::string& name) { return simtest::TempDir("hallway_frames", name); }
+using simtest::SmallRequest;
 
 // Keeps every frame it is given (deep copies of the images).
 class Recorder final : public FrameConsumer {
@@ -90,11 +78,7 @@ TEST(FrameSource, TheFolderHoldsTheFramesTheOtherConsumerGot) {
 TEST(FrameSource, TheSameRequestGivesTheSameFramesWithNoiseOn) {
   const World w = TWorld();
   PsmRenderer renderer(w.truth, 2.5);
-  SequenceRequest req = SmallRequest("1,0,2", 10);
-  req.noise.image_sigma = 4.0;
-  req.noise.blur_samples = 2;
-  req.noise.odometry_sigma_xy = 0.05;
-  req.noise.odometry_sigma_theta = 0.02;
+  const SequenceRequest req = simtest::NoisyRequest("1,0,2", 10);
   Recorder a, b;
   FrameSource first(w, req, renderer), second(w, req, renderer);
   DriveFrames(first, {&a});

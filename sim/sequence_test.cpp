@@ -25,20 +25,8 @@ using simtest::PsmRenderer;
 using simtest::SmallCamera;
 using simtest::TWorld;
 
-std::filesystem::path TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hallway_sim_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
-SequenceRequest SmallRequest(const std::string& route, int frames) {
-  SequenceRequest r;
-  r.route = route;
-  r.rig.intrinsics = SmallCamera();
-  r.trajectory.max_frames = frames;
-  r.progress = false;
-  return r;
-}
+std::filesystem::path TempDir(const std::string& name) { return simtest::TempDir("hallway_sim", name); }
+using simtest::SmallRequest;
 
 double MaxAbsDiff(const cv::Mat& a, const cv::Mat& b) {
   if (a.size() != b.size() || a.type() != b.type()) return 1e30;
@@ -167,11 +155,7 @@ TEST(SimSequence, GeneratedWorldRenderedWithEmbreeAgreesWithItsGroundtruth) {
 TEST(SimSequence, NoiseStreamsAreSeededAndOffByDefault) {
   const World w = TWorld();
   PsmRenderer renderer(w.truth, 2.5);
-  SequenceRequest req = SmallRequest("1,0,2", 12);
-  req.noise.image_sigma = 4.0;
-  req.noise.blur_samples = 3;
-  req.noise.odometry_sigma_xy = 0.05;
-  req.noise.odometry_sigma_theta = 0.02;
+  const SequenceRequest req = simtest::NoisyRequest("1,0,2", 12);
   const auto a = TempDir("noise_a"), b = TempDir("noise_b"), clean = TempDir("noise_clean");
   WriteSequence(w, req, renderer, a);
   WriteSequence(w, req, renderer, b);

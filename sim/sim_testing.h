@@ -4,13 +4,18 @@
 // renderer of a Psm's walls (extruded to the ceiling), ground and ceiling,
 // so that sequences can be written and checked without the real backends.
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "engine/model/psm.h"
 #include "renderer/renderer.h"
+#include "sim/sequence_request.h"
 #include "worlds/mesh.h"
 #include "worlds/world.h"
 
@@ -104,5 +109,32 @@ class PsmRenderer : public Renderer {
 
 // A small camera (160 x 66, the default's 82 degrees).
 inline PinholeIntrinsics SmallCamera() { return PinholeIntrinsics::FromHorizontalFov(160, 66, 82.0 * 3.14159265358979323846 / 180.0); }
+
+// A sequence of at most `frames` frames along `route` at SmallCamera, no progress lines.
+inline SequenceRequest SmallRequest(const std::string& route, int frames) {
+  SequenceRequest r;
+  r.route = route;
+  r.rig.intrinsics = SmallCamera();
+  r.trajectory.max_frames = frames;
+  r.progress = false;
+  return r;
+}
+
+// SmallRequest with every noise on: image noise, motion blur, noisy odometry.
+inline SequenceRequest NoisyRequest(const std::string& route, int frames) {
+  SequenceRequest r = SmallRequest(route, frames);
+  r.noise.image_sigma = 4.0;
+  r.noise.blur_samples = 3;
+  r.noise.odometry_sigma_xy = 0.05;
+  r.noise.odometry_sigma_theta = 0.02;
+  return r;
+}
+
+// A fresh (removed) folder in the temp directory, named by test and process.
+inline std::filesystem::path TempDir(const std::string& prefix, const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / (prefix + "_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
 
 }  // namespace hallway::simtest
