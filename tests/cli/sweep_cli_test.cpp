@@ -171,12 +171,20 @@ TEST_F(SweepCli, AnInterruptedSweepResumes) {
 TEST_F(SweepCli, OneCaseRebuildsByItself) {
   const std::string sweep = SweepFile("small.json");
   std::string err;
-  ASSERT_EQ(Run("sweep case " + sweep + " --index 5 --out " + Path("a"), &err), 0) << err;
-  ASSERT_EQ(Run("sweep case " + sweep + " --index 5 --out " + Path("b"), &err), 0) << err;
+  ASSERT_EQ(Run("sweep case " + sweep + " --index 5 --out " + Path("a") + " --write-sequence", &err), 0) << err;
+  ASSERT_EQ(Run("sweep case " + sweep + " --index 5 --out " + Path("b") + " --write-sequence", &err), 0) << err;
   EXPECT_EQ(ReadText(dir_ / "a" / "case.json"), ReadText(dir_ / "b" / "case.json"));
   EXPECT_EQ(ReadText(dir_ / "a" / "sequence" / "truth" / "000003.json"), ReadText(dir_ / "b" / "sequence" / "truth" / "000003.json"));
-  EXPECT_EQ(Run("sweep case --case " + Path("a/case.json") + " --out " + Path("c"), &err), 0) << err;
+  EXPECT_EQ(Run("sweep case --case " + Path("a/case.json") + " --out " + Path("c") + " --write-sequence", &err), 0) << err;
   EXPECT_EQ(ReadText(dir_ / "a" / "sequence" / "rgb" / "000002.png"), ReadText(dir_ / "c" / "sequence" / "rgb" / "000002.png"));
+  // By default the case runs in memory: nothing but case.json and result.json, the same verdict and engine counts.
+  EXPECT_EQ(Run("sweep case --case " + Path("a/case.json") + " --out " + Path("m"), &err), 0) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "m" / "sequence"));
+  EXPECT_FALSE(fs::exists(dir_ / "m" / "run"));
+  const Json on_disk = Json::parse(ReadText(dir_ / "a" / "result.json")), in_memory = Json::parse(ReadText(dir_ / "m" / "result.json"));
+  EXPECT_EQ(in_memory["verdict"], on_disk["verdict"]);
+  for (const char* k : {"frames", "truth_frames", "engine_scored_frames", "engine_psm_correct_frames", "engine_aos_correct_frames"})
+    EXPECT_EQ(in_memory["figures"][k], on_disk["figures"][k]) << k;
 }
 
 TEST_F(SweepCli, BadInputIsOneLineAndExitTwo) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -174,8 +176,15 @@ TEST(SweepCase, InMemoryAndOnDiskGiveTheSameVerdictsAndFigures) {
     EXPECT_EQ(m.route, d.route);
     ASSERT_GT(m.figures.count("engine_scored_frames"), 0u) << index;
     EXPECT_EQ(m.figures.size(), d.figures.size()) << index;
-    for (const auto& [k, v] : d.figures)
-      if (k.find("_ms") == std::string::npos) EXPECT_EQ(m.figures.at(k), v) << index << " " << k;
+    // The counts exactly; the error medians to 1e-6 (on disk the engine
+    // reads the poses' 9 decimals, which moves them in the 8th digit).
+    for (const auto& [k, v] : d.figures) {
+      if (k.find("_ms") != std::string::npos) continue;
+      if (k.find("engine_median_") == 0)
+        EXPECT_NEAR(m.figures.at(k), v, 1e-6 * std::max(1.0, std::abs(v))) << index << " " << k;
+      else
+        EXPECT_EQ(m.figures.at(k), v) << index << " " << k;
+    }
     for (const char* stage : {"render", "sequence", "truth", "engine", "engine_run", "engine_checks", "engine_eval"})
       EXPECT_GT(m.times.count(stage), 0u) << stage;
     EXPECT_FALSE(fs::exists(mem / "sequence")) << "nothing written in memory";
