@@ -70,19 +70,25 @@ SimFrame FrameSource::Next() {
   return frame;
 }
 
-void DriveFrames(FrameSource& source, std::initializer_list<FrameConsumer*> consumers, const char* progress) {
+std::vector<double> DriveFrames(FrameSource& source, const std::vector<FrameConsumer*>& consumers, const char* progress) {
   const auto t_start = Clock::now();
   const int n = source.size();
+  std::vector<double> seconds(consumers.size(), 0.0);
   int next_report = 1;
   while (!source.done()) {
     const SimFrame frame = source.Next();
-    for (FrameConsumer* c : consumers) c->Consume(frame);
+    for (std::size_t k = 0; k < consumers.size(); ++k) {
+      const auto t0 = Clock::now();
+      consumers[k]->Consume(frame);
+      seconds[k] += Seconds(t0, Clock::now());
+    }
     const int done = frame.index + 1;
     if (progress && done * 10 >= next_report * n) {
       std::fprintf(stderr, "%s: %d/%d frames (%d%%), %.1f frames/s\n", progress, done, n, done * 100 / n, done / Seconds(t_start, Clock::now()));
       while (done * 10 >= next_report * n) ++next_report;
     }
   }
+  return seconds;
 }
 
 }  // namespace hallway

@@ -18,7 +18,7 @@
 // and the same world and request give the same frames on every run.
 
 #include <chrono>
-#include <initializer_list>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -86,8 +86,9 @@ class FrameConsumer {
 };
 
 // Hands every remaining frame of `source` to each consumer, in the order
-// given. With a `progress` label, a line on stderr every 10% of the frames
+// given; returns the seconds each consumer spent in Consume. With a
+// `progress` label, a line on stderr every 10% of the frames
 // ("LABEL: 12/120 frames (10%), 30.2 frames/s").
-void DriveFrames(FrameSource& source, std::initializer_list<FrameConsumer*> consumers, const char* progress = nullptr);
+std::vector<double> DriveFrames(FrameSource& source, const std::vector<FrameConsumer*>& consumers, const char* progress = nullptr);
 
 }  // namespace hallway

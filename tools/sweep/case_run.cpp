@@ -226,19 +226,13 @@ CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, Case
       // the drive, each frame to every stage as it is rendered
       t0 = Clock::now();
       const std::vector<std::unique_ptr<FrameStage>> stages = FrameStagesFor(c);
-      std::vector<double> stage_seconds(stages.size(), 0.0);
-      std::vector<StageOutcome> outcomes;
+      std::vector<FrameConsumer*> consumers;
+      for (const auto& stage : stages) consumers.push_back(stage.get());
+      std::vector<double> stage_seconds;
       try {
         std::unique_ptr<Renderer> renderer = MakeRenderer(request.backend, world, request.render);
         FrameSource source(world, request, *renderer);
-        while (!source.done()) {
-          const SimFrame frame = source.Next();
-          for (std::size_t k = 0; k < stages.size(); ++k) {
-            const auto s0 = Clock::now();
-            stages[k]->Consume(frame);
-            stage_seconds[k] += Since(s0);
-          }
-        }
+        stage_seconds = DriveFrames(source, consumers);
         result.figures["frames"] = source.size();
         result.times["render"] = source.seconds_render();
         result.times["truth_track"] = source.seconds_truth();

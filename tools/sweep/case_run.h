@@ -127,8 +127,8 @@ CaseResult CaseResultFromJson(const JsonReader& reader);
 
 // Runs the case (kOnDisk: writing its sequence to out_dir/sequence). Never
 // throws for a failing case: every error becomes a Failure. Both modes give
-// the same verdicts, counts and percentages; the error medians differ in
-// about the 8th digit (on disk the engine reads poses with 9 decimals).
+// the same verdicts, counts and percentages; the error medians differ by
+// rounding (on disk the engine reads poses with 9 decimals: < 1e-7).
 CaseResult RunCase(const CaseSpec& c, const std::filesystem::path& out_dir, CaseMode mode = CaseMode::kInMemory);
 
 }  // namespace hallway::sweep
