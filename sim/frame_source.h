@@ -18,9 +18,9 @@
 // and the same world and request give the same frames on every run.
 
 #include <chrono>
-#include <vector>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "renderer/renderer.h"
 #include "sim/frame_truth.h"

@@ -43,7 +43,8 @@ struct SequenceSummary {
 // `request.replace`) and writes camera.json and world.json; Consume queues a
 // frame's images and truth for the writer thread and adds its lines to the
 // text files; Finish writes the text files and, last, manifest.json. Throws
-// OutputError for a folder or file that cannot be written.
+// OutputError for a folder or file that cannot be written. `world` and
+// `source` must outlive the sink (Finish reads the route and the timings).
 class SequenceFolderSink final : public FrameConsumer {
  public:
   SequenceFolderSink(const World& world, const SequenceRequest& request, const FrameSource& source, const std::filesystem::path& out_dir);
