@@ -359,10 +359,10 @@ LayoutGeometry ComputeLayoutGeometry(const WorldSpec& spec, const LayoutOptions&
     // Two junctions' mouths may meet (a jog); a junction and a dead end keep
     // a stub of corridor between them.
     const bool two_junctions = geo.nodes[g.a[e]].kind != NodeKind::kDeadEnd && geo.nodes[g.b[e]].kind != NodeKind::kDeadEnd;
-    const double need = two_junctions ? 0.0 : options.min_corridor_length;
-    if (left < need - options.length_tolerance)
+    const double remain = two_junctions ? 0.0 : options.min_corridor_length;
+    if (left < remain - options.length_tolerance)
       ThrowInputError(EdgePath(e), "too short for its junctions (" + Num(length) + " m long; the junctions at its ends take " +
-                                       Num(at_a->mouth) + " m and " + Num(at_b->mouth) + " m, and at least " + Num(need) +
+                                       Num(at_a->mouth) + " m and " + Num(at_b->mouth) + " m, and at least " + Num(remain) +
                                        " m must remain" + (two_junctions ? ": the mouths may meet, not overlap)" : ")"));
     geo.corridors[e] = {at_a->mouth_right, at_b->mouth_left, at_b->mouth_right, at_a->mouth_left};
     const Vec2 pa = graph.nodes[g.a[e]].p, pb = graph.nodes[g.b[e]].p;
