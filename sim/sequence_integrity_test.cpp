@@ -1,7 +1,8 @@
 // Sequences that are complete or visibly not (issue 15): the writer refuses
 // a folder that holds something and replaces only a sequence; the reader
 // checks that the folder holds exactly the files of manifest.json, each of
-// its size, and that a truth file is the frame asked for.
+// its size, and that a truth file is the frame asked for, of this sequence,
+// with the star of its own PSM; a damaged image is one line naming its frame.
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,6 +19,7 @@
 #include "sim/sequence_reader.h"
 #include "sim/sequence_writer.h"
 #include "sim/sim_testing.h"
+#include "sim/truth_check.h"
 
 namespace hallway {
 namespace {
@@ -65,6 +67,33 @@ class SimSequenceIntegrity : public ::testing::Test {
       return e.what();
     }
     return "";
+  }
+
+  // The message of the InputError f() throws ("" when it throws none).
+  static std::string InputErrorOf(const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  // Replaces truth/NNNNNN.json of `frame` with `doc` and records its new
+  // size in the manifest, as a careful forger would (Open checks sizes).
+  void ForgeTruth(const fs::path& dir, int frame, const Json& doc) const {
+    const fs::path file = dir / "truth" / (FrameStem(frame) + ".json");
+    WriteJsonFile(file, doc);
+    Json m = ReadJsonFile(dir / "manifest.json");
+    m["frame_bytes"]["truth"][static_cast<std::size_t>(frame)] = fs::file_size(file);
+    WriteJsonFile(dir / "manifest.json", m);
+  }
+  // What a writer that records digests adds to the manifest: each truth file's.
+  static void RecordTruthDigests(const fs::path& dir) {
+    Json m = ReadJsonFile(dir / "manifest.json");
+    Json digests = Json::array();
+    for (int i = 0; i < m.at("frames").get<int>(); ++i) digests.push_back(ContentDigest(ReadTextFile(dir / "truth" / (FrameStem(i) + ".json"))));
+    m["frame_digests"] = {{"truth", digests}};
+    WriteJsonFile(dir / "manifest.json", m);
   }
 
   World world_ = TWorld();
@@ -153,6 +182,130 @@ TEST_F(SimSequenceIntegrity, ATruthFileOfAnotherFrameIsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("000001.json: holds the truth of frame 2, not of frame 1"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(SimSequenceIntegrity, EveryTruthFileOfAWrittenSequenceReads) {
+  Write(dir_, 12);
+  RecordTruthDigests(dir_);
+  const SequenceReader reader = SequenceReader::Open(dir_);
+  for (int i = 0; i < reader.size(); ++i) {
+    const std::optional<FrameTruth> t = reader.ReadTruth(i);
+    ASSERT_TRUE(t);
+    EXPECT_EQ(t->frame, i);
+  }
+}
+
+TEST_F(SimSequenceIntegrity, ATruthFileWhoseAosContradictsItsPsmIsRefused) {
+  Write(dir_, 6);
+  const fs::path file = dir_ / "truth" / "000003.json";
+  const Json good = ReadJsonFile(file);
+  ASSERT_GE(good.at("aos").at("opportunities").size(), 2u);
+  // A gateway moved by 0.2 m (still a valid star: the AOS reader passes it).
+  Json doc = good;
+  Json& x = doc["aos"]["opportunities"][1]["gateway"]["p1"][0];
+  x = x.get<double>() + 0.2;
+  ForgeTruth(dir_, 3, doc);
+  std::string e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(3); });
+  EXPECT_NE(e.find("000003.json: its aos contradicts its psm: at the frame's pose (pose.txt), in the PSM's star, opportunity"), std::string::npos) << e;
+  EXPECT_NE(e.find("has another gateway end p1"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos);
+  // The star of another frame.
+  doc = good;
+  doc["aos"] = ReadJsonFile(dir_ / "truth" / "000000.json").at("aos");
+  ASSERT_NE(doc["aos"], good["aos"]);
+  ForgeTruth(dir_, 3, doc);
+  e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(3); });
+  EXPECT_NE(e.find("000003.json: its aos contradicts its psm"), std::string::npos) << e;
+  // The AOS kept, the PSM's walls moved 0.5 m along their normals.
+  doc = good;
+  for (Json& wall : doc["psm"]["walls"]) {
+    wall["d"] = wall["d"].get<double>() + 0.5;
+    for (Json& segment : wall["segments"])
+      for (Json& end : segment) {
+        end["x"] = end["x"].get<double>() + 0.5 * wall["normal"][0].get<double>();
+        end["y"] = end["y"].get<double>() + 0.5 * wall["normal"][1].get<double>();
+      }
+  }
+  ForgeTruth(dir_, 3, doc);
+  e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(3); });
+  EXPECT_NE(e.find("000003.json: its aos contradicts its psm"), std::string::npos) << e;
+  // The untouched file reads again.
+  ForgeTruth(dir_, 3, good);
+  EXPECT_EQ(InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(3); }), "");
+}
+
+TEST_F(SimSequenceIntegrity, ATruthFileOfAnotherSequenceIsRefused) {
+  Write(dir_, 6);
+  RecordTruthDigests(dir_);
+  const fs::path other = dir_.string() + "_other";
+  fs::remove_all(other);
+  SequenceRequest r = Request(6);
+  r.route = "2,0,3";  // the same world, another route: the same index, another frame
+  WriteSequence(world_, r, renderer_, other);
+  const Json foreign = ReadJsonFile(other / "truth" / "000004.json");
+  fs::remove_all(other);
+  // With the manifest's digests, the file is not the one recorded.
+  ForgeTruth(dir_, 4, foreign);
+  Json m = ReadJsonFile(dir_ / "manifest.json");
+  std::string e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(4); });
+  EXPECT_NE(e.find("000004.json: is not the file manifest.json recorded for frame 4 (its digest differs"), std::string::npos) << e;
+  // Without digests (a writer that records none), its star is not the one of its PSM at this frame's pose.
+  m.erase("frame_digests");
+  WriteJsonFile(dir_ / "manifest.json", m);
+  e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(4); });
+  EXPECT_NE(e.find("000004.json: its aos contradicts its psm"), std::string::npos) << e;
+}
+
+TEST_F(SimSequenceIntegrity, TruthDigestsAreCheckedStrictly) {
+  Write(dir_, 3);
+  RecordTruthDigests(dir_);
+  const Json good = ReadJsonFile(dir_ / "manifest.json");
+  Json m = good;
+  m["frame_digests"]["truth"].erase(2);
+  WriteJsonFile(dir_ / "manifest.json", m);
+  EXPECT_NE(OpenError(dir_).find("manifest.json: frame_digests.truth: lists 2 digests for 3 frames"), std::string::npos) << OpenError(dir_);
+  m = good;
+  m["frame_digests"]["truth"][1] = "not hex\nat all";
+  WriteJsonFile(dir_ / "manifest.json", m);
+  const std::string e = OpenError(dir_);
+  EXPECT_NE(e.find("frame_digests.truth[1]: must be 16 lower-case hex digits (got \"not hex\\nat all\")"), std::string::npos) << e;
+  m = good;
+  m["frame_digests"]["rgb"] = Json::array();
+  WriteJsonFile(dir_ / "manifest.json", m);
+  EXPECT_NE(OpenError(dir_).find("frame_digests.rgb: unknown field"), std::string::npos) << OpenError(dir_);
+  EXPECT_EQ(ContentDigest(""), "cbf29ce484222325");  // FNV-1a's offset basis
+  EXPECT_EQ(ContentDigest("a"), "af63dc4c8601ec8c");
+}
+
+TEST_F(SimSequenceIntegrity, ADamagedImageIsOneLineNamingItsFrame) {
+  Write(dir_, 5);
+  // The same size, bytes changed inside the compressed data: Open's size check passes.
+  const fs::path rgb = dir_ / "rgb" / "000002.png";
+  std::string bytes = ReadTextFile(rgb);
+  for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 64; ++i) bytes[i] = static_cast<char>(bytes[i] ^ 0x5a);
+  std::ofstream(rgb, std::ios::binary) << bytes;
+  const SequenceReader reader = SequenceReader::Open(dir_);
+  std::string e = InputErrorOf([&] { reader.ReadRgb(2); });
+  EXPECT_NE(e.find("000002.png: frame 2: cannot read the image: "), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  e = InputErrorOf([&] { reader.ReadFrame(2); });
+  EXPECT_NE(e.find("000002.png: frame 2: cannot read the image: "), std::string::npos) << e;
+  EXPECT_EQ(InputErrorOf([&] { reader.ReadRgb(1); }), "");
+
+  // A dataset folder (no manifest, so no sizes): a cut PNG and a missing one.
+  const fs::path data = dir_.string() + "_dataset";
+  fs::remove_all(data);
+  fs::create_directories(data / "rgb");
+  for (const char* f : {"pose.txt", "camera.json"}) fs::copy_file(dir_ / f, data / f);
+  for (int i = 0; i < 5; ++i) fs::copy_file(dir_ / "rgb" / (FrameStem(i) + ".png"), data / "rgb" / (FrameStem(i) + ".png"));
+  fs::resize_file(data / "rgb" / "000003.png", fs::file_size(data / "rgb" / "000003.png") / 2);
+  const SequenceReader dataset = SequenceReader::Open(data);
+  e = InputErrorOf([&] { dataset.ReadRgb(3); });
+  EXPECT_EQ(e, (data / "rgb" / "000003.png").string() + ": frame 3: cannot read the image: the file is cut short");
+  fs::remove(data / "rgb" / "000004.png");
+  e = InputErrorOf([&] { dataset.ReadRgb(4); });
+  EXPECT_NE(e.find("000004.png: frame 4: cannot open file: "), std::string::npos) << e;
+  fs::remove_all(data);
 }
 
 TEST_F(SimSequenceIntegrity, ManifestFieldsAreCheckedStrictly) {

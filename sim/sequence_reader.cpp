@@ -7,8 +7,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "engine/aos/aos_options_json.h"
 #include "engine/core/error.h"
+#include "sim/png_reader.h"
 #include "sim/sequence_format.h"
+#include "sim/truth_check.h"
 
 namespace hallway {
 namespace {
@@ -35,9 +38,24 @@ long long NumberIn(const std::string& stem) {
   return value;
 }
 
-cv::Mat ReadImage(const std::filesystem::path& file, int flags) {
-  cv::Mat m = cv::imread(file.string(), flags);
-  if (m.empty()) ThrowInputError(file.string(), "cannot read image");
+// Frame `frame`'s image: PNGs through our decoder (a damaged one is one
+// line saying why, never libpng's own lines on stderr), other formats
+// (a dataset's JPEGs) through OpenCV.
+cv::Mat ReadImage(const std::filesystem::path& file, int frame, bool color) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string what = "frame " + std::to_string(frame) + ": ";
+  if (ext == ".png") {
+    try {
+      return ReadPngFile(file, color ? PngMode::kColor : PngMode::kUnchanged);
+    } catch (const InputError& e) {
+      ThrowInputError(file.string(), what + e.why());
+    }
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) ThrowInputError(file.string(), what + "the image is missing");
+  cv::Mat m = cv::imread(file.string(), color ? cv::IMREAD_COLOR : cv::IMREAD_UNCHANGED);
+  if (m.empty()) ThrowInputError(file.string(), what + "cannot read the image (damaged, or not a format OpenCV reads)");
   return m;
 }
 
@@ -151,10 +169,26 @@ SequenceReader SequenceReader::Open(const std::filesystem::path& dir, const std:
     const int n = WithFileContext(mf, [&] {
       const JsonReader m(*r.manifest_, "");
       m.AllowOnly({"schema", "hallway_version", "frames", "fps", "duration", "renderer", "world", "parameters", "files", "summary",
-                   "file_bytes", "frame_bytes", "route_nodes"});
+                   "file_bytes", "frame_bytes", "frame_digests", "route_nodes"});
       m.ExpectSchema(kSequenceSchema);
       r.fps_ = m.At("fps").NumberAbove(0);
-      return m.At("frames").Int32In(0, kMaxSequenceFrames);
+      const int frames = m.At("frames").Int32In(0, kMaxSequenceFrames);
+      // What ReadTruth checks each truth file against: the star's options,
+      // and the digest of each file when the writer recorded them.
+      r.truth_aos_ = AosOptionsFromJson(m.At("parameters").At("truth").At("aos"));
+      if (const auto digests = m.Find("frame_digests")) {
+        digests->AllowOnly({"truth"});
+        const JsonReader truth = digests->At("truth");
+        if (truth.ArraySize() != static_cast<std::size_t>(frames))
+          truth.Fail("lists " + std::to_string(truth.ArraySize()) + " digests for " + std::to_string(frames) + " frames");
+        for (std::size_t i = 0; i < truth.ArraySize(); ++i) {
+          std::string d = truth.At(i).String();
+          if (d.size() != 16 || d.find_first_not_of("0123456789abcdef") != std::string::npos)
+            truth.At(i).Fail("must be 16 lower-case hex digits (got " + Quoted(d) + ")");
+          r.truth_digests_.push_back(std::move(d));
+        }
+      }
+      return frames;
     });
     CheckSequenceFiles(dir, JsonReader(*r.manifest_, mf.string()), n);
     if (!fs::exists(camera) && !camera_override) ThrowInputError(camera.string(), "missing (every sequence has one)");
@@ -239,7 +273,7 @@ double SequenceReader::Time(int i) const {
 cv::Mat SequenceReader::ReadRgb(int i) const {
   CheckIndex(i);
   const Entry& e = frames_[static_cast<std::size_t>(i)];
-  cv::Mat rgb = ReadImage(e.rgb, cv::IMREAD_COLOR);
+  cv::Mat rgb = ReadImage(e.rgb, i, /*color=*/true);
   if (rgb.cols != rig_.intrinsics.width || rgb.rows != rig_.intrinsics.height)
     ThrowInputError(e.rgb.string(), std::to_string(rgb.cols) + " x " + std::to_string(rgb.rows) + " pixels, camera.json says " +
                                         std::to_string(rig_.intrinsics.width) + " x " + std::to_string(rig_.intrinsics.height));
@@ -255,21 +289,21 @@ SequenceFrame SequenceReader::ReadFrame(int i, bool images) const {
   f.T_world_robot = e.robot;
   f.T_world_camera = e.camera;
   if (!images) return f;
-  f.rgb = ReadImage(e.rgb, cv::IMREAD_COLOR);
+  f.rgb = ReadImage(e.rgb, i, /*color=*/true);
   if (f.rgb.cols != rig_.intrinsics.width || f.rgb.rows != rig_.intrinsics.height)
     ThrowInputError(e.rgb.string(), std::to_string(f.rgb.cols) + " x " + std::to_string(f.rgb.rows) + " pixels, camera.json says " +
                                         std::to_string(rig_.intrinsics.width) + " x " + std::to_string(rig_.intrinsics.height));
   if (!hallway_) return f;
   if (std::filesystem::exists(e.depth_float)) {
-    f.depth = ReadImage(e.depth_float, cv::IMREAD_UNCHANGED);
+    f.depth = ReadImage(e.depth_float, i, /*color=*/false);
     if (f.depth.type() != CV_32FC1) ThrowInputError(e.depth_float.string(), "expected a 32-bit float single-channel image");
   } else if (std::filesystem::exists(e.depth_png)) {
-    const cv::Mat d16 = ReadImage(e.depth_png, cv::IMREAD_UNCHANGED);
+    const cv::Mat d16 = ReadImage(e.depth_png, i, /*color=*/false);
     if (d16.type() != CV_16UC1) ThrowInputError(e.depth_png.string(), "expected a 16-bit single-channel PNG");
     f.depth = DepthFromTum16(d16);
   }
   if (std::filesystem::exists(e.labels)) {
-    f.labels = ReadImage(e.labels, cv::IMREAD_UNCHANGED);
+    f.labels = ReadImage(e.labels, i, /*color=*/false);
     if (f.labels.type() != CV_16UC1) ThrowInputError(e.labels.string(), "expected a 16-bit single-channel PNG");
   }
   return f;
@@ -279,9 +313,16 @@ std::optional<FrameTruth> SequenceReader::ReadTruth(int i) const {
   CheckIndex(i);
   const Entry& e = frames_[static_cast<std::size_t>(i)];
   if (!hallway_ || !std::filesystem::exists(e.truth)) return std::nullopt;
-  FrameTruth truth = ReadFrameTruthFile(e.truth);
+  const std::string where = e.truth.string();
+  const std::string text = ReadTextFile(e.truth);
+  const Json doc = ParseJson(text, where);
+  FrameTruth truth = WithFileContext(e.truth, [&] { return FrameTruthFromJson(JsonReader(doc, "")); });
   if (truth.frame != i)
-    ThrowInputError(e.truth.string(), "holds the truth of frame " + std::to_string(truth.frame) + ", not of frame " + std::to_string(i) + " (a file of another frame)");
+    ThrowInputError(where, "holds the truth of frame " + std::to_string(truth.frame) + ", not of frame " + std::to_string(i) + " (a file of another frame)");
+  if (!truth_digests_.empty() && ContentDigest(text) != truth_digests_[static_cast<std::size_t>(i)])
+    ThrowInputError(where, "is not the file manifest.json recorded for frame " + std::to_string(i) + " (its digest differs: a truth file of another sequence?)");
+  if (const auto why = AosContradiction(truth, e.robot, truth_aos_))
+    ThrowInputError(where, "its aos contradicts its psm: at the frame's pose (pose.txt), " + *why);
   return truth;
 }
 

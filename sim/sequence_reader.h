@@ -11,7 +11,10 @@
 // must be complete: the folder holds exactly the files manifest.json lists,
 // each of its recorded size, else "SEQ: incomplete sequence: <why>" (a
 // killed or failed render, a full disk) or "inconsistent sequence" (files
-// left from another). ReadTruth() checks that the file is the frame's.
+// left from another). ReadTruth() checks that the file is the frame's: its
+// frame index, its digest when the manifest records one (frame_digests),
+// and that its AOS is the star of its own PSM at the frame's pose
+// (sim/truth_check.h); each failure is one InputError naming the file.
 
 #include <filesystem>
 #include <optional>
@@ -20,6 +23,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "engine/aos/extract_aos.h"
 #include "sim/frame_truth.h"
 #include "sim/rig.h"
 
@@ -79,6 +83,8 @@ class SequenceReader {
   CameraRig rig_;
   double fps_ = 0.0;
   std::optional<Json> manifest_;
+  AosOptions truth_aos_;                   // the manifest's parameters.truth.aos
+  std::vector<std::string> truth_digests_;  // frame_digests.truth (empty when not recorded)
   std::vector<Entry> frames_;
 };
 
