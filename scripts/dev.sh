@@ -6,12 +6,14 @@
 #   bash scripts/dev.sh test   install what is missing, build, run the default
 #                              test suite, then the unit tests under ASan/UBSan
 #   bash scripts/dev.sh slow   the same set-up, then the slow end-to-end tests
-#   bash scripts/dev.sh fuzz   the fuzz targets for 10 minutes each (slow-fuzz;
-#                              FUZZ_SECONDS changes it)
+#   bash scripts/dev.sh fuzz   the fuzz targets for 10 minutes each, one at a
+#                              time (slow-fuzz; FUZZ_SECONDS changes it)
 #   bash scripts/dev.sh build  install and build only
 #
 # Safe to re-run: packages already present are not reinstalled, builds are
 # incremental. BUILD_DIR (default build) and JOBS (default nproc) may be set.
+# `test` logs the wall-clock and CPU seconds of each step, and repeats them
+# at the end ("[dev.sh] step times:").
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -31,6 +33,35 @@ packages=(
 )
 
 log() { printf '[dev.sh] %s\n' "$*" >&2; }
+
+# children_cpu VAR: sets VAR to the CPU seconds (user + system) of this
+# shell's finished children so far. `times` runs here, not in a $(...)
+# subshell, whose children would not be ours.
+cpu_file="$(mktemp)"
+children_cpu() {
+  times > "$cpu_file"  # second line: "0m1.234s 0m0.567s", the children's user and system
+  printf -v "$1" '%s' "$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { m = $i; sub(/m.*/, "", m); x = $i; sub(/^[0-9]+m/, "", x); sub(/s$/, "", x); t += m * 60 + x }
+    printf "%.0f", t }' "$cpu_file")"
+}
+# step NAME COMMAND...: runs COMMAND and logs its wall-clock and CPU
+# seconds; the lines are repeated at the end (CI's step times).
+step_times=()
+step() {
+  local name="$1"; shift
+  local t0 c0 t1 c1
+  t0="$(date +%s)"; children_cpu c0
+  "$@"
+  t1="$(date +%s)"; children_cpu c1
+  step_times+=("$(printf '%-12s %5d s wall, %6d s CPU' "$name" $((t1 - t0)) $((c1 - c0)))")
+  log "step ${step_times[-1]}"
+}
+print_step_times() {
+  [ ${#step_times[@]} -gt 0 ] || return 0
+  log "step times:"
+  local line
+  for line in "${step_times[@]}"; do log "  $line"; done
+}
+trap 'print_step_times; rm -f "$cpu_file"' EXIT
 
 install_packages() {
   local missing=()
@@ -84,7 +115,7 @@ run_default_tests() {
 # and reports its own leaks, so they stay out of the sanitized run.
 llvmpipe_tests='osmesa|Osmesa|RendererParity|BackendsAgree|RendererWorldsDeterminism|BothBackends'
 
-run_sanitized_tests() {
+build_sanitized() {
   # Every unit test that does not depend on llvmpipe (engine, worlds, sim,
   # renderer with Embree, the AOS properties, the rows, videos and report of
   # viz, the command line), under
@@ -97,6 +128,9 @@ run_sanitized_tests() {
   # and smaller objects to link.
   configure_and_build "$asan_dir" -DHALLWAY_SANITIZE=ON -DHALLWAY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -- "${targets[@]}"
+}
+
+run_sanitized_tests() {
   log "unit tests under ASan/UBSan (without the llvmpipe tests)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS="suppressions=$here/scripts/lsan.supp:print_suppressions=0" \
@@ -105,7 +139,7 @@ run_sanitized_tests() {
 }
 
 fuzz_targets=(hallway_fuzz_seeds hallway_fuzz_world_spec hallway_fuzz_psm hallway_fuzz_aos hallway_fuzz_camera
-              hallway_fuzz_truth hallway_fuzz_pose_text hallway_fuzz_cli_args hallway_fuzz_manifest)
+              hallway_fuzz_truth hallway_fuzz_pose_text hallway_fuzz_cli_args hallway_fuzz_manifest hallway_fuzz_png)
 
 build_fuzz_targets() {  # extra cmake args...
   # clang + libFuzzer (Debian's libclang-rt-14-dev), every library under ASan/UBSan.
@@ -114,8 +148,7 @@ build_fuzz_targets() {  # extra cmake args...
 }
 
 run_fuzz_tests() {
-  # Each reader's fuzz target for a few seconds (label unit-fuzz).
-  build_fuzz_targets
+  # Each reader's fuzz target for a few seconds (label unit-fuzz), once built.
   log "fuzz targets, a few seconds each (label unit-fuzz)"
   ctest --test-dir "$fuzz_dir" -L '^unit-fuzz' --output-on-failure -j "$jobs" --timeout 600
 }
@@ -128,18 +161,24 @@ case "$cmd" in
     "$build_dir/tools/hallway" demo
     ;;
   test)
-    install_packages
-    configure_and_build "$build_dir"
-    run_default_tests
-    run_sanitized_tests
+    step packages install_packages
+    step build configure_and_build "$build_dir"
+    step tests run_default_tests
+    step asan-build build_sanitized
+    step asan-tests run_sanitized_tests
     # The fuzz build (clang, ASan/UBSan, about 70 files) adds minutes to CI;
     # HALLWAY_SKIP_FUZZ=1 leaves it out.
-    [ "${HALLWAY_SKIP_FUZZ:-0}" = 1 ] || run_fuzz_tests
+    if [ "${HALLWAY_SKIP_FUZZ:-0}" != 1 ]; then
+      step fuzz-build build_fuzz_targets
+      step fuzz-tests run_fuzz_tests
+    fi
     ;;
   fuzz)
     install_packages
     build_fuzz_targets -DHALLWAY_FUZZ_LONG_SECONDS="${FUZZ_SECONDS:-600}"
-    ctest --test-dir "$fuzz_dir" -L '^slow-fuzz' --output-on-failure -j "$jobs" --timeout 7200
+    # One target at a time: each gets a whole core for its minutes (run in
+    # parallel, they shared the cores and reported a fraction of the executions).
+    ctest --test-dir "$fuzz_dir" -L '^slow-fuzz' --output-on-failure -j 1 --timeout 7200
     ;;
   slow)
     install_packages

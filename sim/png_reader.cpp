@@ -47,6 +47,11 @@ bool DecodeInto(Source* source, PngMode mode, cv::Mat* out) {
   const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
   if (static_cast<long long>(width) * static_cast<long long>(height) > kMaxPngPixels)
     png_error(png, "larger than hallway reads (more than 2^28 pixels)");
+  // zlib compresses at most about 1032:1, so a file holds at most about
+  // 1032 times its size of image data: a header that claims more (a few
+  // bytes asking for gigabytes) is refused before any memory is taken.
+  const double raw_bytes = (static_cast<double>(png_get_rowbytes(png, info)) + 1.0) * static_cast<double>(height);
+  if (raw_bytes > 1100.0 * static_cast<double>(source->size) + 65536.0) png_error(png, "the file is cut short (its header claims more pixels than its data can hold)");
   const int color = png_get_color_type(png, info), bits = png_get_bit_depth(png, info);
   if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (color == PNG_COLOR_TYPE_GRAY && bits < 8) png_set_expand_gray_1_2_4_to_8(png);

@@ -56,6 +56,23 @@ TEST(SimPngReader, DecodesLikeImread) {
   ExpectSameAsImread(Encode(bilevel, {cv::IMWRITE_PNG_BILEVEL, 1}), "bilevel");
 }
 
+// `png` with its IHDR's width and height replaced (and the chunk's CRC
+// recomputed, so that the header is valid).
+std::string WithSize(std::string png, std::uint32_t width, std::uint32_t height) {
+  const auto put = [&](std::size_t at, std::uint32_t v) {
+    for (int b = 0; b < 4; ++b) png[at + static_cast<std::size_t>(b)] = static_cast<char>((v >> (24 - 8 * b)) & 0xff);
+  };
+  put(16, width);
+  put(20, height);
+  std::uint32_t crc = 0xffffffffu;  // CRC-32 of the chunk type and data (bytes 12 .. 29)
+  for (std::size_t i = 12; i < 29; ++i) {
+    crc ^= static_cast<unsigned char>(png[i]);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  put(29, crc ^ 0xffffffffu);
+  return png;
+}
+
 TEST(SimPngReader, ADamagedFileIsOneLine) {
   std::vector<std::uint8_t> buf;
   EncodePng(Random(CV_8UC3, 5), {}, &buf);
@@ -77,10 +94,10 @@ TEST(SimPngReader, ADamagedFileIsOneLine) {
   const std::string e = error(flipped);
   EXPECT_EQ(e.rfind("x.png: cannot read the image: ", 0), 0u) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
-  // A header that claims 2^30 x 2^30 pixels asks for no memory.
-  std::string huge = png;
-  for (int k : {16, 20}) huge.replace(static_cast<std::size_t>(k), 4, std::string("\x40\x00\x00\x00", 4));
-  EXPECT_EQ(error(huge).rfind("x.png: cannot read the image: ", 0), 0u) << error(huge);
+  // A valid header that claims 16384 x 16384 pixels (768 MB) over a few
+  // kB of data asks for no memory; one of 2^30 x 2^30 neither.
+  EXPECT_EQ(error(WithSize(png, 16384, 16384)), "x.png: cannot read the image: the file is cut short (its header claims more pixels than its data can hold)");
+  EXPECT_EQ(error(WithSize(png, 1 << 30, 1 << 30)).rfind("x.png: cannot read the image: ", 0), 0u) << error(WithSize(png, 1 << 30, 1 << 30));
   EXPECT_EQ(error(png), "read");
 }
 

@@ -10,7 +10,7 @@ target_link_libraries(hallway_fuzz_seeds PRIVATE hallway::sim hallway::worlds ha
 
 set(HALLWAY_FUZZ_SECONDS 5 CACHE STRING "Seconds each fuzz target runs in the default test run")
 set(HALLWAY_FUZZ_LONG_SECONDS 600 CACHE STRING "Seconds each fuzz target runs in the slow-fuzz run")
-foreach(target world_spec psm aos camera truth pose_text cli_args manifest)
+foreach(target world_spec psm aos camera truth pose_text cli_args manifest png)
   set(exe hallway_fuzz_${target})
   add_executable(${exe} fuzz_${target}.cpp)
   target_link_libraries(${exe} PRIVATE hallway::sim hallway::worlds hallway::engine hallway::flags)

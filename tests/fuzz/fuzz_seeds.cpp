@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   Put(dir, "camera", &n, Slurp(seq / "camera.json"));
   Put(dir, "manifest", &n, Slurp(seq / "manifest.json"));
   for (int i = 0; i < 3; ++i) Put(dir, "truth", &n, Slurp(seq / "truth" / (FrameStem(i) + ".json")));
+  for (const char* png : {"rgb/000000.png", "depth/000001.png", "labels/000002.png"}) Put(dir, "png", &n, Slurp(seq / png));
   Put(dir, "pose_text", &n, std::string(1, '\0') + Slurp(seq / "pose.txt"));
   Put(dir, "pose_text", &n, std::string(1, '\1') + Slurp(seq / "groundtruth.txt"));
   fs::remove_all(seq);
