@@ -16,9 +16,15 @@
 namespace hallway {
 namespace {
 
-bool IsImage(const std::filesystem::path& p) {
+// ".png" for "A.PNG".
+std::string LowerExtension(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool IsImage(const std::filesystem::path& p) {
+  const std::string ext = LowerExtension(p);
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" || ext == ".pgm";
 }
 
@@ -42,10 +48,8 @@ long long NumberIn(const std::string& stem) {
 // line saying why, never libpng's own lines on stderr), other formats
 // (a dataset's JPEGs) through OpenCV.
 cv::Mat ReadImage(const std::filesystem::path& file, int frame, bool color) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const std::string what = "frame " + std::to_string(frame) + ": ";
-  if (ext == ".png") {
+  if (LowerExtension(file) == ".png") {
     try {
       return ReadPngFile(file, color ? PngMode::kColor : PngMode::kUnchanged);
     } catch (const InputError& e) {
