@@ -142,9 +142,12 @@ fuzz_targets=(hallway_fuzz_seeds hallway_fuzz_world_spec hallway_fuzz_psm hallwa
               hallway_fuzz_truth hallway_fuzz_pose_text hallway_fuzz_cli_args hallway_fuzz_manifest hallway_fuzz_png)
 
 build_fuzz_targets() {  # extra cmake args...
-  # clang + libFuzzer (Debian's libclang-rt-14-dev), every library under ASan/UBSan.
+  # clang + libFuzzer (Debian's libclang-rt-14-dev), every library under
+  # ASan/UBSan, at OSS-Fuzz's -O1 -gline-tables-only instead of
+  # RelWithDebInfo's -O2 -g: about 14% less compile CPU (measured on two
+  # sources: line2.cpp 20.1 -> 17.2 CPU-s, score.cpp 13.7 -> 11.8).
   configure_and_build "$fuzz_dir" -DCMAKE_CXX_COMPILER=clang++ -DHALLWAY_FUZZ=ON -DHALLWAY_BUILD_BENCHMARKS=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" -- "${fuzz_targets[@]}"
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" "$@" -- "${fuzz_targets[@]}"
 }
 
 run_fuzz_tests() {
