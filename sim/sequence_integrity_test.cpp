@@ -87,7 +87,7 @@ class SimSequenceIntegrity : public ::testing::Test {
     m["frame_bytes"]["truth"][static_cast<std::size_t>(frame)] = fs::file_size(file);
     WriteJsonFile(dir / "manifest.json", m);
   }
-  // What a writer that records digests adds to the manifest: each truth file's.
+  // What the writer adds to the manifest: each truth file's digest.
   static void RecordTruthDigests(const fs::path& dir) {
     Json m = ReadJsonFile(dir / "manifest.json");
     Json digests = Json::array();
@@ -197,6 +197,12 @@ TEST_F(SimSequenceIntegrity, EveryTruthFileOfAWrittenSequenceReads) {
 
 TEST_F(SimSequenceIntegrity, ATruthFileWhoseAosContradictsItsPsmIsRefused) {
   Write(dir_, 6);
+  // The writer records each truth file's digest, which would refuse any
+  // edit first; the star's own check is for a manifest without them.
+  Json manifest = ReadJsonFile(dir_ / "manifest.json");
+  ASSERT_EQ(manifest.at("frame_digests").at("truth").size(), 6u);
+  manifest.erase("frame_digests");
+  WriteJsonFile(dir_ / "manifest.json", manifest);
   const fs::path file = dir_ / "truth" / "000003.json";
   const Json good = ReadJsonFile(file);
   ASSERT_GE(good.at("aos").at("opportunities").size(), 2u);
@@ -249,7 +255,7 @@ TEST_F(SimSequenceIntegrity, ATruthFileOfAnotherSequenceIsRefused) {
   Json m = ReadJsonFile(dir_ / "manifest.json");
   std::string e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(4); });
   EXPECT_NE(e.find("000004.json: is not the file manifest.json recorded for frame 4 (its digest differs"), std::string::npos) << e;
-  // Without digests (a writer that records none), its star is not the one of its PSM at this frame's pose.
+  // Without digests (a manifest written before they were recorded), its star is not the one of its PSM at this frame's pose.
   m.erase("frame_digests");
   WriteJsonFile(dir_ / "manifest.json", m);
   e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(4); });

@@ -21,6 +21,7 @@
 #include "sim/png_writer.h"
 #include "sim/route.h"
 #include "sim/sequence_format.h"
+#include "sim/truth_check.h"
 #include "sim/sequence_request_json.h"
 #include "worlds/spec_json.h"
 
@@ -240,6 +241,7 @@ class SequenceFolderSink::Impl {
     job.index = f.index;
     job.image = f.image;  // cv::Mat shares the pixels; the source never touches a frame it handed out
     job.truth_json = DumpJson(ToJson(f.truth));
+    truth_digests_.push_back(ContentDigest(job.truth_json));  // binds the file to this sequence (SequenceReader::ReadTruth)
     final_aos_ = f.truth.aos;
     observed_walls_ = static_cast<int>(f.truth.psm.walls.size());
     const std::string stem = FrameStem(f.index);
@@ -301,6 +303,7 @@ class SequenceFolderSink::Impl {
     for (const char* key : {"rgb", "depth", "labels", "truth"})
       if (!manifest["frame_bytes"].contains(key)) manifest["frame_bytes"][key] = Json::array();
     if (request_.write_float_depth && !manifest["frame_bytes"].contains("depth_float")) manifest["frame_bytes"]["depth_float"] = Json::array();
+    manifest["frame_digests"] = {{"truth", truth_digests_}};
     // Last, whole, by rename: a folder without it is an unfinished sequence.
     WriteJsonFile(out_dir_ / "manifest.json", manifest);
     return summary;
@@ -318,6 +321,7 @@ class SequenceFolderSink::Impl {
   const FrameSource& source_;
   std::filesystem::path out_dir_;
   std::map<std::string, std::uintmax_t> file_bytes_;  // the files outside the frame folders
+  std::vector<std::string> truth_digests_;             // ContentDigest of each truth file, by frame
   TextFile groundtruth_, poses_, rgb_list_, depth_list_;
   std::unique_ptr<TextFile> odometry_;
   std::unique_ptr<FrameWriter> writer_;  // last: its thread stops before the rest goes

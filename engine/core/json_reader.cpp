@@ -32,6 +32,14 @@ std::string KeyInPath(std::string_view key) {
   return plain ? std::string(key) : Quoted(key);
 }
 
+// A path as a message shows it: whole when short, else its start and its
+// end around "..." (a document nested 2,000 deep has a 4 kB path).
+std::string ShownPath(const std::string& path) {
+  constexpr std::size_t kHead = 60, kTail = 100;
+  if (path.size() <= kHead + kTail + 3) return path;
+  return path.substr(0, kHead) + "..." + path.substr(path.size() - kTail);
+}
+
 std::string Join(const std::string& path, std::string_view key) {
   if (path.empty()) return KeyInPath(key);
   return path + "." + KeyInPath(key);
@@ -40,7 +48,7 @@ std::string Join(const std::string& path, std::string_view key) {
 }  // namespace
 
 void JsonReader::Fail(const std::string& why) const {
-  ThrowInputError(path_, why);
+  ThrowInputError(ShownPath(path_), why);
 }
 
 JsonReader JsonReader::At(std::string_view key) const {
@@ -167,7 +175,7 @@ class StrictParse {
       case E::key: {
         Frame& f = frames_.back();
         f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second) ThrowInputError(name_ + ": " + Path(), "duplicate key (each key may appear once in an object)");
+        if (!f.keys.insert(f.key).second) ThrowInputError(name_ + ": " + ShownPath(Path()), "duplicate key (each key may appear once in an object)");
         break;
       }
       case E::value: break;

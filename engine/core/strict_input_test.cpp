@@ -51,6 +51,25 @@ TEST(CoreStrictInput, JsonDuplicateKeysTrailingBytesAndOverflowAreRefused) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
+// A fuzz finding: the path of a value nested 2,000 deep was echoed whole
+// (one 4 kB line); it is shown by its start and end.
+TEST(CoreStrictInput, DeepPathsAreShortened) {
+  Json j = "not a number";
+  for (int i = 0; i < 2000; ++i) j = Json::array({j});
+  JsonReader r(j, "file.json");
+  for (int i = 0; i < 2000; ++i) r = r.At(std::size_t{0});
+  try {
+    r.Number();
+    FAIL() << "a string is no number";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_LT(m.size(), 300u) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos);
+    EXPECT_EQ(m.rfind("file.json[0]", 0), 0u) << m;
+    EXPECT_NE(m.find("..."), std::string::npos);
+  }
+}
+
 TEST(CoreStrictInput, IntegersAreRangeChecked) {
   const Json doc = ParseJson(R"({"id": 4294967296, "n": -1, "big": 18446744073709551615, "ok": 7})", "f");
   const JsonReader r(doc, "");
