@@ -30,8 +30,6 @@ Range ReadRange(const JsonReader& r, double min, double max, bool integer) {
   return out;
 }
 
-Json RangeJson(const Range& r) { return r.fixed() ? Json(r.lo) : Json::array({r.lo, r.hi}); }
-
 struct RangeField {
   const char* key;
   Range Family::*member;
@@ -82,12 +80,6 @@ Family FamilyFromJson(const JsonReader& r) {
   for (const RangeField& field : kFields)
     if (auto v = r.Find(field.key)) f.*field.member = ReadRange(*v, field.min, field.max, field.integer);
   return f;
-}
-
-Json FamilyJson(const Family& f) {
-  Json j = {{"name", f.name}, {"layout", f.layout}};
-  for (const RangeField& field : kFields) j[field.key] = RangeJson(f.*field.member);
-  return j;
 }
 
 int Bin(double v, const Range& r) {
