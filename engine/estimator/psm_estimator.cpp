@@ -100,9 +100,7 @@ Estimate PsmEstimator::Step(const EngineFrame& frame) {
   e.clusters = static_cast<int>(map_.clusters().size());
   e.times.boundaries_ms = clock.Lap();
   // 3.-5. Hypotheses, likelihood, filter.
-  const Vec3 camera = frame.T_world_camera.translation();
-  filter_.Step(map_, merges, K, PairTracks(tracker_.tracks(), poses_, frame.index, options_.likelihood.frame_gap),
-               Vec2(camera.x(), camera.y()));
+  filter_.Step(map_, merges, K, PairTracks(tracker_.tracks(), poses_, frame.index, options_.likelihood.frame_gap), boundaries.camera);
   e.times.filter_ms = clock.Lap();
   // 6. The MAP PSM and the star.
   e.psm = filter_.BestPsm();

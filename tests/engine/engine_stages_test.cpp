@@ -179,8 +179,7 @@ TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
     b.candidates.push_back(fake);
     const auto merges = map.Add(f.frame.index, b, run.K.width / 965.0);
     poses.emplace_back(f.frame.index, f.frame.T_world_camera);
-    const Vec3 camera = f.frame.T_world_camera.translation();
-    filter.Step(map, merges, run.K, PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap), Vec2(camera.x(), camera.y()));
+    filter.Step(map, merges, run.K, PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap), b.camera);
   }
   for (const LineCluster& c : map.clusters())
     if (c.Distance(ahead) < 0.05 && std::abs(c.direction().dot(across)) > 0.99) fake_id = c.id;
@@ -206,11 +205,11 @@ TEST(EngineStages, FilterWeighsOnlyClustersNearTheCamera) {
   for (const auto& f : run.frames) {
     const cv::Mat gray = Gray(f.frame.image);
     tracker.Update(f.frame.index, gray);
-    const auto merges = map.Add(f.frame.index, ExtractBoundaries(DetectLineSegments(gray), run.K, f.frame.T_world_camera), run.K.width / 965.0);
+    const FrameBoundaries b = ExtractBoundaries(DetectLineSegments(gray), run.K, f.frame.T_world_camera);
+    const auto merges = map.Add(f.frame.index, b, run.K.width / 965.0);
     poses.emplace_back(f.frame.index, f.frame.T_world_camera);
     last = PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap);
-    const Vec3 camera = f.frame.T_world_camera.translation();
-    camera_last = Vec2(camera.x(), camera.y());
+    camera_last = b.camera;
     filter.Step(map, merges, run.K, last, camera_last);
   }
   ASSERT_FALSE(last.pairs.empty());
