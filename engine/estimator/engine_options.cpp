@@ -51,6 +51,9 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("builder", "corner_snap", o.builder.corner_snap);
   v("builder", "min_corner_angle", o.builder.min_corner_angle);
   v("builder", "end_sighting_tolerance", o.builder.end_sighting_tolerance);
+  v("builder", "end_reach", o.builder.end_reach);
+  v("builder", "end_agreement", o.builder.end_agreement);
+  v("builder", "end_parallax", o.builder.end_parallax);
   v("builder", "behind_probe", o.builder.behind_probe);
   v("builder", "behind_margin", o.builder.behind_margin);
   v("likelihood", "sigma_px", o.likelihood.sigma_px);

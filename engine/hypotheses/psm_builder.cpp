@@ -13,9 +13,10 @@ bool PsmBuilderOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  for (double v : {opening_gap, min_segment, corner_snap, end_sighting_tolerance, behind_probe, behind_margin})
+  for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_sighting_tolerance, behind_probe, behind_margin})
     if (!(v >= 0 && std::isfinite(v))) return fail("psm_builder: lengths must be finite and >= 0");
   if (!(min_segment > 0)) return fail("psm_builder.min_segment must be > 0");
+  if (!(end_parallax >= 0 && end_parallax < 3.2)) return fail("psm_builder.end_parallax must be in [0, pi] rad");
   if (!(min_corner_angle > 0 && min_corner_angle < 1.5)) return fail("psm_builder.min_corner_angle must be in (0, 1.5) rad");
   return true;
 }
@@ -36,12 +37,47 @@ struct WallDraft {
   std::vector<Piece> pieces;
 };
 
+// Where the end sightings of one side (second: the evidence ended going
+// along the direction) within reach of s agree on a wall's vertical end:
+// their median, when at least two sightings, and at least half, lie within
+// agreement of it, seen from bearings that differ by end_parallax. A
+// wall's end stays put as the camera moves; where a nearer wall hides the
+// line, the sightings move with the camera and disagree, and the end stays
+// where the evidence ended (s).
+double SightedEnd(const LineCluster& c, double s, bool second, const PsmBuilderOptions& o) {
+  std::vector<const EndSighting*> near;
+  for (const EndSighting& e : c.ends)
+    if (e.is_second == second && std::abs(e.s - s) <= o.end_reach) near.push_back(&e);
+  if (near.size() < 2) return s;
+  const auto mid = near.begin() + static_cast<std::ptrdiff_t>(near.size() / 2);
+  std::nth_element(near.begin(), mid, near.end(), [](const EndSighting* a, const EndSighting* b) { return a->s < b->s; });
+  const double median = (*mid)->s;
+  // The bearings from the end to the cameras that agree on it, relative
+  // to the first (within a half turn: all lie on the line's free side).
+  const Vec2 x = c.PointAt(median);
+  std::size_t agree = 0;
+  double lo = 0.0, hi = 0.0;
+  Vec2 first = Vec2::Zero();
+  for (const EndSighting* e : near) {
+    if (std::abs(e->s - median) > o.end_agreement) continue;
+    const Vec2 to = e->camera - x;
+    if (to.norm() < 1e-6) continue;
+    if (agree++ == 0) first = to;
+    const double a = std::atan2(Cross(first, to), first.dot(to));
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+  return agree >= 2 && 2 * agree >= near.size() && hi - lo >= o.end_parallax ? median : s;
+}
+
 std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o) {
   std::vector<Interval> joined;
   for (const Interval& in : c.support) AddInterval(&joined, in, o.opening_gap);
   std::vector<Piece> out;
-  for (const Interval& in : joined)
+  for (Interval in : joined) {
+    in = {SightedEnd(c, in.lo, false, o), SightedEnd(c, in.hi, true, o)};
     if (in.length() >= o.min_segment) out.push_back({{in.lo, EndpointType::kIndefinite}, {in.hi, EndpointType::kIndefinite}});
+  }
   return out;
 }
 

@@ -33,6 +33,18 @@ struct PsmBuilderOptions {
   double corner_snap = 0.6;
   // Walls meet at a corner only when their directions differ by this much (rad).
   double min_corner_angle = 0.35;
+  // A piece of evidence ends where the wall's vertical edge was seen when
+  // the end sightings (boundary_map.h) within end_reach (m) of where the
+  // evidence ends agree on it: at least two, and at least half of them,
+  // within end_agreement (m) of their median, seen from bearings at least
+  // end_parallax (rad) apart. The floor line's own end drifts with LSD, and
+  // the union of a line's sightings keeps its farthest overshoot; where a
+  // nearer wall hides the line, the sightings move with the camera and do
+  // not agree (seen from bearings end_parallax apart, an occlusion 2 m in
+  // front of the line moves 0.14 m along it).
+  double end_reach = 0.6;
+  double end_agreement = 0.15;
+  double end_parallax = 0.07;
   // A sighting of evidence ending within this (m) of a segment's end is a sighting of that end.
   double end_sighting_tolerance = 0.3;
   // How far past an end (m) the "what lies behind" ray aims, and how much
