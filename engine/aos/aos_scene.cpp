@@ -128,4 +128,15 @@ bool AosScene::SightCrossesWall(const Vec2& q) const {
   return false;
 }
 
+std::vector<Segment2> AosScene::WallOpenings() const {
+  std::vector<Segment2> out;
+  for (std::size_t k = 1; k < segs_.size(); ++k) {
+    const AosSegment& s = segs_[k - 1];
+    const AosSegment& t = segs_[k];
+    if (s.wall != t.wall || s.tb == EndpointType::kIndefinite || t.ta == EndpointType::kIndefinite) continue;
+    out.push_back({s.b, t.a});
+  }
+  return out;
+}
+
 }  // namespace hallway

@@ -74,6 +74,13 @@ class AosScene {
   // True when the sight line from the robot to q properly crosses a wall.
   bool SightCrossesWall(const Vec2& q) const;
 
+  // The openings of the walls: the gap between two consecutive segments of
+  // one wall, from the end of the first to the start of the next, where both
+  // ends are of full knowledge (dihedral or occluding; an indefinite end may
+  // simply be where the wall was not seen). Where a corridor crosses
+  // another, the crossing corridor's wall line runs on through its opening.
+  std::vector<Segment2> WallOpenings() const;
+
   // |cos| below which a wall is perpendicular to a ray; cos above which a
   // direction runs along a wall; cos of similar_gateway_angle.
   double cos_perpendicular() const { return cos_perp_; }

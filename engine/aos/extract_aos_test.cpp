@@ -135,6 +135,33 @@ TEST(AosExtract, SkewBranchGivesOneOpportunityAlongTheBranch) {
   EXPECT_TRUE(SamePath(aos, 0, 2));
 }
 
+// Issue 11 (rare network seed 0, node 4): a 1.31 m corridor crossing a
+// 4.51 m one at 50 deg. The narrow corridor's openings in the wide one's
+// walls do not overlap along it, so the cross-sections of the wide corridor
+// from the two obtuse corners leave a strip with both wide walls between
+// them; they cross the narrow corridor's wall line through its opening and
+// cut through the crossing, and the star at its centre was 2 observed on 1
+// path. The crossing is one junction (docs/worlds.md: each mouth at the
+// farther corner): 4 observed along the arms, opposite arms paired.
+TEST(AosExtract, SkewPlusOfUnequalWidthsHasFourArms) {
+  const double a = 50 * kPi / 180;
+  const std::vector<double> arms = {0, a, kPi, kPi + a};
+  for (double narrow : {0.655, 0.45}) {
+    const Psm plus = Junction(arms, {2.255, narrow, 2.255, narrow});
+    // Every corner of the crossing inside the field (the farthest 3.6 m away).
+    for (const Pose2 at : {Pose2{0, 0, 0}, Pose2{0.1, 0.1, 1}, Pose2{-0.1, 0.05, 2}}) {
+      const Aos aos = Extract(plus, at);
+      ExpectPsis(aos, {WrapAngle(kPi + a), 0, a, kPi});
+      EXPECT_EQ(Types(aos), std::vector<OT>(4, OT::kObserved)) << DumpJson(ToJson(aos));
+      EXPECT_EQ(aos.paths, 2);
+      if (aos.opportunities.size() == 4) {
+        EXPECT_TRUE(SamePath(aos, 0, 2));
+        EXPECT_TRUE(SamePath(aos, 1, 3));
+      }
+    }
+  }
+}
+
 TEST(AosExtract, MiddleOfALongCorridorIsOnAPath) {
   const Pose2 at{0.0, 0.3, 0.0};
   const Aos aos = Extract(Corridor(), at);

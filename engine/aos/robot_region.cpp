@@ -19,12 +19,23 @@ bool RobotSees(const AosScene& scene, const std::vector<AosGateway>& gateways, c
 void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gateways) {
   const AosOptions& o = scene.options();
   const double nominal = o.robot_width;
+  std::vector<char> dead(gateways.size(), 0);
+  // A gateway through a wall's opening cuts through a crossing: the wall's
+  // corridor runs on through the opening, so the junction's boundary is
+  // never inside it.
+  const std::vector<Segment2> openings = scene.WallOpenings();
+  for (std::size_t i = 0; i < gateways.size(); ++i)
+    for (const Segment2& w : openings)
+      if (CrossProperly({gateways[i].p1, gateways[i].FarEnd(nominal)}, w, o.corner_tolerance)) {
+        dead[i] = 1;
+        break;
+      }
   std::vector<int> order(gateways.size());
   for (std::size_t i = 0; i < gateways.size(); ++i) order[i] = static_cast<int>(i);
   auto key = [&](int i) { return gateways[i].has_p2 ? gateways[i].length : std::numeric_limits<double>::infinity(); };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
-  std::vector<char> dead(gateways.size(), 0);
   for (std::size_t k = 0; k < order.size(); ++k) {
+    if (dead[order[k]]) continue;
     const AosGateway& a = gateways[order[k]];
     for (std::size_t m = 0; m < k; ++m) {
       if (dead[order[m]]) continue;

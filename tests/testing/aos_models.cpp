@@ -18,11 +18,14 @@ Psm Tee() { return PsmFromPolygon({{h, -h}, {L, -h}, {L, h}, {-L, h}, {-L, -h}, 
 Psm Ell() { return PsmFromPolygon({{h, -h}, {h, L}, {-h, L}, {-h, h}, {-L, h}, {-L, -h}}); }
 Psm Corridor(double x0, double x1) { return PsmFromPolygon({{x0, -h}, {x1, -h}, {x1, h}, {x0, h}}); }
 
-Psm Junction(const std::vector<double>& angles) {
+Psm Junction(const std::vector<double>& angles) { return Junction(angles, std::vector<double>(angles.size(), h)); }
+
+Psm Junction(const std::vector<double>& angles, const std::vector<double>& half_widths) {
   const int n = static_cast<int>(angles.size());
   auto corner = [&](int i) {  // left wall of branch i meets right wall of branch i+1
-    const Vec2 ui = UnitVector(angles[i]), uj = UnitVector(angles[(i + 1) % n]);
-    const Vec2 pi = h * Perp(ui), pj = -h * Perp(uj);
+    const int j = (i + 1) % n;
+    const Vec2 ui = UnitVector(angles[i]), uj = UnitVector(angles[j]);
+    const Vec2 pi = half_widths[i] * Perp(ui), pj = -half_widths[j] * Perp(uj);
     const double t = Cross(pj - pi, uj) / Cross(ui, uj);
     return Vec2(pi + t * ui);
   };
@@ -30,8 +33,8 @@ Psm Junction(const std::vector<double>& angles) {
   for (int i = 0; i < n; ++i) {
     const Vec2 u = UnitVector(angles[i]);
     poly.push_back(corner((i + n - 1) % n));
-    poly.push_back(L * u - h * Perp(u));
-    poly.push_back(L * u + h * Perp(u));
+    poly.push_back(L * u - half_widths[i] * Perp(u));
+    poly.push_back(L * u + half_widths[i] * Perp(u));
   }
   return PsmFromPolygon(poly);
 }

@@ -22,6 +22,9 @@ Psm Corridor(double x0 = -kArmLength, double x1 = kArmLength);
 // A junction of straight corridors leaving the origin at the given angles
 // (CCW order, every gap below 180 degrees).
 Psm Junction(const std::vector<double>& angles);
+// The same with a half width per arm (a skew plus of unequal widths: two
+// corridors crossing, {0, a, pi, pi + a} with widths {W, w, W, w}).
+Psm Junction(const std::vector<double>& angles, const std::vector<double>& half_widths);
 
 // Gives every endpoint at p (within 1e-9 m) the type t.
 void SetTypeAt(Psm& psm, const Vec2& p, EndpointType t);
