@@ -41,7 +41,7 @@ bool Plausible(const Aos& aos) {
   std::vector<int> members(aos.paths, 0);
   for (std::size_t i = 0; i < aos.opportunities.size(); ++i) {
     const Opportunity& o = aos.opportunities[i];
-    if (i > 0 && o.gateway.psi < aos.opportunities[i - 1].gateway.psi) return false;
+    if (i > 0 && !InStarOrder(aos.opportunities[i - 1], o)) return false;
     if (o.path < 0 || o.path >= aos.paths) return false;
     ++members[o.path];
   }

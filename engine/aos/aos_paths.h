@@ -36,8 +36,10 @@ AosGateway UnnavigableOpposite(const AosScene& scene, const AosGateway& lone);
 // Appends the unnavigable opposite of every gateway alone on its path.
 void AddUnnavigableOpposites(const AosScene& scene, int paths, std::vector<AosGateway>& gateways);
 
-// Step 9: the star, counter-clockwise by psi in (-pi, pi] (ties by type),
-// paths renumbered by first appearance, the first of each path "+".
+// Step 9: the star, counter-clockwise by psi in (-pi, pi]; a run of
+// opportunities each within kAosTieAngle of the previous one is a tie,
+// ordered by type (then by psi); paths renumbered by first appearance, the
+// first of each path "+".
 Aos OrderedStar(const std::vector<AosGateway>& gateways);
 
 }  // namespace hallway

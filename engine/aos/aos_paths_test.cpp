@@ -83,5 +83,44 @@ TEST(AosPaths, OrderedStarIsCounterClockwiseWithPathsByFirstAppearance) {
   EXPECT_EQ(aos.opportunities[2].direction, PathDirection::kMinus);
 }
 
+// Issue 11 (a rare T's dead end, RC seed 3): an exiting opportunity and an
+// unnavigable one a rounding apart. By psi alone their order flips with the
+// rounding, so the mirror of the world gave the other order; a tie (within
+// kAosTieAngle) is ordered by type, the same way in both, and a checked star
+// accepts it (InStarOrder).
+TEST(AosPaths, ATieWithinARoundingIsOrderedByType) {
+  for (const double sign : {1.0, -1.0}) {  // the world and its mirror: psi -> -psi
+    const double psi = sign * 1.2;
+    AosGateway exiting = MakeRay({0, 0}, {0, 1});
+    exiting.type = OpportunityType::kExiting;
+    exiting.psi_v = UnitVector(psi - sign * 4e-16);
+    exiting.path = 0;
+    AosGateway unnavigable = exiting;
+    unnavigable.type = OpportunityType::kUnnavigable;
+    unnavigable.psi_v = UnitVector(psi + sign * 4e-16);
+    unnavigable.path = 1;
+    AosGateway other = exiting;
+    other.type = OpportunityType::kObserved;
+    other.psi_v = UnitVector(psi + sign * 1e-6);  // a real difference: by psi
+    other.path = 2;
+    const Aos aos = OrderedStar({other, exiting, unnavigable});
+    ASSERT_EQ(aos.opportunities.size(), 3u);
+    const std::size_t tie = sign > 0 ? 0 : 1;  // the tie before `other`, or after it in the mirror
+    EXPECT_EQ(aos.opportunities[tie].type, OpportunityType::kUnnavigable) << sign;
+    EXPECT_EQ(aos.opportunities[tie + 1].type, OpportunityType::kExiting) << sign;
+    for (std::size_t i = 1; i < 3; ++i) EXPECT_TRUE(InStarOrder(aos.opportunities[i - 1], aos.opportunities[i])) << sign << " " << i;
+  }
+  Opportunity a, b;
+  a.type = OpportunityType::kExiting;
+  b.type = OpportunityType::kUnnavigable;
+  a.gateway.psi = 1.0;
+  b.gateway.psi = 1.0 + 1e-12;
+  EXPECT_FALSE(InStarOrder(a, b));  // a tie out of type order
+  EXPECT_TRUE(InStarOrder(b, a));
+  b.gateway.psi = 1.0 + 1e-6;
+  EXPECT_TRUE(InStarOrder(a, b));  // not a tie: by psi
+  EXPECT_FALSE(InStarOrder(b, a));
+}
+
 }  // namespace
 }  // namespace hallway

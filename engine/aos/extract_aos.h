@@ -34,6 +34,22 @@
 
 namespace hallway {
 
+// The star's order (step 9): counter-clockwise by psi; opportunities whose
+// psi lie within kAosTieAngle of their neighbour in that order are a tie
+// (an unnavigable opportunity opposite an unpaired one, pointing the way of
+// another a rounding apart) and are ordered by type (OpportunityType's
+// order), so a mirrored or rotated world gives the same order of the tie.
+// Far below any real difference between two ways (a degree is 1.7e-2 rad).
+inline constexpr double kAosTieAngle = 1e-9;
+
+// True when `next` may follow `prev` in a star: counter-clockwise, or a tie
+// (psi within kAosTieAngle) in type order.
+inline bool InStarOrder(const Opportunity& prev, const Opportunity& next) {
+  const double d = next.gateway.psi - prev.gateway.psi;
+  if (d >= -kAosTieAngle && d <= kAosTieAngle) return static_cast<int>(prev.type) <= static_cast<int>(next.type);
+  return d > 0;
+}
+
 struct AosOptions {
   // Radius (m) of the circular field of interest around the robot. Only
   // endpoints within it anchor gateways, and the exiting scan runs on its

@@ -36,7 +36,7 @@ void Finish(ExpectedStar& s, int groups) {
   for (std::size_t i = 0; i < n; ++i)
     if (members[s.ops[i].group] == 1) s.ops.push_back({WrapAngle(s.ops[i].psi + kPi), OpportunityType::kUnnavigable, s.ops[i].group});
   std::stable_sort(s.ops.begin(), s.ops.end(), [](const ExpectedOpportunity& a, const ExpectedOpportunity& b) {
-    if (std::abs(a.psi - b.psi) > 1e-9) return a.psi < b.psi;
+    if (std::abs(a.psi - b.psi) > kAosTieAngle) return a.psi < b.psi;
     return a.type && b.type && static_cast<int>(*a.type) < static_cast<int>(*b.type);
   });
   s.at_place = !(s.ops.size() == 2 && s.ops[0].group == s.ops[1].group && s.ops[0].type != OpportunityType::kUnnavigable &&
@@ -181,10 +181,17 @@ std::optional<ExpectedStar> ExpectedDeadEndStar(const LayoutGraph& graph, int no
     for (const Arm& b : Arms(graph, a.other))
       if (b.edge == a.edge) far_mouth = b.mouth;
   const double along = length - far_mouth - a.h;
+  // A stub shorter than its half width beyond the far junction's mouth puts
+  // the point inside that junction, whose star it sees (rare ranges: stubs
+  // of a metre, 4 m wide).
+  if (along < 0.2) return std::nullopt;
   const double corner = std::hypot(along, a.h);
   std::optional<OpportunityType> back;
   if (far.kind != NodeKind::kDeadEnd && corner < options.field_radius - kFieldMargin) back = OpportunityType::kObserved;
-  else if (along > options.field_radius + kFieldMargin) back = OpportunityType::kExiting;
+  // Exiting where the field's circle crosses the side walls, unless an end
+  // wall closes the space beyond within robot_width (a pocket, step 7).
+  else if (along > std::sqrt(options.field_radius * options.field_radius - a.h * a.h) + options.robot_width + kFieldMargin)
+    back = OpportunityType::kExiting;
   else return std::nullopt;
   s.ops.push_back({Angle(a.u), back, 0});
   Finish(s, 1);

@@ -13,8 +13,11 @@
 //    Every lone opportunity gets an unnavigable one opposite.
 //  - At a dead end (on the centreline, half a width from the end wall): the
 //    way back (observed when the far junction's mouth is inside the field,
-//    exiting when beyond it) and an unnavigable one into the end wall, on
-//    one path: a place, the end of a path.
+//    exiting when the far end lies beyond the field's circle by more than
+//    robot_width, the pocket rule of step 7) and an unnavigable one into the end wall, on
+//    one path: a place, the end of a path. None when that point is not at
+//    least 0.2 m past the far junction's mouth (a stub shorter than its
+//    half width: the point is in the junction).
 //  - In the middle of a corridor whose plain stretch is longer than
 //    2 R + 2 m: two exiting opportunities on one path (on a path).
 

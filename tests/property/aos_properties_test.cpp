@@ -103,7 +103,7 @@ std::string CompareMoved(const Aos& a, const Aos& b, double dtheta, bool mirrore
   std::vector<Item> moved;
   for (const Opportunity& o : a.opportunities) moved.push_back({WrapAngle((mirrored ? -o.gateway.psi : o.gateway.psi) + dtheta), o.type, o.path});
   std::stable_sort(moved.begin(), moved.end(), [](const Item& x, const Item& y) {
-    if (std::abs(x.psi - y.psi) > 1e-9) return x.psi < y.psi;
+    if (std::abs(x.psi - y.psi) > kAosTieAngle) return x.psi < y.psi;
     return static_cast<int>(x.type) < static_cast<int>(y.type);
   });
   if (moved.size() != b.opportunities.size()) return "count differs: " + Signature(a) + " vs " + Signature(b);

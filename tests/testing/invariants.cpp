@@ -44,7 +44,9 @@ std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot
   for (std::size_t i = 0; i < ops.size(); ++i) {
     const double psi = ops[i].gateway.psi;
     if (!(psi > -std::numbers::pi && psi <= std::numbers::pi)) fail("psi-range", Describe(ops[i], i) + ": psi outside (-pi, pi]");
-    if (i > 0 && psi < ops[i - 1].gateway.psi) fail("order", Describe(ops[i], i) + ": not counter-clockwise after the previous one");
+    // Counter-clockwise; a tie (psi within kAosTieAngle) in type order.
+    if (i > 0 && !InStarOrder(ops[i - 1], ops[i]))
+      fail("order", Describe(ops[i], i) + ": not counter-clockwise after the previous one (nor a tie in type order)");
   }
   // Paths.
   std::vector<std::vector<std::size_t>> members(std::max(aos.paths, 0));
