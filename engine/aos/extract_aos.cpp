@@ -52,6 +52,7 @@ Aos ExtractAos(const Psm& psm, const Pose2& robot, const AosOptions& options) {
   RemoveRaysIntoObservedMouths(scene, gateways);
   RemoveCrossingGateways(scene, gateways);                     // 6. the robot's region
   KeepRobotRegion(scene, gateways);
+  RemoveWaysInSeries(scene, gateways);
   for (const AosGateway& e : ExitingGateways(scene, gateways)) gateways.push_back(e);  // 7. exiting
   const int paths = MatchPaths(FindPathCandidates(scene, gateways), gateways);        // 8. paths (eq. 6)
   AddUnnavigableOpposites(scene, paths, gateways);

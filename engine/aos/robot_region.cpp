@@ -60,4 +60,24 @@ void KeepRobotRegion(const AosScene& scene, std::vector<AosGateway>& gateways) {
   CompactGateways(gateways, dead);
 }
 
+void RemoveWaysInSeries(const AosScene& scene, std::vector<AosGateway>& gateways) {
+  const AosOptions& o = scene.options();
+  std::vector<char> dead(gateways.size(), 0);
+  for (std::size_t i = 0; i < gateways.size(); ++i) {
+    const AosGateway& u = gateways[i];
+    if (u.has_p2) continue;
+    const Vec2 from = u.Centre(o.robot_width);
+    const double wall = scene.FirstWall(from, u.psi_v);
+    for (const AosGateway& d : gateways) {
+      if (!d.has_p2 || d.psi_v.dot(u.psi_v) < scene.cos_similar()) continue;
+      const auto t = RaySegmentHit(from, u.psi_v, {d.p1, d.p2});
+      if (t && *t > o.corner_tolerance && *t < wall) {
+        dead[i] = 1;
+        break;
+      }
+    }
+  }
+  CompactGateways(gateways, dead);
+}
+
 }  // namespace hallway

@@ -49,5 +49,23 @@ TEST(AosRobotRegion, AGatewaySeenEdgeOnIsDropped) {
   EXPECT_TRUE(beside.empty());
 }
 
+// Issue 11 (same-direction pairs on different paths): a corner's partly
+// observed cross-section, and straight ahead of it the arm's seen mouth, is
+// one way crossed twice; the undetermined one goes. Not when a wall lies in
+// between, nor for a gateway of another direction.
+TEST(AosRobotRegion, AnUndeterminedGatewayInSeriesBeforeADeterminedOneIsDropped) {
+  const AosOptions o;
+  const AosScene open(Corridor(), {0, 0, 0}, o);
+  std::vector<AosGateway> gateways = {MakeGateway({5, -1}, {5, 1}), MakeRay({3, 1}, {0, -1}), MakeRay({-3, 1}, {0, -1})};
+  RemoveWaysInSeries(open, gateways);
+  ASSERT_EQ(gateways.size(), 2u);
+  EXPECT_TRUE(gateways[0].has_p2);
+  EXPECT_NEAR(gateways[1].p1.x(), -3, 1e-12);  // leads the other way
+  const AosScene closed(Corridor(-kArmLength, 4), {0, 0, 0}, o);
+  gateways = {MakeGateway({5, -1}, {5, 1}), MakeRay({3, 1}, {0, -1})};
+  RemoveWaysInSeries(closed, gateways);
+  EXPECT_EQ(gateways.size(), 2u);  // the end wall at x = 4 first
+}
+
 }  // namespace
 }  // namespace hallway

@@ -90,6 +90,8 @@ void CheckWorldStars(const World& world, std::uint64_t seed, SweepResult& out) {
     const GapViolations v = CheckGaps(world.truth, at, ExtractAos(world.truth, at, o));
     if (v.Properties() > 0 && out.v.first.empty())
       out.v.first = v.first + "\n  at " + std::to_string(at.x) + "," + std::to_string(at.y) + " in\n" + DumpJson(ToJson(world.spec));
+    if (v.same_direction > 0 && std::getenv("HALLWAY_SWEEP_SHOW_SAME"))
+      std::printf("same direction: %s\n  at %.6f,%.6f in %s\n", v.first_same.c_str(), at.x, at.y, DumpJson(ToJson(world.spec)).c_str());
     if (v.same_direction > 0 && out.v.first_same.empty())
       out.v.first_same = v.first_same + "\n  at " + std::to_string(at.x) + "," + std::to_string(at.y) + " in " + DumpJson(ToJson(world.spec));
     out.v.Add(v);
@@ -110,6 +112,10 @@ void CheckSequence(const World& world, std::uint64_t seed, int max_frames, Sweep
     if (v.Properties() > 0 && out.v.first.empty())
       out.v.first = v.first + "\n  frame " + std::to_string(i) + " of the sequence (route auto, seed " + std::to_string(seed) + ") of\n" +
                     DumpJson(ToJson(world.spec));
+    if (v.same_direction > 0 && std::getenv("HALLWAY_SWEEP_SHOW_SAME"))
+      std::printf("same direction: %s\n  frame %d (route auto, seed %llu) at %.6f,%.6f,%.6f of %s\n  knowledge psm.json:\n%s\n", v.first_same.c_str(), i,
+                  static_cast<unsigned long long>(seed), pose.x, pose.y, pose.theta, DumpJson(ToJson(world.spec)).c_str(),
+                  DumpJson(ToJson(truth.psm)).c_str());
     if (v.same_direction > 0 && out.v.first_same.empty())
       out.v.first_same = v.first_same + "\n  frame " + std::to_string(i) + " (route auto, seed " + std::to_string(seed) + ") of " +
                          DumpJson(ToJson(world.spec));
