@@ -69,8 +69,8 @@ void RemoveWaysInSeries(const AosScene& scene, std::vector<AosGateway>& gateways
     const Vec2 from = u.Centre(o.robot_width);
     const double wall = scene.FirstWall(from, u.psi_v);
     for (const AosGateway& d : gateways) {
-      if (!d.has_p2 || d.psi_v.dot(u.psi_v) < scene.cos_similar()) continue;
-      const auto t = RaySegmentHit(from, u.psi_v, {d.p1, d.p2});
+      if (&d == &u || d.psi_v.dot(u.psi_v) < scene.cos_similar()) continue;
+      const auto t = RaySegmentHit(from, u.psi_v, {d.p1, d.FarEnd(o.robot_width)});
       if (t && *t > o.corner_tolerance && *t < wall) {
         dead[i] = 1;
         break;

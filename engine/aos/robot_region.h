@@ -27,10 +27,11 @@ void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gate
 void KeepRobotRegion(const AosScene& scene, std::vector<AosGateway>& gateways);
 
 // Drops an undetermined gateway when straight ahead of it (from its centre
-// along its travel direction) a determined one of similar direction
-// (within similar_gateway_angle) lies before any wall: one way crossed
-// twice in series, where the passage's far side is not seen and then where
-// it is (a corner's partly observed cross-section before an arm's mouth).
+// along its travel direction) another gateway of similar direction (within
+// similar_gateway_angle) lies before any wall: one way crossed twice in
+// series, where the passage's far side is not seen and then where it is (a
+// corner's partly observed cross-section before an arm's mouth), or at two
+// indefinite ends along one unobserved arm.
 void RemoveWaysInSeries(const AosScene& scene, std::vector<AosGateway>& gateways);
 
 }  // namespace hallway

@@ -65,6 +65,11 @@ TEST(AosRobotRegion, AnUndeterminedGatewayInSeriesBeforeADeterminedOneIsDropped)
   gateways = {MakeGateway({5, -1}, {5, 1}), MakeRay({3, 1}, {0, -1})};
   RemoveWaysInSeries(closed, gateways);
   EXPECT_EQ(gateways.size(), 2u);  // the end wall at x = 4 first
+  // Two undetermined ones in series: the farther stays.
+  gateways = {MakeRay({3, 1}, {0, -1}), MakeRay({6, 1}, {0, -1})};
+  RemoveWaysInSeries(open, gateways);
+  ASSERT_EQ(gateways.size(), 1u);
+  EXPECT_NEAR(gateways[0].p1.x(), 6, 1e-12);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ namespace {
 constexpr double kTol = 1e-4;  // the AOS corner tolerance: touching at a corner is not crossing
 constexpr double kSameAngle = std::numbers::pi / 180.0;
 constexpr double kSameGap = 0.5;
+constexpr double kSideBySideDepth = 1.0;  // m beyond the gateways
 
 bool Navigable(const Opportunity& o) { return o.type != OpportunityType::kUnnavigable; }
 
@@ -26,6 +27,25 @@ double GapDistance(const Gateway& a, const Gateway& b) {
   const Vec2 a2 = a.p2.value_or(a.p1), b2 = b.p2.value_or(b.p1);
   return std::min({DistanceToSegment(a.p1, {b.p1, b2}), DistanceToSegment(a2, {b.p1, b2}), DistanceToSegment(b.p1, {a.p1, a2}),
                    DistanceToSegment(b2, {a.p1, a2})});
+}
+
+// The point that stands for an opportunity's gateway: its centre, or just
+// past p1 on the side that is not behind a wall (an undetermined gateway
+// runs perpendicular to psi).
+Vec2 GatewayPoint(const Psm& knowledge, const Vec2& r, const Gateway& g) {
+  if (g.p2) return 0.5 * (g.p1 + *g.p2);
+  const Vec2 along = UnitVector(g.psi + std::numbers::pi / 2);
+  const Vec2 c1 = g.p1 + 0.3 * along, c2 = g.p1 - 0.3 * along;
+  return CrossesAWall(knowledge, r, c1) ? c2 : c1;
+}
+
+// Two openings side by side that point the same way: an observed wall
+// separates the ways beyond them (the line joining the two points
+// kSideBySideDepth ahead of each gateway crosses a wall).
+bool SideBySide(const Psm& knowledge, const Vec2& r, const Opportunity& a, const Opportunity& b) {
+  const Vec2 pa = GatewayPoint(knowledge, r, a.gateway) + kSideBySideDepth * UnitVector(a.gateway.psi);
+  const Vec2 pb = GatewayPoint(knowledge, r, b.gateway) + kSideBySideDepth * UnitVector(b.gateway.psi);
+  return CrossesAWall(knowledge, pa, pb);
 }
 
 std::string Describe(const char* what, const Opportunity& o) {
@@ -59,15 +79,7 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
       ++v.wall_crossings;
       if (v.first.empty()) v.first = Describe("crosses an observed wall", o);
     }
-    // The centre of a determined gateway; just past p1 along it otherwise
-    // (the undetermined gateway runs perpendicular to psi).
-    const Vec2 along = UnitVector(g.psi + std::numbers::pi / 2);
-    Vec2 centre = g.p2 ? Vec2(0.5 * (g.p1 + *g.p2)) : Vec2(g.p1);
-    if (!g.p2) {
-      // Of the two sides of p1 the one that is not behind a wall.
-      const Vec2 c1 = g.p1 + 0.3 * along, c2 = g.p1 - 0.3 * along;
-      centre = CrossesAWall(knowledge, r, c1) ? c2 : c1;
-    }
+    const Vec2 centre = GatewayPoint(knowledge, r, g);
     if (CrossesAWall(knowledge, r, centre)) {
       ++v.behind_wall;
       if (v.first.empty()) v.first = Describe("behind an observed wall", o);
@@ -76,6 +88,7 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
       const Opportunity& p = ops[j];
       if (!Navigable(p) || p.path == o.path) continue;
       if (std::abs(WrapAngle(p.gateway.psi - g.psi)) >= kSameAngle) continue;
+      if (SideBySide(knowledge, r, o, p)) continue;
       ++v.same_direction;
       if (v.first_same.empty()) v.first_same = Describe("same direction", o) + " / " + Describe("and", p);
       if (GapDistance(g, p.gateway) <= kSameGap) {

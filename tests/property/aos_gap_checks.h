@@ -10,8 +10,11 @@
 //    directions are within 1 degree and whose gateways come within 0.5 m:
 //    one way through one gap given twice;
 //  - same_direction: two navigable opportunities on different paths within
-//    1 degree of each other, however far apart (reported, not a property:
-//    two parallel side openings legitimately point the same way).
+//    1 degree of each other, however far apart, that are not two openings
+//    side by side (an observed wall between the points 1 m beyond each
+//    gateway along psi: two parallel openings separated by a wall rightly
+//    point the same way). Otherwise they lead the same way through one gap,
+//    crossed twice in series or found twice.
 #include <string>
 
 #include "engine/geometry/pose2.h"
@@ -27,7 +30,7 @@ struct GapViolations {
   long same_direction = 0;
   std::string first;       // a description of the first violation (not same_direction)
   std::string first_same;  // and of the first same_direction pair
-  long Properties() const { return wall_crossings + behind_wall + duplicates; }
+  long Properties() const { return wall_crossings + behind_wall + duplicates + same_direction; }
   void Add(const GapViolations& o);
 };
 

@@ -291,8 +291,10 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
 
 // The same properties over the rare ranges (kRareRanges: acute and mixed-width
 // junctions, exact right angles at any rotation, jogs, connected turns). The
-// ones that hold there run by default; the DISABLED_ ones fail on rare
-// layouts (issue 11, still open) and are kept to be run by hand:
+// ones that hold there run by default; the DISABLED_ ones still fail on rare
+// layouts (issue 11, docs/aos.md "Known failures": a Y whose narrow arms meet
+// at an acute tip that hides the next mouth's centre, a skew T stem whose
+// cut arm leaves no frontier) and are kept to be run by hand:
 //   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests \
 //     --gtest_also_run_disabled_tests --gtest_filter='AosRareProperty.*'
 RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
@@ -301,7 +303,7 @@ RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
 RC_GTEST_PROP(AosRareProperty, DISABLED_SignatureMatchesTheGraphInEveryKind, ()) {
   ForEachWorld(CheckSignatures, kRareRanges);
 }
-RC_GTEST_PROP(AosRareProperty, DISABLED_RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
+RC_GTEST_PROP(AosRareProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
   ForEachWorld(CheckRigidMotionAndMirror, kRareRanges);
 }
 RC_GTEST_PROP(AosRareProperty, DISABLED_SameStarWithinAJunctionRegionAndADifferentOneAcrossItsBoundary, ()) {
