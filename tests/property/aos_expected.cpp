@@ -99,6 +99,16 @@ std::vector<Vec2> JunctionPolygon(const LayoutGraph& graph, int node_index) {
   return poly;
 }
 
+bool IsSimple(const std::vector<Vec2>& poly) {
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through the closing edge
+      if (CrossProperly({poly[i], poly[(i + 1) % n]}, {poly[j], poly[(j + 1) % n]}, 1e-9)) return false;
+    }
+  return true;
+}
+
 Vec2 Centroid(const std::vector<Vec2>& poly) {
   double area = 0;
   Vec2 c = Vec2::Zero();
@@ -124,7 +134,12 @@ std::optional<ExpectedStar> ExpectedJunctionStar(const LayoutGraph& graph, int n
   const std::vector<Arm> arms = Arms(graph, node_index);
   const int n = static_cast<int>(arms.size());
   ExpectedStar s;
-  s.at = Centroid(JunctionPolygon(graph, node_index));
+  const std::vector<Vec2> polygon = JunctionPolygon(graph, node_index);
+  // A tip between two arms beyond a wider arm's mouth line folds the
+  // polygon over itself; its centroid can then lie in the wall (rare
+  // ranges: two narrow arms far apart off a wide one). No region to check.
+  if (!IsSimple(polygon)) return std::nullopt;
+  s.at = Centroid(polygon);
   s.what = std::string(ToString(node.kind)) + " junction at node " + std::to_string(node.id);
   // Every mouth well away, and every mouth corner inside the field.
   for (const Arm& a : arms) {

@@ -50,6 +50,8 @@ std::vector<Arm> Arms(const LayoutGraph& graph, int node_index);
 // evaluated (the node itself can lie on a mouth line).
 std::vector<Vec2> JunctionPolygon(const LayoutGraph& graph, int node_index);
 Vec2 Centroid(const std::vector<Vec2>& polygon);
+// False when two edges that are not neighbours cross properly.
+bool IsSimple(const std::vector<Vec2>& polygon);
 double DistanceToBoundary(const std::vector<Vec2>& polygon, const Vec2& p);
 
 struct ExpectedOpportunity {
