@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "engine/core/error.h"
+#include "worlds/generate.h"
 #include "worlds/layout_geometry.h"
 #include "worlds/spec_builder.h"
 
@@ -137,6 +138,8 @@ void RelabelNodes(WorldSpec& spec) {
 }
 
 WorldSpec SampleLayout(const Family& family, std::uint64_t seed, const Rng& rng) {
+  if (family.sampler == "default") return SampleSpec(family.layout, seed, kDefaultRanges);
+  if (family.sampler == "rare") return SampleSpec(family.layout, seed, kRareRanges);
   std::string last;
   for (std::uint64_t attempt = 0; attempt < 100; ++attempt) {
     try {

@@ -14,6 +14,8 @@ namespace hallway::sweep {
 
 // A valid layout of family.layout drawn from `rng` (redrawn from
 // rng.Fork(attempt) up to 100 times). Throws InputError when none is valid.
+// With family.sampler "default" or "rare" it is the worlds' own draw,
+// SampleSpec(layout, seed, kDefaultRanges or kRareRanges).
 WorldSpec SampleLayout(const Family& family, std::uint64_t seed, const Rng& rng);
 
 // Relabels every node's kind from its arms (InferNodeKind). Throws

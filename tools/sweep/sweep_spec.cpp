@@ -59,8 +59,14 @@ constexpr RangeField kFields[] = {
     {"margin", &Family::margin, 0.0, 10.0, false},
 };
 
+// The ranges SampleLayout draws the world from (the rest are the case's).
+bool IsWorldRange(Range Family::*m) {
+  return m == &Family::angle_deg || m == &Family::width || m == &Family::length || m == &Family::spacing || m == &Family::rows ||
+         m == &Family::cols || m == &Family::richness || m == &Family::ceiling_height;
+}
+
 Family FamilyFromJson(const JsonReader& r) {
-  std::vector<std::string_view> allowed{"name", "layout"};
+  std::vector<std::string_view> allowed{"name", "layout", "sampler"};
   for (const RangeField& f : kFields) allowed.push_back(f.key);
   for (const auto& [key, value] : r.value().items())
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) r.At(key).Fail("unknown field");
@@ -77,8 +83,17 @@ Family FamilyFromJson(const JsonReader& r) {
   if (f.layout == "T") f.angle_deg = {60.0, 120.0};
   if (f.layout == "plus") f.angle_deg = {60.0, 90.0};
   if (f.layout == "Y") f.angle_deg = {60.0, 165.0};
+  if (auto v = r.Find("sampler")) {
+    f.sampler = v->String();
+    if (f.sampler != "sweep" && f.sampler != "default" && f.sampler != "rare")
+      v->Fail("must be sweep, default or rare (got " + Quoted(f.sampler) + ")");
+  }
   for (const RangeField& field : kFields)
-    if (auto v = r.Find(field.key)) f.*field.member = ReadRange(*v, field.min, field.max, field.integer);
+    if (auto v = r.Find(field.key)) {
+      if (f.sampler != "sweep" && IsWorldRange(field.member))
+        v->Fail("a world range, not used with sampler " + Quoted(f.sampler) + " (its own ranges draw the world)");
+      f.*field.member = ReadRange(*v, field.min, field.max, field.integer);
+    }
   return f;
 }
 
@@ -236,7 +251,7 @@ CaseSpec SampleCase(const Sweep& sweep, int index) {
   const auto figures = WorldFigures(c.world);
   auto world_param = [&](const char* key, double v, const Range& r) {
     c.params[key] = v;
-    if (!r.fixed()) c.bins[key] = Bin(v, r);
+    if (!r.fixed() && f.sampler == "sweep") c.bins[key] = Bin(v, r);  // the worlds' sampler has ranges of its own
   };
   world_param("richness", c.world.materials.richness, f.richness);
   world_param("ceiling_height", c.world.ceiling_height, f.ceiling_height);

@@ -39,6 +39,12 @@ struct Range {
 struct Family {
   std::string name;
   std::string layout = "corridor";  // corridor|deadend|L|T|plus|Y|network
+  // Where the world comes from: "sweep", the world ranges below; "default"
+  // or "rare", the worlds' own sampler (SampleSpec with kDefaultRanges or
+  // kRareRanges, worlds/layout_ranges.h: acute forks, exact right angles at
+  // any rotation, widths 0.9 - 5 m, jogs, connected turns), which draws
+  // every world parameter itself (angle_deg .. ceiling_height unused).
+  std::string sampler = "sweep";
   Range angle_deg{60, 160};          // L gap, T stem, plus crossing, Y gaps, network shear
   Range width{1.8, 3.0};             // corridor widths (m), drawn per edge
   Range length{6.0, 15.0};           // arms, corridors, network stubs (m)

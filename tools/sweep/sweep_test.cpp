@@ -10,7 +10,9 @@
 #include "tools/sweep/summary.h"
 #include "tools/sweep/sweep_run.h"
 #include "tools/sweep/sweep_spec.h"
+#include "worlds/generate.h"
 #include "worlds/layout_geometry.h"
+#include "worlds/spec_json.h"
 
 namespace hallway::sweep {
 namespace {
@@ -50,6 +52,20 @@ TEST(SweepSpec, EveryFamilyGivesValidWorldsWithinItsRanges) {
   }
 }
 
+// "sampler": "rare" draws the world as `hallway gen --ranges rare` does.
+TEST(SweepSpec, TheRareSamplerIsTheWorldsOwnDraw) {
+  const Json j = Json::parse(R"({"schema": "hallway.sweep/1", "name": "rare", "base_seed": 5, "cases": 14, "families": [
+      {"name": "Y-rare", "layout": "Y", "sampler": "rare"}, {"name": "net", "layout": "network", "sampler": "default"}]})");
+  const Sweep s = SweepFromJson(JsonReader(j, ""));
+  for (int i = 0; i < s.cases; ++i) {
+    const CaseSpec c = SampleCase(s, i);
+    const bool rare = i % 2 == 0;
+    EXPECT_EQ(ToJson(c.world).dump(), ToJson(SampleSpec(rare ? "Y" : "network", c.seed, rare ? kRareRanges : kDefaultRanges)).dump()) << i;
+    EXPECT_EQ(c.bins.count("min_width"), 0u);  // the worlds' ranges, not the family's
+    EXPECT_EQ(c.params.count("min_width"), 1u);
+  }
+}
+
 TEST(SweepSpec, NetworkSizeFollowsRowsAndCols) {
   Sweep s = ExampleSweep("small.json");
   s.families = {s.families.back()};
@@ -82,6 +98,8 @@ TEST(SweepSpec, BadSweepFilesAreRefusedNamingTheField) {
   refuse(head + R"("families": [{"name": "a", "layout": "L", "widht": 2}]})", "widht");
   refuse(head + R"("families": [{"name": "a", "layout": "L", "rows": 1.5}]})", "rows");
   refuse(head + R"("families": [{"name": "a", "layout": "L"}, {"name": "a", "layout": "T"}]})", "families[1].name");
+  refuse(head + R"("families": [{"name": "a", "layout": "L", "sampler": "odd"}]})", "families[0].sampler");
+  refuse(head + R"("families": [{"name": "a", "layout": "L", "sampler": "rare", "width": [1, 2]}]})", "families[0].width");
 }
 
 TEST(SweepCase, ASmallCasePassesItsTruthChecks) {
