@@ -223,6 +223,12 @@ std::vector<AosGateway> ExitingGateways(const AosScene& scene, const std::vector
     if (!dup) exiting[out++] = exiting[i];
   }
   exiting.resize(out);
+  // Like the anchored ones (step 6), an exiting gateway the robot sees only
+  // across another exiting one lies beyond it: that way again, farther on.
+  std::vector<char> beyond(exiting.size(), 0);
+  for (std::size_t i = 0; i < exiting.size(); ++i)
+    beyond[i] = !RobotSees(scene, exiting, exiting[i].Centre(o.robot_width), &exiting[i]);
+  CompactGateways(exiting, beyond);
   return exiting;
 }
 
