@@ -36,7 +36,7 @@ void Finish(ExpectedStar& s, int groups) {
   for (std::size_t i = 0; i < n; ++i)
     if (members[s.ops[i].group] == 1) s.ops.push_back({WrapAngle(s.ops[i].psi + kPi), OpportunityType::kUnnavigable, s.ops[i].group});
   std::stable_sort(s.ops.begin(), s.ops.end(), [](const ExpectedOpportunity& a, const ExpectedOpportunity& b) {
-    if (std::abs(a.psi - b.psi) > 1e-9) return a.psi < b.psi;
+    if (std::abs(a.psi - b.psi) > kAosTieAngle) return a.psi < b.psi;
     return a.type && b.type && static_cast<int>(*a.type) < static_cast<int>(*b.type);
   });
   s.at_place = !(s.ops.size() == 2 && s.ops[0].group == s.ops[1].group && s.ops[0].type != OpportunityType::kUnnavigable &&
@@ -99,6 +99,16 @@ std::vector<Vec2> JunctionPolygon(const LayoutGraph& graph, int node_index) {
   return poly;
 }
 
+bool IsSimple(const std::vector<Vec2>& poly) {
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through the closing edge
+      if (CrossProperly({poly[i], poly[(i + 1) % n]}, {poly[j], poly[(j + 1) % n]}, 1e-9)) return false;
+    }
+  return true;
+}
+
 Vec2 Centroid(const std::vector<Vec2>& poly) {
   double area = 0;
   Vec2 c = Vec2::Zero();
@@ -124,7 +134,12 @@ std::optional<ExpectedStar> ExpectedJunctionStar(const LayoutGraph& graph, int n
   const std::vector<Arm> arms = Arms(graph, node_index);
   const int n = static_cast<int>(arms.size());
   ExpectedStar s;
-  s.at = Centroid(JunctionPolygon(graph, node_index));
+  const std::vector<Vec2> polygon = JunctionPolygon(graph, node_index);
+  // A tip between two arms beyond a wider arm's mouth line folds the
+  // polygon over itself; its centroid can then lie in the wall (rare
+  // ranges: two narrow arms far apart off a wide one). No region to check.
+  if (!IsSimple(polygon)) return std::nullopt;
+  s.at = Centroid(polygon);
   s.what = std::string(ToString(node.kind)) + " junction at node " + std::to_string(node.id);
   // Every mouth well away, and every mouth corner inside the field.
   for (const Arm& a : arms) {
@@ -181,10 +196,17 @@ std::optional<ExpectedStar> ExpectedDeadEndStar(const LayoutGraph& graph, int no
     for (const Arm& b : Arms(graph, a.other))
       if (b.edge == a.edge) far_mouth = b.mouth;
   const double along = length - far_mouth - a.h;
+  // A stub shorter than its half width beyond the far junction's mouth puts
+  // the point inside that junction, whose star it sees (rare ranges: stubs
+  // of a metre, 4 m wide).
+  if (along < 0.2) return std::nullopt;
   const double corner = std::hypot(along, a.h);
   std::optional<OpportunityType> back;
   if (far.kind != NodeKind::kDeadEnd && corner < options.field_radius - kFieldMargin) back = OpportunityType::kObserved;
-  else if (along > options.field_radius + kFieldMargin) back = OpportunityType::kExiting;
+  // Exiting where the field's circle crosses the side walls, unless an end
+  // wall closes the space beyond within robot_width (a pocket, step 7).
+  else if (along > std::sqrt(options.field_radius * options.field_radius - a.h * a.h) + options.robot_width + kFieldMargin)
+    back = OpportunityType::kExiting;
   else return std::nullopt;
   s.ops.push_back({Angle(a.u), back, 0});
   Finish(s, 1);

@@ -90,6 +90,8 @@ void CheckWorldStars(const World& world, std::uint64_t seed, SweepResult& out) {
     const GapViolations v = CheckGaps(world.truth, at, ExtractAos(world.truth, at, o));
     if (v.Properties() > 0 && out.v.first.empty())
       out.v.first = v.first + "\n  at " + std::to_string(at.x) + "," + std::to_string(at.y) + " in\n" + DumpJson(ToJson(world.spec));
+    if (v.same_direction > 0 && std::getenv("HALLWAY_SWEEP_SHOW_SAME"))
+      std::printf("same direction: %s\n  at %.6f,%.6f in %s\n", v.first_same.c_str(), at.x, at.y, DumpJson(ToJson(world.spec)).c_str());
     if (v.same_direction > 0 && out.v.first_same.empty())
       out.v.first_same = v.first_same + "\n  at " + std::to_string(at.x) + "," + std::to_string(at.y) + " in " + DumpJson(ToJson(world.spec));
     out.v.Add(v);
@@ -110,6 +112,10 @@ void CheckSequence(const World& world, std::uint64_t seed, int max_frames, Sweep
     if (v.Properties() > 0 && out.v.first.empty())
       out.v.first = v.first + "\n  frame " + std::to_string(i) + " of the sequence (route auto, seed " + std::to_string(seed) + ") of\n" +
                     DumpJson(ToJson(world.spec));
+    if (v.same_direction > 0 && std::getenv("HALLWAY_SWEEP_SHOW_SAME"))
+      std::printf("same direction: %s\n  frame %d (route auto, seed %llu) at %.6f,%.6f,%.6f of %s\n  knowledge psm.json:\n%s\n", v.first_same.c_str(), i,
+                  static_cast<unsigned long long>(seed), pose.x, pose.y, pose.theta, DumpJson(ToJson(world.spec)).c_str(),
+                  DumpJson(ToJson(truth.psm)).c_str());
     if (v.same_direction > 0 && out.v.first_same.empty())
       out.v.first_same = v.first_same + "\n  frame " + std::to_string(i) + " (route auto, seed " + std::to_string(seed) + ") of " +
                          DumpJson(ToJson(world.spec));
@@ -166,13 +172,14 @@ TEST(AosGapSweep, NavigableGatewaysInFreeSpaceAndOneGapOneOpportunity) {
   const SweepResult r = Sweep(n_worlds, n_sequences, max_frames);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("aos gap sweep: %ld worlds (%ld refused draws), %ld stars, %ld sequences, %ld frames in %.1f s\n"
-              "  wall crossings %ld, behind an observed wall %ld, duplicates %ld (same direction on different paths, any distance: %ld)\n",
+              "  wall crossings %ld, behind an observed wall %ld, duplicates %ld, same direction on different paths (not side by side) %ld\n",
               r.worlds, r.refused, r.stars, r.sequences, r.frames, s, r.v.wall_crossings, r.v.behind_wall, r.v.duplicates,
               r.v.same_direction);
   if (std::getenv("HALLWAY_SWEEP_SHOW_SAME")) std::printf("first same-direction pair: %s\n", r.v.first_same.c_str());
   EXPECT_EQ(r.v.wall_crossings, 0) << r.v.first;
   EXPECT_EQ(r.v.behind_wall, 0) << r.v.first;
   EXPECT_EQ(r.v.duplicates, 0) << r.v.first;
+  EXPECT_EQ(r.v.same_direction, 0) << r.v.first_same;
 }
 
 // The complete-knowledge star at the centre of a Y has its signature at every
