@@ -162,6 +162,22 @@ TEST(AosExtract, SkewPlusOfUnequalWidthsHasFourArms) {
   }
 }
 
+// A stem 36 - 39 deg off the main corridor (rare T seed 1743): its opening
+// along the main wall and its cross-section travel more than
+// similar_gateway_angle apart, yet they cut one passage (the triangle
+// between them is walled on its third side); the cross-section is kept.
+TEST(AosExtract, AcuteSkewStemIsCutOnceAcrossIt) {
+  for (double deg : {36.0, 38.2, 39.0}) {
+    const double a = deg * kPi / 180;
+    const Psm t = Junction({0, a, kPi}, {1.245, 0.87, 1.245});
+    for (const Pose2 at : {Pose2{1.4, 0, 0}, Pose2{1.6, 0.37, kPi}, Pose2{2.2, -0.3, 1}}) {
+      const Aos aos = Extract(t, at);
+      ExpectPsis(aos, {WrapAngle(kPi + a), 0, a, kPi});
+      EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kUnnavigable, OT::kObserved, OT::kObserved, OT::kObserved})) << deg << " deg: " << DumpJson(ToJson(aos));
+    }
+  }
+}
+
 TEST(AosExtract, MiddleOfALongCorridorIsOnAPath) {
   const Pose2 at{0.0, 0.3, 0.0};
   const Aos aos = Extract(Corridor(), at);

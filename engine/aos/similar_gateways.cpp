@@ -22,13 +22,19 @@ std::optional<std::pair<Vec2, Vec2>> OtherEnds(const AosScene& scene, const AosG
 bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
   const AosOptions& o = scene.options();
   const double nominal = o.robot_width;
-  if (a.psi_v.dot(b.psi_v) < scene.cos_similar()) return false;
+  const double cos_ab = a.psi_v.dot(b.psi_v);
+  if (cos_ab <= 0) return false;
   if (a.has_p2 && b.has_p2 && a.full_knowledge && b.full_knowledge) {
     if (const auto others = OtherEnds(scene, a, b)) {
-      if ((others->first - others->second).norm() < o.corner_tolerance) return true;  // the same segment
+      if ((others->first - others->second).norm() < o.corner_tolerance) return cos_ab >= scene.cos_similar();  // the same segment
+      // The triangle between them has a wall for its third side, so no way
+      // leaves it: one passage cut twice, at any angle below 90 deg (an
+      // acute skew stem's opening along the main wall and its
+      // cross-section are more than similar_gateway_angle apart).
       return scene.OnOneSegment(others->first, others->second);
     }
   }
+  if (cos_ab < scene.cos_similar()) return false;
   return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;
 }
 

@@ -15,7 +15,8 @@ namespace hallway {
 // come within similar_gateway_offset: one mouth found twice. Two determined
 // gateways of full knowledge that share one end are one gap only when their
 // other ends lie on one wall segment (a skew branch cut along the main wall
-// and across the branch); otherwise they are two gaps side by side (the
+// and across the branch; then at any angle below 90 deg, since the
+// triangle between them is walled on its third side); otherwise they are two gaps side by side (the
 // mouths of the two arms of an acute fork meet at the corner between them).
 bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b);
 
