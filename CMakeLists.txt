@@ -31,7 +31,8 @@ option(HALLWAY_PCH "Precompile the heavy third-party headers" ${_hallway_pch_def
 # The engine alone (hallway::engine, installable), without the test bed:
 # needs only OpenCV, Eigen and nlohmann-json; no tests, no benchmarks.
 option(HALLWAY_ENGINE_ONLY "Configure and build hallway::engine alone" OFF)
-option(HALLWAY_FUZZ "Build the fuzz targets (tests/fuzz; clang with libFuzzer), every library under ASan/UBSan" OFF)
+# dev.sh's sanitized build (clang): the unit tests and the fuzz targets.
+option(HALLWAY_FUZZ "Build the fuzz targets (tests/fuzz; clang with libFuzzer), every library and test under ASan/UBSan" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HallwayTargets)

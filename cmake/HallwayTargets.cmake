@@ -33,9 +33,15 @@ if(HALLWAY_FUZZ)
 endif()
 
 # The heavy third-party headers nearly every source includes, precompiled
-# per target when HALLWAY_PCH is on: nlohmann-json, and Eigen and OpenCV's
-# core for targets that link the engine (ENGINE), then EXTRA (CLI11,
-# GoogleTest). The sources still include what they use.
+# when HALLWAY_PCH is on: nlohmann-json, and Eigen and OpenCV's core for
+# targets that link the engine (ENGINE), then EXTRA (CLI11, GoogleTest).
+# The sources still include what they use. Each set of headers is
+# precompiled once, by the first target that asks for it (hallway_engine
+# for the libraries and benchmarks, hallway_engine_tests for the tests),
+# and reused by the others (REUSE_FROM): 3 precompiled headers instead of
+# one per target. Reuse needs the same flags, and every macro of the first
+# target defined alike (gcc ignores the header otherwise, -Winvalid-pch;
+# clang refuses): a target may add macros, not change one.
 function(hallway_precompile target)
   cmake_parse_arguments(P "ENGINE" "" "EXTRA" ${ARGN})
   if(NOT HALLWAY_PCH)
@@ -45,7 +51,15 @@ function(hallway_precompile target)
   if(P_ENGINE)
     list(APPEND headers <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp>)
   endif()
-  target_precompile_headers(${target} PRIVATE ${headers} ${P_EXTRA})
+  list(APPEND headers ${P_EXTRA})
+  string(MAKE_C_IDENTIFIER "${headers}" key)
+  get_property(first GLOBAL PROPERTY HALLWAY_PCH_FROM_${key})
+  if(first)
+    target_precompile_headers(${target} REUSE_FROM ${first})
+  else()
+    target_precompile_headers(${target} PRIVATE ${headers})
+    set_property(GLOBAL PROPERTY HALLWAY_PCH_FROM_${key} ${target})
+  endif()
 endfunction()
 
 function(_hallway_glob out dir pattern)

@@ -5,27 +5,31 @@
 #                              (`hallway demo`) on the embedded default worlds
 #   bash scripts/dev.sh test   install what is missing, build, run the default
 #                              test suite, then the unit tests under ASan/UBSan
+#                              and the fuzz targets for a few seconds each
 #   bash scripts/dev.sh slow   the same set-up, then the slow end-to-end tests
 #   bash scripts/dev.sh fuzz   the fuzz targets for 10 minutes each, one at a
 #                              time (slow-fuzz; FUZZ_SECONDS changes it)
 #   bash scripts/dev.sh build  install and build only
 #
 # Safe to re-run: packages already present are not reinstalled, builds are
-# incremental. BUILD_DIR (default build) and JOBS (default nproc) may be set.
-# `test` logs the wall-clock and CPU seconds of each step, and repeats them
-# at the end ("[dev.sh] step times:").
+# incremental. BUILD_DIR (default build), ASAN_BUILD_DIR (default
+# build-asan) and JOBS (default nproc) may be set. New build folders use
+# Ninja (CMAKE_GENERATOR, if set, wins); a folder keeps the generator it
+# was configured with. `test` names each step as it starts and prints the
+# wall-clock and CPU seconds of every step at the end ("[dev.sh] step
+# times:"), also when a step fails.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 build_dir="${BUILD_DIR:-build}"
 asan_dir="${ASAN_BUILD_DIR:-build-asan}"
-fuzz_dir="${FUZZ_BUILD_DIR:-build-fuzz}"
 jobs="${JOBS:-$(nproc)}"
+export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"
 
 # Debian 12 packages the build and tests need (see README, "Dependencies").
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake ninja-build pkg-config git
   libeigen3-dev libopencv-dev libembree-dev libosmesa6-dev mesa-common-dev
   libassimp-dev assimp-utils libboost-dev nlohmann-json3-dev libcli11-dev
   libopencv-contrib-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
@@ -43,23 +47,32 @@ children_cpu() {
   printf -v "$1" '%s' "$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { m = $i; sub(/m.*/, "", m); x = $i; sub(/^[0-9]+m/, "", x); sub(/s$/, "", x); t += m * 60 + x }
     printf "%.0f", t }' "$cpu_file")"
 }
-# step NAME COMMAND...: runs COMMAND and logs its wall-clock and CPU
-# seconds; the lines are repeated at the end (CI's step times).
+# step NAME COMMAND...: names the step and runs COMMAND; its wall-clock and
+# CPU seconds are kept for the table print_step_times writes at exit (a
+# step that fails is in it too, marked FAILED).
 step_times=()
+step_name="" step_t0=0 step_c0=0 total_t0="$(date +%s)"
 step() {
-  local name="$1"; shift
-  local t0 c0 t1 c1
-  t0="$(date +%s)"; children_cpu c0
+  step_name="$1"; shift
+  log "step $step_name"
+  step_t0="$(date +%s)"; children_cpu step_c0
   "$@"
+  end_step ""
+}
+end_step() {  # mark: "" or FAILED
+  local t1 c1
   t1="$(date +%s)"; children_cpu c1
-  step_times+=("$(printf '%-12s %5d s wall, %6d s CPU' "$name" $((t1 - t0)) $((c1 - c0)))")
-  log "step ${step_times[-1]}"
+  step_times+=("$(printf '%-12s %5d s wall, %6d s CPU%s' "$step_name" $((t1 - step_t0)) $((c1 - step_c0)) "${1:+  $1}")")
+  step_name=""
 }
 print_step_times() {
+  [ -z "$step_name" ] || end_step FAILED
   [ ${#step_times[@]} -gt 0 ] || return 0
+  local line c
+  children_cpu c
   log "step times:"
-  local line
   for line in "${step_times[@]}"; do log "  $line"; done
+  log "  $(printf '%-12s %5d s wall, %6d s CPU' total $(($(date +%s) - total_t0)) "$c")"
 }
 trap 'print_step_times; rm -f "$cpu_file"' EXIT
 
@@ -115,45 +128,40 @@ run_default_tests() {
 # and reports its own leaks, so they stay out of the sanitized run.
 llvmpipe_tests='osmesa|Osmesa|RendererParity|BackendsAgree|RendererWorldsDeterminism|BothBackends'
 
-build_sanitized() {
-  # Every unit test that does not depend on llvmpipe (engine, worlds, sim,
-  # renderer with Embree, the AOS properties, the rows, videos and report of
-  # viz, the command line), under
-  # AddressSanitizer + UndefinedBehaviorSanitizer.
-  local targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests hallway_renderer_tests hallway_property_tests
-                 hallway_engine_stages_tests hallway_sweep_tests hallway_viz_tests hallway_cli_tests hallway)
-  # -O1 -g1 (line tables: the sanitizers' stack traces keep file and line)
-  # instead of RelWithDebInfo's -O2 -g: the same checks for about a third
-  # less compile CPU (measured on three sources: 62.7 -> 39.8 CPU-seconds)
-  # and smaller objects to link.
-  configure_and_build "$asan_dir" -DHALLWAY_SANITIZE=ON -DHALLWAY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -- "${targets[@]}"
+# The sanitized build: one clang build, every library and test under
+# AddressSanitizer + UndefinedBehaviorSanitizer with libFuzzer's coverage
+# (-DHALLWAY_FUZZ=ON), serving both the unit tests and the fuzz targets
+# (two builds before, gcc for the tests and clang for the fuzz targets, so
+# the libraries were compiled under the sanitizers twice). OSS-Fuzz's
+# -O1 -gline-tables-only: line tables are enough for the sanitizers' stack
+# traces. Only the targets its tests run (no benchmarks).
+sanitized_test_targets=(hallway_engine_tests hallway_worlds_tests hallway_sim_tests hallway_renderer_tests
+                        hallway_property_tests hallway_engine_stages_tests hallway_run_tests hallway_sweep_tests
+                        hallway_viz_tests hallway_cli_tests hallway)
+fuzz_targets=(hallway_fuzz_seeds hallway_fuzz_world_spec hallway_fuzz_psm hallway_fuzz_aos hallway_fuzz_camera
+              hallway_fuzz_truth hallway_fuzz_pose_text hallway_fuzz_cli_args hallway_fuzz_manifest hallway_fuzz_png)
+
+build_sanitized() {  # targets...
+  configure_and_build "$asan_dir" -DCMAKE_CXX_COMPILER=clang++ -DHALLWAY_FUZZ=ON -DHALLWAY_BUILD_BENCHMARKS=OFF \
+    -DHALLWAY_FUZZ_LONG_SECONDS="${FUZZ_SECONDS:-600}" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" -- "$@"
 }
 
 run_sanitized_tests() {
+  # Every unit test that does not run llvmpipe: engine, worlds, sim, the
+  # Embree renderer, the AOS properties, the engine's stages, run, the
+  # sweep, viz and the command line (the sanitized binary).
   log "unit tests under ASan/UBSan (without the llvmpipe tests)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS="suppressions=$here/scripts/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$asan_dir" -L '^unit-' -E "$llvmpipe_tests" --output-on-failure -j "$jobs" --timeout 900
-}
-
-fuzz_targets=(hallway_fuzz_seeds hallway_fuzz_world_spec hallway_fuzz_psm hallway_fuzz_aos hallway_fuzz_camera
-              hallway_fuzz_truth hallway_fuzz_pose_text hallway_fuzz_cli_args hallway_fuzz_manifest hallway_fuzz_png)
-
-build_fuzz_targets() {  # extra cmake args...
-  # clang + libFuzzer (Debian's libclang-rt-14-dev), every library under
-  # ASan/UBSan, at OSS-Fuzz's -O1 -gline-tables-only instead of
-  # RelWithDebInfo's -O2 -g: about 14% less compile CPU (measured on two
-  # sources: line2.cpp 20.1 -> 17.2 CPU-s, score.cpp 13.7 -> 11.8).
-  configure_and_build "$fuzz_dir" -DCMAKE_CXX_COMPILER=clang++ -DHALLWAY_FUZZ=ON -DHALLWAY_BUILD_BENCHMARKS=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" "$@" -- "${fuzz_targets[@]}"
+    ctest --test-dir "$asan_dir" -L '^unit-' -LE '^unit-fuzz' -E "$llvmpipe_tests" --output-on-failure -j "$jobs" --timeout 900
 }
 
 run_fuzz_tests() {
-  # Each reader's fuzz target for a few seconds (label unit-fuzz), once built.
+  # Each reader's fuzz target for a few seconds (label unit-fuzz).
   log "fuzz targets, a few seconds each (label unit-fuzz)"
-  ctest --test-dir "$fuzz_dir" -L '^unit-fuzz' --output-on-failure -j "$jobs" --timeout 600
+  ctest --test-dir "$asan_dir" -L '^unit-fuzz' --output-on-failure -j "$jobs" --timeout 600
 }
 
 cmd="${1:-}"
@@ -167,21 +175,23 @@ case "$cmd" in
     step packages install_packages
     step build configure_and_build "$build_dir"
     step tests run_default_tests
-    step asan-build build_sanitized
-    step asan-tests run_sanitized_tests
-    # The fuzz build (clang, ASan/UBSan, about 70 files) adds minutes to CI;
-    # HALLWAY_SKIP_FUZZ=1 leaves it out.
+    # HALLWAY_SKIP_FUZZ=1 leaves the fuzz targets out (their 11 sources and
+    # links, and their run).
     if [ "${HALLWAY_SKIP_FUZZ:-0}" != 1 ]; then
-      step fuzz-build build_fuzz_targets
+      step asan-build build_sanitized "${sanitized_test_targets[@]}" "${fuzz_targets[@]}"
+      step asan-tests run_sanitized_tests
       step fuzz-tests run_fuzz_tests
+    else
+      step asan-build build_sanitized "${sanitized_test_targets[@]}"
+      step asan-tests run_sanitized_tests
     fi
     ;;
   fuzz)
     install_packages
-    build_fuzz_targets -DHALLWAY_FUZZ_LONG_SECONDS="${FUZZ_SECONDS:-600}"
+    build_sanitized "${fuzz_targets[@]}"
     # One target at a time: each gets a whole core for its minutes (run in
     # parallel, they shared the cores and reported a fraction of the executions).
-    ctest --test-dir "$fuzz_dir" -L '^slow-fuzz' --output-on-failure -j 1 --timeout 7200
+    ctest --test-dir "$asan_dir" -L '^slow-fuzz' --output-on-failure -j 1 --timeout 7200
     ;;
   slow)
     install_packages
