@@ -21,6 +21,12 @@ bool BoundaryMapOptions::IsValid(std::string* why) const {
   return true;
 }
 
+std::span<const EndSighting> LineCluster::EndsNear(double s, double reach) const {
+  const auto lo = std::lower_bound(ends.begin(), ends.end(), s - reach, [](const EndSighting& x, double v) { return x.s < v; });
+  const auto hi = std::upper_bound(lo, ends.end(), s + reach, [](double v, const EndSighting& x) { return v < x.s; });
+  return {lo, hi};
+}
+
 double LineCluster::supported_length() const {
   double sum = 0;
   for (const Interval& i : support) sum += i.length();
@@ -63,6 +69,12 @@ double CandidateWeight(const BoundaryCandidate& cand) {
 
 namespace {
 
+// Inserts e into ends sorted by s, after those of equal s (arrival order).
+void AddEnd(std::vector<EndSighting>* ends, const EndSighting& e) {
+  const auto at = std::upper_bound(ends->begin(), ends->end(), e.s, [](double s, const EndSighting& x) { return s < x.s; });
+  ends->insert(at, e);
+}
+
 // Whether a vertical edge of the frame rises from image point uv.
 bool VerticalRisesAt(const FrameBoundaries& f, const Vec2& uv, double join) {
   for (const VerticalEdge& v : f.verticals)
@@ -92,8 +104,8 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   AddInterval(&c.support, {std::min(sa, sb), std::max(sa, sb)}, options_.join_gap);
   // Ends seen inside the image. The candidate runs a -> b along direction()
   // (both have free space on the right), so a is its first end.
-  if (cand.end_inside[0] && VerticalRisesAt(frame_evidence, cand.image.a, vertical_join)) c.ends.push_back({sa, false, camera, frame});
-  if (cand.end_inside[1] && VerticalRisesAt(frame_evidence, cand.image.b, vertical_join)) c.ends.push_back({sb, true, camera, frame});
+  if (cand.end_inside[0] && VerticalRisesAt(frame_evidence, cand.image.a, vertical_join)) AddEnd(&c.ends, {sa, false, camera, frame});
+  if (cand.end_inside[1] && VerticalRisesAt(frame_evidence, cand.image.b, vertical_join)) AddEnd(&c.ends, {sb, true, camera, frame});
   c.sightings.push_back({camera, cand.map.midpoint()});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
@@ -234,7 +246,7 @@ std::vector<std::pair<int, int>> BoundaryMap::MergeClusters() {
       }
       for (EndSighting& e : b_ends) e.s = a.Coordinate(b.PointAt(e.s));
       for (const Interval& in : b_support) AddInterval(&a.support, in, options_.join_gap);
-      a.ends.insert(a.ends.end(), b_ends.begin(), b_ends.end());
+      for (const EndSighting& e : b_ends) AddEnd(&a.ends, e);
       a.sightings.insert(a.sightings.end(), b.sightings.begin(), b.sightings.end());
       while (a.sightings.size() > LineCluster::kSightings) a.sightings.erase(a.sightings.begin());
       Refit(a);

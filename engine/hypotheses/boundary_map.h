@@ -11,6 +11,7 @@
 // estimate. Which clusters are walls (and which are floor-tile grout or the
 // top of a baseboard) is not decided here; that is the hypotheses' work.
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -85,7 +86,9 @@ struct LineCluster {
   double Distance(const Vec2& p) const { return free_normal.dot(p) - offset; }  // > 0 on the free side
 
   std::vector<Interval> support;  // sorted, disjoint
-  std::vector<EndSighting> ends;
+  std::vector<EndSighting> ends;  // sorted by s (a refit shifts them all alike)
+  // The end sightings with s within reach of s.
+  std::span<const EndSighting> EndsNear(double s, double reach) const;
   std::vector<Sighting> sightings;  // the latest kSightings, oldest first
   static constexpr std::size_t kSightings = 12;
   int observations = 0;  // candidates merged in

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace hallway {
 namespace {
 
@@ -75,6 +77,29 @@ TEST(EngineBoundaryMap, EndsAreKeptWhereAVerticalEdgeRises) {
   ASSERT_EQ(cluster.ends.size(), 1u) << "end a has no vertical edge";
   EXPECT_TRUE(cluster.ends.front().is_second);
   EXPECT_NEAR(cluster.ends.front().s, cluster.Coordinate({2, 1}), 1e-9);
+}
+
+TEST(EngineBoundaryMap, EndSightingsStaySortedAlongTheLineAndAreFoundByPlace) {
+  // The evidence of one line ends under a vertical edge at x = 3, 1 and 2,
+  // in that order of frames.
+  BoundaryMap map;
+  int frame = 0;
+  for (double x : {3.0, 1.0, 2.0}) {
+    BoundaryCandidate c = Candidate({x - 1.0, 1}, {x, 1});
+    c.end_inside[1] = true;
+    c.image = {{100, 300}, {400, 320}};
+    FrameBoundaries f = Frame({c});
+    f.verticals.push_back({{{400, 150}, {400, 320}}, false, {}});
+    map.Add(frame++, f);
+  }
+  ASSERT_EQ(map.clusters().size(), 1u);
+  const LineCluster& cluster = map.clusters().front();
+  ASSERT_EQ(cluster.ends.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(cluster.ends.begin(), cluster.ends.end(), [](const EndSighting& a, const EndSighting& b) { return a.s < b.s; }));
+  const auto near = cluster.EndsNear(cluster.Coordinate({2, 1}), 0.5);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_EQ(near.front().frame, 2);
+  EXPECT_EQ(cluster.EndsNear(cluster.Coordinate({2, 1}), 1.01).size(), 3u);
 }
 
 TEST(EngineBoundaryMap, IntervalsJoinAcrossSmallGaps) {

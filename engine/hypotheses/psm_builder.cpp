@@ -46,8 +46,8 @@ struct WallDraft {
 // where the evidence ended (s).
 double SightedEnd(const LineCluster& c, double s, bool second, const PsmBuilderOptions& o) {
   std::vector<const EndSighting*> near;
-  for (const EndSighting& e : c.ends)
-    if (e.is_second == second && std::abs(e.s - s) <= o.end_reach) near.push_back(&e);
+  for (const EndSighting& e : c.EndsNear(s, o.end_reach))
+    if (e.is_second == second) near.push_back(&e);
   if (near.size() < 2) return s;
   const auto mid = near.begin() + static_cast<std::ptrdiff_t>(near.size() / 2);
   std::nth_element(near.begin(), mid, near.end(), [](const EndSighting* a, const EndSighting* b) { return a->s < b->s; });
@@ -163,8 +163,8 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
         const Vec2 outward = second ? c.direction() : Vec2(-c.direction());
         const Vec2 x = c.PointAt(e.s);
         bool behind = false;
-        for (const EndSighting& s : c.ends) {
-          if (s.is_second != second || std::abs(s.s - e.s) > o.end_sighting_tolerance) continue;
+        for (const EndSighting& s : c.EndsNear(e.s, o.end_sighting_tolerance)) {
+          if (s.is_second != second) continue;
           const Vec2 q = x + o.behind_probe * outward;
           const Vec2 ray = q - s.camera;
           const double dist = ray.norm();
