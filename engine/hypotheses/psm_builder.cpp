@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "engine/core/error.h"
 #include "engine/geometry/psm_ray_caster.h"
@@ -16,7 +17,7 @@ bool PsmBuilderOptions::IsValid(std::string* why) const {
   for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_sighting_tolerance, behind_probe, behind_margin})
     if (!(v >= 0 && std::isfinite(v))) return fail("psm_builder: lengths must be finite and >= 0");
   if (!(min_segment > 0)) return fail("psm_builder.min_segment must be > 0");
-  if (!(end_parallax >= 0 && end_parallax < 3.2)) return fail("psm_builder.end_parallax must be in [0, pi] rad");
+  if (!(end_parallax >= 0 && end_parallax <= std::numbers::pi)) return fail("psm_builder.end_parallax must be in [0, pi] rad");
   if (!(min_corner_angle > 0 && min_corner_angle < 1.5)) return fail("psm_builder.min_corner_angle must be in (0, 1.5) rad");
   return true;
 }
