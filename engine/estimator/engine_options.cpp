@@ -19,7 +19,7 @@ bool EngineOptions::IsValid(std::string* why) const {
 
 namespace {
 
-// Every numeric option once, by section and name: the JSON writer and
+// Every numeric (and yes/no) option once, by section and name: the JSON writer and
 // reader both walk this list, so they cannot disagree.
 template <typename Options, typename Visit>
 void ForEachNumber(Options& o, Visit&& v) {
@@ -50,6 +50,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("builder", "min_segment", o.builder.min_segment);
   v("builder", "corner_snap", o.builder.corner_snap);
   v("builder", "min_corner_angle", o.builder.min_corner_angle);
+  v("builder", "corner_needs_seen_ends", o.builder.corner_needs_seen_ends);
   v("builder", "end_sighting_tolerance", o.builder.end_sighting_tolerance);
   v("builder", "end_reach", o.builder.end_reach);
   v("builder", "end_agreement", o.builder.end_agreement);
@@ -100,7 +101,9 @@ EngineOptions EngineOptionsFromJson(const JsonReader& reader, EngineOptions opti
     if (!s) return;
     const auto k = s->Find(key);
     if (!k) return;
-    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, int>)
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, bool>)
+      value = k->Bool();
+    else if constexpr (std::is_same_v<std::decay_t<decltype(value)>, int>)
       value = static_cast<int>(k->Int());
     else
       value = k->Number();

@@ -104,8 +104,8 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   AddInterval(&c.support, {std::min(sa, sb), std::max(sa, sb)}, options_.join_gap);
   // Ends seen inside the image. The candidate runs a -> b along direction()
   // (both have free space on the right), so a is its first end.
-  if (cand.end_inside[0] && VerticalRisesAt(frame_evidence, cand.image.a, vertical_join)) AddEnd(&c.ends, {sa, false, camera, frame});
-  if (cand.end_inside[1] && VerticalRisesAt(frame_evidence, cand.image.b, vertical_join)) AddEnd(&c.ends, {sb, true, camera, frame});
+  if (cand.end_inside[0]) AddEnd(&c.ends, {sa, false, VerticalRisesAt(frame_evidence, cand.image.a, vertical_join), camera, frame});
+  if (cand.end_inside[1]) AddEnd(&c.ends, {sb, true, VerticalRisesAt(frame_evidence, cand.image.b, vertical_join), camera, frame});
   c.sightings.push_back({camera, cand.map.midpoint()});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;

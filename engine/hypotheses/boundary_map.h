@@ -57,13 +57,16 @@ struct Interval {
   double length() const { return hi - lo; }
 };
 
-// A place where boundary evidence of a cluster ended inside the image at the
-// foot of a vertical image edge (a wall's end or corner), and the camera that
-// saw it end there. Ends without a vertical edge are not kept: only a wall's
-// own vertical end can make an occluding endpoint (psm_builder.h).
+// A place where boundary evidence of a cluster ended inside the image (not
+// cut by the image border, its lower edge or the range), and the camera that
+// saw it end there. Most such ends lie at the foot of a vertical image edge
+// (a wall's end or corner; at_vertical): only those can make an occluding
+// endpoint or say where a wall ends (psm_builder.h). Any end seen inside the
+// image says the boundary was seen up to there, which a dihedral corner needs.
 struct EndSighting {
   double s = 0.0;  // coordinate along the cluster
   bool is_second = false;  // the evidence ended going along direction() (its second end), else its first
+  bool at_vertical = true;  // a vertical edge rose there
   Vec2 camera = Vec2::Zero();
   int frame = 0;
 };

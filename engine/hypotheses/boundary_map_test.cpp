@@ -61,22 +61,30 @@ TEST(EngineBoundaryMap, ClustersAreFoundById) {
   EXPECT_EQ(map.Find(-1), nullptr);
 }
 
-// Only an end at the foot of a vertical image edge can be a wall's own end.
-TEST(EngineBoundaryMap, EndsAreKeptWhereAVerticalEdgeRises) {
+// Every end seen inside the image is kept (the boundary was seen up to
+// there); only one at the foot of a vertical image edge can be a wall's own
+// end. An end cut by the image border is not kept.
+TEST(EngineBoundaryMap, EndsSeenInsideTheImageAreKeptAndMarkedWhereAVerticalEdgeRises) {
   BoundaryCandidate c = Candidate({0, 1}, {2, 1});
   c.end_inside[0] = c.end_inside[1] = true;
   c.image = {{100, 300}, {400, 320}};
+  BoundaryCandidate cut = Candidate({0, 1.5}, {2, 1.5});  // another line, its ends at the border
   VerticalEdge v;
   v.image = {{401, 150}, {402, 321}};  // its lower end at the candidate's end b
-  FrameBoundaries f = Frame({c});
+  FrameBoundaries f = Frame({c, cut});
   f.verticals.push_back(v);
   BoundaryMap map;
   map.Add(0, f);
-  ASSERT_EQ(map.clusters().size(), 1u);
+  ASSERT_EQ(map.clusters().size(), 2u);
   const LineCluster& cluster = map.clusters().front();
-  ASSERT_EQ(cluster.ends.size(), 1u) << "end a has no vertical edge";
-  EXPECT_TRUE(cluster.ends.front().is_second);
-  EXPECT_NEAR(cluster.ends.front().s, cluster.Coordinate({2, 1}), 1e-9);
+  ASSERT_EQ(cluster.ends.size(), 2u);
+  EXPECT_FALSE(cluster.ends.front().is_second);
+  EXPECT_FALSE(cluster.ends.front().at_vertical) << "end a has no vertical edge";
+  EXPECT_NEAR(cluster.ends.front().s, cluster.Coordinate({0, 1}), 1e-9);
+  EXPECT_TRUE(cluster.ends.back().is_second);
+  EXPECT_TRUE(cluster.ends.back().at_vertical);
+  EXPECT_NEAR(cluster.ends.back().s, cluster.Coordinate({2, 1}), 1e-9);
+  EXPECT_TRUE(map.clusters().back().ends.empty());
 }
 
 TEST(EngineBoundaryMap, EndSightingsStaySortedAlongTheLineAndAreFoundByPlace) {

@@ -27,6 +27,7 @@ namespace {
 struct PieceEnd {
   double s = 0.0;
   EndpointType type = EndpointType::kIndefinite;
+  bool corner = false;  // where two walls meet (typed by SnapCorners)
 };
 
 struct Piece {
@@ -48,7 +49,7 @@ struct WallDraft {
 double SightedEnd(const LineCluster& c, double s, bool second, const PsmBuilderOptions& o) {
   std::vector<const EndSighting*> near;
   for (const EndSighting& e : c.EndsNear(s, o.end_reach))
-    if (e.is_second == second) near.push_back(&e);
+    if (e.is_second == second && e.at_vertical) near.push_back(&e);
   if (near.size() < 2) return s;
   const auto mid = near.begin() + static_cast<std::ptrdiff_t>(near.size() / 2);
   std::nth_element(near.begin(), mid, near.end(), [](const EndSighting* a, const EndSighting* b) { return a->s < b->s; });
@@ -82,7 +83,21 @@ std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o) {
   return out;
 }
 
-// Snaps chain-ordered ends near two walls' intersection to it (dihedral).
+// Whether the evidence of c was seen to end inside the image (its `second`
+// end, or its first) within reach of s: the boundary was seen up to there,
+// not cut by the image border.
+bool SeenEndingNear(const LineCluster& c, double s, bool second, double reach) {
+  for (const EndSighting& e : c.EndsNear(s, reach))
+    if (e.is_second == second) return true;
+  return false;
+}
+
+// Snaps chain-ordered ends near two walls' intersection to it, when both
+// walls were seen ending there inside the image: a corner, dihedral or
+// reflex, is known once both walls have been seen up to it. A wall whose evidence
+// near the corner was always cut by the image border (the far side of an
+// opening passed by, its corner beside the camera) leaves the corner to the
+// other wall's end, occluding or indefinite.
 void SnapCorners(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
   const double cos_min = std::cos(o.min_corner_angle);
   for (WallDraft& a : *drafts) {
@@ -113,9 +128,19 @@ void SnapCorners(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
       }
       if (!best_b) continue;
       const double sa = a.cluster->Coordinate(best_x), sb = best_wall->cluster->Coordinate(best_x);
+      if (o.corner_needs_seen_ends &&
+          !(SeenEndingNear(*a.cluster, sa, true, o.corner_snap) && SeenEndingNear(*best_wall->cluster, sb, false, o.corner_snap)))
+        continue;
       if (sa > pa.lo.s + o.min_segment && sb < best_b->hi.s - o.min_segment) {
-        pa.hi = {sa, EndpointType::kDihedral};
-        best_b->lo = {sb, EndpointType::kDihedral};
+        // Free space on the right of both: a right turn from a to b is a
+        // corner of the free space (a room's, the end of a corridor), where
+        // the walls face each other; a left turn is a reflex corner (the
+        // edge of an opening, the inside of an L, a fork's tip), where each
+        // wall ends seen against the space beyond it (docs/worlds.md).
+        const EndpointType type =
+            Cross(a.cluster->direction(), best_wall->cluster->direction()) < 0 ? EndpointType::kDihedral : EndpointType::kOccluding;
+        pa.hi = {sa, type, true};
+        best_b->lo = {sb, type, true};
       }
     }
   }
@@ -159,13 +184,13 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
     for (Piece& p : d.pieces) {
       for (int end = 0; end < 2; ++end) {
         PieceEnd& e = end == 0 ? p.lo : p.hi;
-        if (e.type == EndpointType::kDihedral) continue;
+        if (e.corner) continue;
         const bool second = end == 1;
         const Vec2 outward = second ? c.direction() : Vec2(-c.direction());
         const Vec2 x = c.PointAt(e.s);
         bool behind = false;
         for (const EndSighting& s : c.EndsNear(e.s, o.end_sighting_tolerance)) {
-          if (s.is_second != second) continue;
+          if (s.is_second != second || !s.at_vertical) continue;
           const Vec2 q = x + o.behind_probe * outward;
           const Vec2 ray = q - s.camera;
           const double dist = ray.norm();

@@ -2,10 +2,15 @@
 // The PSM that a hypothesis describes: the boundary clusters it takes for
 // walls (engine/hypotheses/boundary_map.h), each a wall whose segments are
 // the cluster's evidence, with typed endpoints (seed section 2):
-//  - DIHEDRAL where the evidence of two walls ends near their lines'
-//    intersection, in chain order (one wall's second end, the other's first:
-//    free space on the right of both), both snapped to the intersection;
-//  - OCCLUDING where the evidence ended inside the image at the foot of a
+//  - DIHEDRAL where the evidence of two walls was seen ending (inside the
+//    image) near their lines' intersection, in chain order (one wall's
+//    second end, the other's first: free space on the right of both), at a
+//    corner of the free space (a right turn from the first to the second);
+//    both snapped to the intersection;
+//  - OCCLUDING at such a meeting that is a reflex corner (a left turn: the
+//    edge of an opening, the inside of an L, a fork's tip; both ends, as
+//    the worlds' truth types them, docs/worlds.md), and where the evidence
+//    ended inside the image at the foot of a
 //    vertical edge (the wall's own vertical end) and, seen from the camera
 //    that saw it end, the ray just past the end goes on behind it (meets a
 //    wall farther away, or none): the wall's end seen against what lies
@@ -31,8 +36,11 @@ struct PsmBuilderOptions {
   double min_segment = 0.4;
   // Ends within this (m) of two walls' intersection meet there.
   double corner_snap = 0.6;
-  // Walls meet at a corner only when their directions differ by this much (rad).
+  // Walls meet at a corner only when their directions differ by this much (rad) ...
   double min_corner_angle = 0.35;
+  // ... and, when this holds, only when both walls' evidence was seen ending
+  // inside the image within corner_snap of the corner.
+  bool corner_needs_seen_ends = true;
   // A piece of evidence ends where the wall's vertical edge was seen when
   // the end sightings (boundary_map.h) within end_reach (m) of where the
   // evidence ends agree on it: at least two, and at least half of them,

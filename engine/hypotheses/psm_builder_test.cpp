@@ -52,5 +52,51 @@ TEST(EnginePsmBuilder, SightingsFromOneBearingOrDisagreeingLeaveTheEndWhereTheEv
               3.0, 0.02);
 }
 
+// One frame seeing the boundary from a to b (free space on its right) from
+// `camera`, its ends seen inside the image or cut by the image border.
+FrameBoundaries Seen(Vec2 a, Vec2 b, Vec2 camera, bool a_inside, bool b_inside) {
+  BoundaryCandidate c;
+  c.map = {a, b};
+  c.range = 1.0;
+  c.metres_per_pixel = 0.01;
+  c.image = {{100, 150}, {400, 150}};
+  c.end_inside[0] = a_inside;
+  c.end_inside[1] = b_inside;
+  FrameBoundaries f;
+  f.camera = camera;
+  f.candidates = {c};
+  return f;
+}
+
+// The corner of a corridor's end: wall A along y = 1 (going +x), wall B
+// along x = 3 (going -y), free space at x < 3, y < 1; both walls' evidence
+// stops 0.2 m short of the corner. The type of A's end there and of B's.
+std::pair<EndpointType, EndpointType> CornerTypes(bool b_seen_ending) {
+  BoundaryMap map;
+  map.Add(0, Seen({0, 1}, {2.8, 1}, {0, 0}, false, true));
+  map.Add(1, Seen({3, 0.8}, {3, -2}, {0, 0}, b_seen_ending, false));
+  EXPECT_EQ(map.clusters().size(), 2u);
+  std::vector<int> ids;
+  for (const LineCluster& c : map.clusters()) ids.push_back(c.id);
+  const Psm psm = BuildPsm(map, ids);
+  EXPECT_EQ(psm.walls.size(), 2u);
+  if (psm.walls.size() != 2 || psm.walls[0].segments.size() != 1 || psm.walls[1].segments.size() != 1) return {};
+  return {psm.walls[0].segments[0].second.type, psm.walls[1].segments[0].first.type};
+}
+
+TEST(EnginePsmBuilder, TwoWallsSeenEndingNearTheirIntersectionMeetInADihedralCorner) {
+  const auto [a, b] = CornerTypes(true);
+  EXPECT_EQ(a, EndpointType::kDihedral);
+  EXPECT_EQ(b, EndpointType::kDihedral);
+}
+
+TEST(EnginePsmBuilder, AWallCutByTheImageBorderNearTheCornerMakesNoDihedral) {
+  // B was only ever seen with the corner outside the image (the far side of
+  // an opening passed by): it was not seen up to the corner.
+  const auto [a, b] = CornerTypes(false);
+  EXPECT_NE(a, EndpointType::kDihedral);
+  EXPECT_EQ(b, EndpointType::kIndefinite);
+}
+
 }  // namespace
 }  // namespace hallway
