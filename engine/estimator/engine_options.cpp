@@ -73,6 +73,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "foot_log_prior", o.filter.foot_log_prior);
   v("filter", "hidden_fraction", o.filter.hidden_fraction);
   v("filter", "occlusion_margin", o.filter.occlusion_margin);
+  v("filter", "seen_through_sightings", o.filter.seen_through_sightings);
+  v("filter", "seen_through_margin", o.filter.seen_through_margin);
   v("filter", "context_radius", o.filter.context_radius);
   v("filter", "reported_hypotheses", o.filter.reported_hypotheses);
   kAosOptionFields(o.aos, [&](const char* key, auto& value) { v("aos", key, value); });

@@ -106,7 +106,7 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   // (both have free space on the right), so a is its first end.
   if (cand.end_inside[0]) AddEnd(&c.ends, {sa, false, VerticalRisesAt(frame_evidence, cand.image.a, vertical_join), camera, frame});
   if (cand.end_inside[1]) AddEnd(&c.ends, {sb, true, VerticalRisesAt(frame_evidence, cand.image.b, vertical_join), camera, frame});
-  c.sightings.push_back({camera, cand.map.midpoint()});
+  c.sightings.push_back({camera, cand.map.midpoint(), cand.map});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
   if (c.last_frame != frame) {

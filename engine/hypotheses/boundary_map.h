@@ -71,10 +71,12 @@ struct EndSighting {
   int frame = 0;
 };
 
-// One sighting of a cluster's evidence: the camera and the middle of what it saw.
+// One sighting of a cluster's evidence: the camera, the middle of what it
+// saw and its ends (the candidate on the map).
 struct Sighting {
   Vec2 camera = Vec2::Zero();
   Vec2 point = Vec2::Zero();
+  Segment2 seen;
 };
 
 struct LineCluster {

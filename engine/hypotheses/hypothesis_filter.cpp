@@ -24,6 +24,8 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!(hidden_fraction >= 0 && hidden_fraction <= 1)) return fail("filter.hidden_fraction must be in [0, 1]");
   if (!(occlusion_margin >= 0 && std::isfinite(occlusion_margin))) return fail("filter.occlusion_margin must be >= 0");
   if (!(context_radius > 0)) return fail("filter.context_radius must be > 0");
+  if (seen_through_sightings < 0) return fail("filter.seen_through_sightings must be >= 0");
+  if (!(seen_through_margin >= 0 && std::isfinite(seen_through_margin))) return fail("filter.seen_through_margin must be >= 0");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
 }
@@ -273,11 +275,16 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map) {
     // The near MAP without this slot: what could hide its members.
     std::vector<int> others = picks;
     others[i] = -1;
-    const Psm context = BuildPsm(map, WallsOf(others), builder_);
+    const std::vector<int> context_walls = WallsOf(others);
+    const Psm context = BuildPsm(map, context_walls, builder_);
     const PsmRayCaster caster(context);
     for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
       const LineCluster* m = slots_[i].members[k];
       if (!slots_[i].member_near[k] || m->sightings.empty()) continue;
+      if (SeenThrough(map, *m, context_walls)) {
+        hidden_.push_back(m->id);
+        continue;
+      }
       int hidden = 0;
       for (const Sighting& s : m->sightings) {
         const Vec2 ray = s.point - s.camera;
@@ -294,6 +301,37 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map) {
     }
   }
   std::sort(hidden_.begin(), hidden_.end());
+}
+
+bool HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m, const std::vector<int>& walls) const {
+  if (options_.seen_through_sightings <= 0) return false;
+  // m's evidence, less a margin at each end (a far wall seen past m's end).
+  std::vector<Segment2> pieces;
+  for (const Interval& in : m.support)
+    if (in.length() > 2 * options_.seen_through_margin)
+      pieces.push_back({m.PointAt(in.lo + options_.seen_through_margin), m.PointAt(in.hi - options_.seen_through_margin)});
+  if (pieces.empty()) return false;
+  const double evidence = Evidence(m.id);
+  int through = 0;
+  for (int id : walls) {
+    const LineCluster* w = map.Find(id);
+    // Strictly more: between a wall and a line behind it that the tracks
+    // weigh alike, the nearer stays (the hidden test's tie goes to it).
+    if (!w || w->id == m.id || !(Evidence(id) > evidence)) continue;
+    for (const Sighting& s : w->sightings) {
+      // The sight lines to the middle and both ends of what was seen.
+      bool crossed = false;
+      for (const Vec2& target : {s.point, s.seen.a, s.seen.b}) {
+        const Vec2 ray = target - s.camera;
+        const double dist = ray.norm();
+        if (dist < 1e-6) continue;
+        for (const Segment2& piece : pieces)
+          if (const auto t = RaySegmentHit(s.camera, ray / dist, piece); t && *t < dist - options_.occlusion_margin) crossed = true;
+      }
+      if (crossed && ++through >= options_.seen_through_sightings) return true;
+    }
+  }
+  return false;
 }
 
 void HypothesisFilter::Report(const BoundaryMap& map) {

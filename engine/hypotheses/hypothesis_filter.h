@@ -61,9 +61,14 @@ struct FilterOptions {
   // 24.8%), AOS 53.1% (49.4%, 52.8%). 3 is best on AOS in both sets.
   int min_evidence_frames = 3;
   // Slot: clusters within slot_angle (rad) and slot_offset (m) whose
-  // evidence overlaps by slot_overlap (m, or half the shorter).
+  // evidence overlaps by slot_overlap (m, or half the shorter). Parallel
+  // lines up to 1.5 m apart compete for one wall: the foot, a baseboard's
+  // top, a floor joint in front, and the texture of the wall back-projected
+  // up to a metre or more behind it. Measured over the defaults and a
+  // 28-world development sweep (6,672 frames), with the seen-through test:
+  // 0.8 / 1.5 / 2.0 m gave PSM 18.5 / 19.5 / 19.6%, AOS 63.3 / 64.4 / 64.0%.
   double slot_angle = 0.12;
-  double slot_offset = 0.8;
+  double slot_offset = 1.5;
   double slot_overlap = 0.3;
   // Two slot members closer than this (m): the nearer is the wall's foot.
   double baseboard_gap = 0.3;
@@ -74,6 +79,13 @@ struct FilterOptions {
   // behind another MAP wall by more than occlusion_margin (m).
   double hidden_fraction = 0.5;
   double occlusion_margin = 0.15;
+  // A member is seen through when this many sightings of other MAP walls
+  // with more evidence than it were made along rays that cross its evidence
+  // (less seen_through_margin, m, at each end) more than occlusion_margin
+  // before they reached what they saw: a wall there would have hidden them.
+  // 0 turns the test off.
+  int seen_through_sightings = 2;
+  double seen_through_margin = 0.1;
   // Only clusters with evidence within context_radius (m) of the camera are
   // weighed and tested for being hidden, against the MAP walls of the
   // slots near it; a cluster farther away keeps its evidence and its hidden
@@ -153,8 +165,10 @@ class HypothesisFilter {
   std::vector<int> Picks() const;
   std::vector<int> NearPicks() const;
   std::vector<int> WallsOf(const std::vector<int>& picks) const;
-  // Marks the members of near slots hidden behind other near walls of the MAP.
+  // Marks the members of near slots hidden behind other near walls of the
+  // MAP, or seen through: crossed by the sight lines to them.
   void FindHidden(const BoundaryMap& map);
+  bool SeenThrough(const BoundaryMap& map, const LineCluster& member, const std::vector<int>& walls) const;
   void Report(const BoundaryMap& map);
 
   FilterOptions options_;

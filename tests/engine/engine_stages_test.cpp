@@ -152,20 +152,21 @@ TEST(EngineStages, RefinementRecoversAWallMovedBy20cm) {
   }
 }
 
-// The filter on a hand-made alternative: a boundary line laid across the
-// corridor 3 m ahead, where the rendered floor runs on. Its prior says
-// "wall" (boundary evidence is evidence of a wall); the tracks on the floor
-// beyond it must overturn that, while the real walls stay.
-TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
+// The filter run on the default T sequence with a hand-made boundary line
+// laid across the corridor 3 m ahead, where the rendered floor runs on.
+struct FakeLineRun {
+  BoundaryMap map;
+  HypothesisFilter filter;
+  int fake_id = -1;
+};
+FakeLineRun RunWithALineAcrossTheFloor() {
   const testing::RenderedRun run = testing::RenderDefaultWorld("T", 30, 14, 1);
   const Pose2 start = run.frames.front().frame.T_world_robot;
   const Vec2 ahead = start.position() + 3.0 * start.heading();
   const Vec2 across = Perp(start.heading());
-  BoundaryMap map;
-  HypothesisFilter filter;
+  FakeLineRun out;
   PointTracker tracker;
   const LikelihoodOptions likelihood;
-  int fake_id = -1;
   std::deque<std::pair<int, Isometry3>> poses;
   for (const auto& f : run.frames) {
     const cv::Mat gray = Gray(f.frame.image);
@@ -177,17 +178,40 @@ TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
     fake.range = DistanceToSegment(b.camera, fake.map);
     fake.metres_per_pixel = 0.05;
     b.candidates.push_back(fake);
-    const auto merges = map.Add(f.frame.index, b, run.K.width / 965.0);
+    const auto merges = out.map.Add(f.frame.index, b, run.K.width / 965.0);
     poses.emplace_back(f.frame.index, f.frame.T_world_camera);
-    filter.Step(map, merges, run.K, PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap), b.camera);
+    out.filter.Step(out.map, merges, run.K, PairTracks(tracker.tracks(), poses, f.frame.index, likelihood.frame_gap), b.camera);
   }
-  for (const LineCluster& c : map.clusters())
-    if (c.Distance(ahead) < 0.05 && std::abs(c.direction().dot(across)) > 0.99) fake_id = c.id;
-  ASSERT_GE(fake_id, 0);
-  EXPECT_LT(filter.Evidence(fake_id), -FilterOptions{}.wall_log_prior - FilterOptions{}.foot_log_prior)
+  for (const LineCluster& c : out.map.clusters())
+    if (c.Distance(ahead) < 0.05 && std::abs(c.direction().dot(across)) > 0.99) out.fake_id = c.id;
+  return out;
+}
+
+// Its prior says "wall" (boundary evidence is evidence of a wall); the
+// tracks on the floor beyond it must overturn that, while the real walls stay.
+TEST(EngineStages, FilterRejectsAHandMadeWallAcrossTheFloor) {
+  const FakeLineRun run = RunWithALineAcrossTheFloor();
+  ASSERT_GE(run.fake_id, 0);
+  EXPECT_LT(run.filter.Evidence(run.fake_id), -FilterOptions{}.wall_log_prior - FilterOptions{}.foot_log_prior)
       << "the tracks beyond the line must outweigh its prior";
-  for (const Wall& w : filter.BestPsm().walls) EXPECT_NE(w.id, fake_id);
-  EXPECT_GE(filter.BestPsm().walls.size(), 2u) << "the corridor's walls stay";
+  for (const Wall& w : run.filter.BestPsm().walls) EXPECT_NE(w.id, run.fake_id);
+  EXPECT_GE(run.filter.BestPsm().walls.size(), 2u) << "the corridor's walls stay";
+}
+
+// The same line is seen through: the sight lines to the walls beyond it,
+// better supported by the tracks, cross it, and a wall there would have
+// hidden them. So it may not be picked whatever its evidence.
+TEST(EngineStages, ALineAcrossTheFloorIsSeenThroughByTheSightLinesToTheWallsBeyond) {
+  const FakeLineRun run = RunWithALineAcrossTheFloor();
+  ASSERT_GE(run.fake_id, 0);
+  bool found = false;
+  for (const ClusterVerdict& v : run.filter.Explain()) {
+    if (v.id != run.fake_id) continue;
+    found = true;
+    EXPECT_TRUE(v.hidden);
+    EXPECT_FALSE(v.picked);
+  }
+  EXPECT_TRUE(found);
 }
 
 // A frame's work is bounded by what is near: clusters farther than
