@@ -25,6 +25,7 @@ inline constexpr auto kAosOptionFields = [](auto& o, auto&& field) {
   field("edge_on_tolerance", o.edge_on_tolerance);
   field("exit_min_tangent", o.exit_min_tangent);
   field("pocket_inset", o.pocket_inset);
+  field("reach_inset", o.reach_inset);
 };
 
 Json ToJson(const AosOptions& options);

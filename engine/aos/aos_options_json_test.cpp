@@ -8,7 +8,7 @@ namespace {
 
 TEST(OptionsJson, Aos) {
   testing::ExpectOptionsJsonLaws<AosOptions>(AosOptionsFromJson);
-  EXPECT_EQ(ToJson(AosOptions{}).size(), 15u);  // every field of AosOptions
+  EXPECT_EQ(ToJson(AosOptions{}).size(), 16u);  // every field of AosOptions
 }
 
 }  // namespace

@@ -134,7 +134,12 @@ std::vector<Segment2> AosScene::WallOpenings() const {
     const AosSegment& s = segs_[k - 1];
     const AosSegment& t = segs_[k];
     if (s.wall != t.wall || s.tb == EndpointType::kIndefinite || t.ta == EndpointType::kIndefinite) continue;
-    out.push_back({s.b, t.a});
+    // Only a gap through free space: two corridors' walls on one line far
+    // apart (aligned stems on either side of a wide corridor and a block)
+    // leave a "gap" that crosses the walls between them.
+    bool through_walls = false;
+    for (const AosSegment& w : segs_) through_walls = through_walls || CrossProperly({s.b, t.a}, {w.a, w.b}, o_.corner_tolerance);
+    if (!through_walls) out.push_back({s.b, t.a});
   }
   return out;
 }

@@ -77,8 +77,10 @@ class AosScene {
   // The openings of the walls: the gap between two consecutive segments of
   // one wall, from the end of the first to the start of the next, where both
   // ends are of full knowledge (dihedral or occluding; an indefinite end may
-  // simply be where the wall was not seen). Where a corridor crosses
-  // another, the crossing corridor's wall line runs on through its opening.
+  // simply be where the wall was not seen) and the gap crosses no other
+  // wall (two walls on one line with solid space between are not an
+  // opening). Where a corridor crosses another, the crossing corridor's
+  // wall line runs on through its opening.
   std::vector<Segment2> WallOpenings() const;
 
   // |cos| below which a wall is perpendicular to a ray; cos above which a

@@ -70,5 +70,23 @@ TEST(AosScene, FirstWallNarrowSegmentsAndSight) {
   EXPECT_FALSE(scene.InField({0, 4.01}));
 }
 
+// Rare network seed 12015664: two corridors' walls on one line on either side
+// of a wide corridor and a block leave a 15.6 m "gap" on that wall through
+// the block's walls. It is no opening: a gateway that crosses it is not cut
+// through a crossing (before, the wide corridor lost a cross-section).
+TEST(AosScene, AGapOfAWallThroughAnotherWallIsNoOpening) {
+  const AosOptions o;
+  Psm psm;
+  Wall w{0, {}, {}};
+  w.segments.push_back({{{-6, 0}, EndpointType::kDihedral}, {{-2, 0}, EndpointType::kOccluding}});
+  w.segments.push_back({{{2, 0}, EndpointType::kOccluding}, {{6, 0}, EndpointType::kDihedral}});
+  psm.walls.push_back(w);
+  ASSERT_EQ(AosScene(psm, {0, 1, 0}, o).WallOpenings().size(), 1u);
+  Wall block{1, {}, {}};
+  block.segments.push_back({{{0, -1}, EndpointType::kDihedral}, {{0, 1}, EndpointType::kDihedral}});
+  psm.walls.push_back(block);
+  EXPECT_TRUE(AosScene(psm, {0, 1, 0}, o).WallOpenings().empty());
+}
+
 }  // namespace
 }  // namespace hallway

@@ -40,6 +40,7 @@ bool AosOptions::IsValid(std::string* why) const {
   if (!finite(edge_on_tolerance) || edge_on_tolerance < 0) return fail("edge_on_tolerance: must be >= 0");
   if (!finite(exit_min_tangent) || exit_min_tangent < 0 || exit_min_tangent >= 1) return fail("exit_min_tangent: must be in [0, 1)");
   if (!finite(pocket_inset) || pocket_inset < 0) return fail("pocket_inset: must be >= 0");
+  if (!finite(reach_inset) || reach_inset < 0) return fail("reach_inset: must be >= 0");
   return true;
 }
 

@@ -13,8 +13,9 @@
 //     (anchored_gateways.h);
 //  5. one way found twice keeps one gateway; rays through a region whose
 //     whole boundary is known are dropped (similar_gateways.h);
-//  6. crossing gateways, then the gateways the robot sees: the boundary of
-//     its region of free space (robot_region.h);
+//  6. crossing gateways, then the gateways the robot reaches without
+//     crossing a wall or another gateway: the boundary of its region of
+//     free space (robot_region.h, region_paths.h);
 //  7. exiting opportunities from the arcs of the field's circle that no
 //     wall segment or gateway explains, computed exactly
 //     (exiting_gateways.h);
@@ -123,6 +124,13 @@ struct AosOptions {
   // inwards, so a ray from an end does not start on the wall it hangs on.
   // 1 mm: ten corner tolerances.
   double pocket_inset = 1e-3;
+
+  // Step 6: a gateway the robot does not see is still the boundary of its
+  // region when a trajectory round the wall corners reaches it; that
+  // trajectory ends this far (m) before the gateway's centre on the robot's
+  // side, so at a corner the gateway hangs on it comes in on the robot's
+  // side of it. 1 mm: ten corner tolerances.
+  double reach_inset = 1e-3;
 
   bool IsValid(std::string* why) const;
   bool operator==(const AosOptions&) const = default;

@@ -162,6 +162,38 @@ TEST(AosExtract, SkewPlusOfUnequalWidthsHasFourArms) {
   }
 }
 
+// Rare Y seed 154: two narrow arms (1.85 m and 1.68 m) meet at an acute tip
+// inside the junction, beside a 4.03 m arm. From the centroid the tip hides
+// the whole mouth of the NW arm, yet that mouth bounds the robot's region: a
+// trajectory round the tip reaches it (step 6). Before, the star was 2
+// observed on 1 path (the mouth dropped as unseen).
+TEST(AosExtract, AMouthHiddenByAnAcuteTipStillBoundsTheRegion) {
+  const double deg = kPi / 180;
+  const Psm y = Junction({-24.6415 * deg, 125.8622 * deg, 171.2395 * deg}, {2.0148, 0.9252, 0.8388});
+  const Aos aos = Extract(y, {-2.818, 0.507, 0});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kUnnavigable, OT::kObserved, OT::kObserved, OT::kObserved})) << DumpJson(ToJson(aos));
+  ASSERT_EQ(aos.opportunities.size(), 4u);
+  EXPECT_NEAR(aos.opportunities[2].gateway.psi, 125.86 * deg, 1e-3);  // the hidden mouth, along its arm
+  EXPECT_EQ(aos.paths, 2);
+}
+
+// Rare Y seed 1648: the mouths of a 1.45 m S arm and a 2.63 m SE arm, each
+// anchored at its outer corner, end 0.35 m apart on either wall of the tip
+// between the arms, 49.6 deg apart: two gaps with a wall between them, not one
+// way found twice (step 5). Before, the SE mouth was dropped as similar and
+// the SE way was an exit.
+TEST(AosExtract, MouthsEndingOnEitherWallOfATipAreTwoGaps) {
+  const double deg = kPi / 180;
+  const Psm y = Junction({-99.4863 * deg, -49.8754 * deg, 110.3737 * deg}, {0.7235, 1.3164, 2.0194});
+  for (const Pose2 at : {Pose2{0.354, -2.079, -3.141}, Pose2{0.3, -2.0, 0}, Pose2{0.5, -1.9, 1}}) {
+    const Aos aos = Extract(y, at);
+    int observed = 0;
+    for (const Opportunity& o : aos.opportunities) observed += o.type == OT::kObserved;
+    EXPECT_EQ(observed, 3) << DumpJson(ToJson(aos));
+    EXPECT_EQ(aos.opportunities.size(), 6u);
+  }
+}
+
 // A stem 36 - 39 deg off the main corridor (rare T seed 1743): its opening
 // along the main wall and its cross-section travel more than
 // similar_gateway_angle apart, yet they cut one passage (the triangle

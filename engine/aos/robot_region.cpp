@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/aos/region_paths.h"
 #include "engine/aos/similar_gateways.h"
 
 namespace hallway {
@@ -52,10 +53,11 @@ void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gate
 void KeepRobotRegion(const AosScene& scene, std::vector<AosGateway>& gateways) {
   const AosOptions& o = scene.options();
   std::vector<char> dead(gateways.size(), 0);
+  RegionPaths paths(scene, gateways);
   for (std::size_t i = 0; i < gateways.size(); ++i) {
     const AosGateway& c = gateways[i];
     const bool edge_on = std::abs(Cross(c.g, scene.robot() - c.p1)) < o.edge_on_tolerance;
-    dead[i] = edge_on || !RobotSees(scene, gateways, c.Centre(o.robot_width), &c);
+    dead[i] = edge_on || !paths.Reaches(c);
   }
   CompactGateways(gateways, dead);
 }

@@ -2,7 +2,8 @@
 // Step 6 of the star (docs/aos.md): gateways bound regions of free space,
 // and the star describes the region the robot is in (seed figure 2). Two
 // gateways that cross cannot both be boundaries; of the rest, those the
-// robot sees are the boundary of its region.
+// robot reaches without crossing a wall or another gateway are the boundary
+// of its region.
 
 #include <vector>
 
@@ -20,7 +21,8 @@ bool RobotSees(const AosScene& scene, const std::vector<AosGateway>& gateways, c
 // corridor or a slanted cut through a junction.
 void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gateways);
 
-// Keeps the gateways whose centre the robot sees (RobotSees against all of
+// Keeps the gateways whose centre the robot reaches (RegionPaths: in a
+// straight line, or round wall corners, crossing no wall and no other of
 // them) and that it does not see edge-on (the robot within
 // edge_on_tolerance of the gateway's line, past its end: the sight line only
 // grazes the corner the gateway hangs on).

@@ -17,6 +17,26 @@ std::optional<std::pair<Vec2, Vec2>> OtherEnds(const AosScene& scene, const AosG
   return std::nullopt;
 }
 
+// True when the nearest ends of two determined gateways lie on walls and
+// the way from one to the other runs behind the wall it leaves (within
+// corner_tolerance): a wall stands between them, so they are two gaps side
+// by side (the mouths of two acute arms, each anchored at its outer corner,
+// ending on either wall of the tip between the arms).
+bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  const double tol = scene.options().corner_tolerance;
+  const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
+  int bi = 0, bj = 0;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      if ((ea[i] - eb[j]).squaredNorm() < (ea[bi] - eb[bj]).squaredNorm()) bi = i, bj = j;
+  const Vec2 &x = ea[bi], &y = eb[bj];
+  for (const AosSegment& s : scene.segments()) {
+    if (DistanceToSegment(x, {s.a, s.b}) < tol && (y - x).dot(s.n) < -tol) return true;
+    if (DistanceToSegment(y, {s.a, s.b}) < tol && (x - y).dot(s.n) < -tol) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
@@ -33,6 +53,7 @@ bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
       // cross-section are more than similar_gateway_angle apart).
       return scene.OnOneSegment(others->first, others->second);
     }
+    if (WallBetween(scene, a, b)) return false;
   }
   if (cos_ab < scene.cos_similar()) return false;
   return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;

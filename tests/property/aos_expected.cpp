@@ -122,6 +122,15 @@ Vec2 Centroid(const std::vector<Vec2>& poly) {
   return std::abs(area) > 1e-12 ? Vec2(c / (3 * area)) : poly.front();
 }
 
+bool Inside(const std::vector<Vec2>& poly, const Vec2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2 &a = poly[i], &b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) in = !in;
+  }
+  return in;
+}
+
 double DistanceToBoundary(const std::vector<Vec2>& poly, const Vec2& p) {
   double d = 1e18;
   for (std::size_t i = 0; i < poly.size(); ++i) d = std::min(d, DistanceToSegment(p, {poly[i], poly[(i + 1) % poly.size()]}));
@@ -140,6 +149,10 @@ std::optional<ExpectedStar> ExpectedJunctionStar(const LayoutGraph& graph, int n
   // ranges: two narrow arms far apart off a wide one). No region to check.
   if (!IsSimple(polygon)) return std::nullopt;
   s.at = Centroid(polygon);
+  // The centroid of a polygon that is not convex can lie outside it (rare
+  // networks: a stub's junction beside a block, the centroid in the block's
+  // corner). No point well inside to check at.
+  if (!Inside(polygon, s.at)) return std::nullopt;
   s.what = std::string(ToString(node.kind)) + " junction at node " + std::to_string(node.id);
   // Every mouth well away, and every mouth corner inside the field.
   for (const Arm& a : arms) {

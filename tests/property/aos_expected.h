@@ -52,6 +52,8 @@ std::vector<Vec2> JunctionPolygon(const LayoutGraph& graph, int node_index);
 Vec2 Centroid(const std::vector<Vec2>& polygon);
 // False when two edges that are not neighbours cross properly.
 bool IsSimple(const std::vector<Vec2>& polygon);
+// True when p lies inside the polygon (even-odd rule).
+bool Inside(const std::vector<Vec2>& polygon, const Vec2& p);
 double DistanceToBoundary(const std::vector<Vec2>& polygon, const Vec2& p);
 
 struct ExpectedOpportunity {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/geometry/line2.h"
+#include "tests/testing/free_space_reach.h"
 
 namespace hallway::aos_testing {
 namespace {
@@ -13,6 +14,7 @@ constexpr double kTol = 1e-4;  // the AOS corner tolerance: touching at a corner
 constexpr double kSameAngle = std::numbers::pi / 180.0;
 constexpr double kSameGap = 0.5;
 constexpr double kSideBySideDepth = 1.0;  // m beyond the gateways
+constexpr double kReachRadius = 12.0;     // m: the corners a trajectory may bend at (field 4 m + longest gateway 8 m)
 
 bool Navigable(const Opportunity& o) { return o.type != OpportunityType::kUnnavigable; }
 
@@ -60,7 +62,7 @@ std::string Describe(const char* what, const Opportunity& o) {
 
 void GapViolations::Add(const GapViolations& o) {
   wall_crossings += o.wall_crossings;
-  behind_wall += o.behind_wall;
+  unreached += o.unreached;
   duplicates += o.duplicates;
   same_direction += o.same_direction;
   if (first.empty()) first = o.first;
@@ -80,9 +82,9 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
       if (v.first.empty()) v.first = Describe("crosses an observed wall", o);
     }
     const Vec2 centre = GatewayPoint(knowledge, r, g);
-    if (CrossesAWall(knowledge, r, centre)) {
-      ++v.behind_wall;
-      if (v.first.empty()) v.first = Describe("behind an observed wall", o);
+    if (!testing::ReachedThroughFreeSpace(knowledge, r, centre, kReachRadius)) {
+      ++v.unreached;
+      if (v.first.empty()) v.first = Describe("not reached through free space (behind an observed wall)", o);
     }
     for (std::size_t j = i + 1; j < ops.size(); ++j) {
       const Opportunity& p = ops[j];

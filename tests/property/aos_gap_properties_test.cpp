@@ -172,12 +172,12 @@ TEST(AosGapSweep, NavigableGatewaysInFreeSpaceAndOneGapOneOpportunity) {
   const SweepResult r = Sweep(n_worlds, n_sequences, max_frames);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("aos gap sweep: %ld worlds (%ld refused draws), %ld stars, %ld sequences, %ld frames in %.1f s\n"
-              "  wall crossings %ld, behind an observed wall %ld, duplicates %ld, same direction on different paths (not side by side) %ld\n",
-              r.worlds, r.refused, r.stars, r.sequences, r.frames, s, r.v.wall_crossings, r.v.behind_wall, r.v.duplicates,
+              "  wall crossings %ld, not reached through free space %ld, duplicates %ld, same direction on different paths (not side by side) %ld\n",
+              r.worlds, r.refused, r.stars, r.sequences, r.frames, s, r.v.wall_crossings, r.v.unreached, r.v.duplicates,
               r.v.same_direction);
   if (std::getenv("HALLWAY_SWEEP_SHOW_SAME")) std::printf("first same-direction pair: %s\n", r.v.first_same.c_str());
   EXPECT_EQ(r.v.wall_crossings, 0) << r.v.first;
-  EXPECT_EQ(r.v.behind_wall, 0) << r.v.first;
+  EXPECT_EQ(r.v.unreached, 0) << r.v.first;
   EXPECT_EQ(r.v.duplicates, 0) << r.v.first;
   EXPECT_EQ(r.v.same_direction, 0) << r.v.first_same;
 }

@@ -24,7 +24,9 @@ namespace hallway::testing {
 //    farther apart can be distinct side branches);
 //  - psi of a navigable one points away from the robot (an unnavigable
 //    one's gateway only marks the obstacle); every gateway lies in free space (it
-//    crosses no wall, and the robot sees it without crossing one);
+//    crosses no wall, and the robot reaches its centre through free space,
+//    ReachedThroughFreeSpace: in sight or round wall corners, never behind
+//    a wall);
 //  - observed: p2 set, partially observed: p2 undetermined; determined
 //    navigable gateways are at least options.robot_width wide;
 //  - types agree with the anchor: observed / partially observed gateways

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "tests/testing/free_space_reach.h"
+
 namespace hallway::testing {
 
 std::vector<Violation> PsmViolations(const Psm& psm) {
@@ -118,8 +120,11 @@ std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot
     for (const Wall& w : psm.walls)
       for (const WallSegment& s : w.segments) {
         if (CrossProperly({g.p1, far}, s.segment(), 1e-4)) fail("crosses-wall", what + ": crosses wall " + std::to_string(w.id));
-        if (nav && CrossProperly({r, centre}, s.segment(), 1e-4)) fail("hidden-by-wall", what + ": hidden from the robot by wall " + std::to_string(w.id));
       }
+    // Step 6: the robot reaches it through free space (not only in sight:
+    // round a corner of a region that is not convex), never behind a wall.
+    if (nav && !ReachedThroughFreeSpace(psm, r, centre, options.field_radius + options.max_gateway_length))
+      fail("unreachable", what + ": not reached from the robot through free space (behind a wall)");
     switch (o.type) {
       case OpportunityType::kObserved:
       case OpportunityType::kPartiallyObserved: {

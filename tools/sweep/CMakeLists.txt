@@ -5,7 +5,7 @@
 # hallway::checks — the model invariants as plain functions
 # (tests/testing/invariants.h, no GoogleTest): the truth checks of the sweep
 # and, through hallway::testing, the Expect* checkers of the tests.
-add_library(hallway_checks STATIC ${PROJECT_SOURCE_DIR}/tests/testing/invariants.cpp)
+add_library(hallway_checks STATIC ${PROJECT_SOURCE_DIR}/tests/testing/invariants.cpp ${PROJECT_SOURCE_DIR}/tests/testing/free_space_reach.cpp)
 add_library(hallway::checks ALIAS hallway_checks)
 target_include_directories(hallway_checks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hallway_checks PUBLIC hallway::engine PRIVATE hallway::flags)

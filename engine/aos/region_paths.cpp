@@ -1,0 +1,113 @@
+#include "engine/aos/region_paths.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "engine/aos/robot_region.h"
+
+namespace hallway {
+namespace {
+
+// Directions this close (rad) to a spoke run along it.
+constexpr double kSpokeAngle = 1e-9;
+
+double AngleOf(const Vec2& d) { return std::atan2(d.y(), d.x()); }
+
+// Adds the directions, seen from p, of segment a -> b when it ends at p or
+// passes through it (within tol).
+void AddSpokes(const Vec2& p, const Vec2& a, const Vec2& b, double tol, std::vector<double>& spokes) {
+  const bool at_a = (a - p).norm() < tol, at_b = (b - p).norm() < tol;
+  if (at_a && at_b) return;
+  if (at_a || at_b) {
+    spokes.push_back(AngleOf(at_a ? Vec2(b - a) : Vec2(a - b)));
+  } else if (DistanceToSegment(p, {a, b}) < tol) {
+    spokes.push_back(AngleOf(b - a));
+    spokes.push_back(AngleOf(a - b));
+  }
+}
+
+}  // namespace
+
+RegionPaths::RegionPaths(const AosScene& scene, const std::vector<AosGateway>& gateways) : scene_(scene), gateways_(gateways) {}
+
+int RegionPaths::Sector(const Corner& c, const Vec2& d) const {
+  if (!scene_.FreeDirection(c.p, d.normalized())) return -1;
+  const double a = AngleOf(d);
+  for (double s : c.spokes)
+    if (std::abs(std::remainder(a - s, 2 * std::numbers::pi)) < kSpokeAngle) return -1;
+  // The spokes split the turn into sectors; sector k runs from spoke k - 1
+  // to spoke k (sector 0 wraps round from the last spoke).
+  const auto k = std::upper_bound(c.spokes.begin(), c.spokes.end(), a) - c.spokes.begin();
+  return k == static_cast<std::ptrdiff_t>(c.spokes.size()) ? 0 : static_cast<int>(k);
+}
+
+bool RegionPaths::Clear(const Vec2& a, const Vec2& b, const AosGateway* self) const {
+  const AosOptions& o = scene_.options();
+  for (const AosSegment& s : scene_.segments())
+    if (CrossProperly({a, b}, {s.a, s.b}, o.corner_tolerance)) return false;
+  for (const AosGateway& c : gateways_)
+    if (&c != self && CrossProperly({a, b}, {c.p1, c.FarEnd(o.robot_width)}, o.corner_tolerance)) return false;
+  return true;
+}
+
+void RegionPaths::Expand() {
+  expanded_ = true;
+  const AosOptions& o = scene_.options();
+  const double tol = o.corner_tolerance;
+  // The corners: wall endpoints in the field, each once.
+  for (const AosSegment& s : scene_.segments())
+    for (const Vec2& p : {s.a, s.b}) {
+      if (!scene_.InField(p)) continue;
+      bool known = false;
+      for (const Corner& c : corners_) known = known || (c.p - p).norm() < tol;
+      if (!known) corners_.push_back({p, {}});
+    }
+  for (Corner& c : corners_) {
+    int walls = 0;
+    Vec2 n = Vec2::Zero();
+    for (const AosSegment& s : scene_.segments()) {
+      const std::size_t before = c.spokes.size();
+      AddSpokes(c.p, s.a, s.b, tol, c.spokes);
+      if (c.spokes.size() > before) ++walls, n = s.n;
+    }
+    if (walls == 1) c.spokes.push_back(AngleOf(-n));
+    for (const AosGateway& g : gateways_) AddSpokes(c.p, g.p1, g.FarEnd(o.robot_width), tol, c.spokes);
+    std::sort(c.spokes.begin(), c.spokes.end());
+  }
+  auto reach = [&](int k, const Vec2& from) {
+    const int sector = Sector(corners_[k], from - corners_[k].p);
+    if (sector < 0) return;
+    for (const State& s : reached_)
+      if (s.corner == k && s.sector == sector) return;
+    reached_.push_back({k, sector});
+  };
+  const Vec2& r = scene_.robot();
+  for (int k = 0; k < static_cast<int>(corners_.size()); ++k)
+    if ((corners_[k].p - r).norm() > tol && Clear(r, corners_[k].p, nullptr)) reach(k, r);
+  // Breadth first: from each corner reached, on to every corner it sees
+  // leaving through the sector it was reached in.
+  for (std::size_t next = 0; next < reached_.size(); ++next) {
+    const State from = reached_[next];
+    const Corner& c = corners_[from.corner];
+    for (int k = 0; k < static_cast<int>(corners_.size()); ++k) {
+      if (k == from.corner || Sector(c, corners_[k].p - c.p) != from.sector) continue;
+      if (Clear(c.p, corners_[k].p, nullptr)) reach(k, c.p);
+    }
+  }
+}
+
+bool RegionPaths::Reaches(const AosGateway& g) {
+  const AosOptions& o = scene_.options();
+  const Vec2 centre = g.Centre(o.robot_width);
+  if (RobotSees(scene_, gateways_, centre, &g)) return true;
+  if (!expanded_) Expand();
+  const Vec2 q = centre - o.reach_inset * g.psi_v;
+  for (const State& s : reached_) {
+    const Corner& c = corners_[s.corner];
+    if (Sector(c, q - c.p) == s.sector && Clear(c.p, q, &g)) return true;
+  }
+  return false;
+}
+
+}  // namespace hallway

@@ -1,0 +1,57 @@
+// Step 6: the points a trajectory from the robot reaches within its region,
+// round wall corners, on an L-shaped room (free space (0,0)-(4,1) and
+// (0,0)-(1,4), the reflex corner at (1,1)).
+#include "engine/aos/region_paths.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/aos/robot_region.h"
+#include "tests/testing/aos_checks.h"
+#include "tests/testing/aos_models.h"
+
+namespace hallway {
+namespace {
+
+using namespace testing::aos_models;
+
+Psm Room() { return testing::PsmFromPolygon({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}}); }
+
+TEST(AosRegionPaths, AGatewayRoundACornerIsReachedOneBehindItOrAWallIsNot) {
+  const AosOptions o;
+  const Vec2 r(3, 0.5);
+  const AosScene scene(Room(), {r.x(), r.y(), 0}, o);
+  // Across the far arm at y = 3 (hidden by the reflex corner), at y = 3.5
+  // behind it, and in solid space behind the wall y = 1.
+  const std::vector<AosGateway> gateways = {MakeGateway({0, 3}, {1, 3}, r), MakeGateway({0, 3.5}, {1, 3.5}, r),
+                                            MakeGateway({1.5, 2}, {2.5, 2}, r)};
+  EXPECT_FALSE(RobotSees(scene, gateways, gateways[0].Centre(o.robot_width), &gateways[0]));
+  RegionPaths paths(scene, gateways);
+  EXPECT_TRUE(paths.Reaches(gateways[0]));
+  EXPECT_FALSE(paths.Reaches(gateways[1]));
+  EXPECT_FALSE(paths.Reaches(gateways[2]));
+}
+
+TEST(AosRegionPaths, AGatewayHangingOnTheCornerSplitsItsFreeSpace) {
+  const AosOptions o;
+  const Vec2 r(3, 0.5);
+  const AosScene scene(Room(), {r.x(), r.y(), 0}, o);
+  // The mouth of the far arm hangs on the reflex corner: past it, the arm
+  // is another region.
+  const std::vector<AosGateway> gateways = {MakeGateway({1, 1}, {0, 1}, r), MakeGateway({0, 3}, {1, 3}, r)};
+  RegionPaths paths(scene, gateways);
+  EXPECT_TRUE(paths.Reaches(gateways[0]));
+  EXPECT_FALSE(paths.Reaches(gateways[1]));
+}
+
+TEST(AosRegionPaths, KeepRobotRegionKeepsTheGatewayRoundTheCorner) {
+  const AosOptions o;
+  const Vec2 r(3, 0.5);
+  const AosScene scene(Room(), {r.x(), r.y(), 0}, o);
+  std::vector<AosGateway> gateways = {MakeGateway({0, 3}, {1, 3}, r), MakeGateway({0, 3.5}, {1, 3.5}, r)};
+  KeepRobotRegion(scene, gateways);  // before step 6 used sight, and kept neither
+  ASSERT_EQ(gateways.size(), 1u);
+  EXPECT_NEAR(gateways[0].p1.y(), 3, 1e-12);
+}
+
+}  // namespace
+}  // namespace hallway
