@@ -32,7 +32,7 @@ TEST(OptionsJson, FrameTruthHoldsEveryAosOption) {
   ExpectOptionsJsonLaws<FrameTruthOptions>(FrameTruthOptionsFromJson);
   const Json j = ToJson(FrameTruthOptions{});
   EXPECT_EQ(j["aos"], ToJson(AosOptions{}));
-  EXPECT_EQ(j["aos"].size(), 15u);  // every AosOptions field, the three the old manifest dropped among them
+  EXPECT_EQ(j["aos"].size(), 16u);  // every AosOptions field, the three the old manifest dropped among them
   for (const char* key : {"perpendicular_tolerance", "max_gateway_length", "corner_tolerance"}) EXPECT_TRUE(j["aos"].contains(key)) << key;
 }
 

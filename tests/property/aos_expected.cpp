@@ -213,6 +213,11 @@ std::optional<ExpectedStar> ExpectedDeadEndStar(const LayoutGraph& graph, int no
   // the point inside that junction, whose star it sees (rare ranges: stubs
   // of a metre, 4 m wide).
   if (along < 0.2) return std::nullopt;
+  // A stub wider than the junction's other arms has its mouth behind that
+  // junction's node: the junction lies inside the stub, and from the dead
+  // end the robot sees the other arms' mouths (rare networks: a 3.97 m stub
+  // 2.5 m long off a Y of 1.1 - 1.2 m arms).
+  if (far.kind != NodeKind::kDeadEnd && far_mouth < 0) return std::nullopt;
   const double corner = std::hypot(along, a.h);
   std::optional<OpportunityType> back;
   if (far.kind != NodeKind::kDeadEnd && corner < options.field_radius - kFieldMargin) back = OpportunityType::kObserved;

@@ -292,15 +292,17 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
 // The same properties over the rare ranges (kRareRanges: acute and mixed-width
 // junctions, exact right angles at any rotation, jogs, connected turns). The
 // ones that hold there run by default; the DISABLED_ ones still fail on rare
-// layouts (issue 11, docs/aos.md "Known failures": a Y whose narrow arms meet
-// at an acute tip that hides the next mouth's centre, a skew T stem whose
-// cut arm leaves no frontier) and are kept to be run by hand:
+// layouts (issue 11, docs/aos.md "Known failures": an acute plus whose star
+// keeps its signature but not its gateways across its region, an acute stem
+// whose cut arm's frontier is merged with the stem's cross-section, a skew
+// plus whose cut arm moves the wide corridor's boundary) and are kept to be
+// run by hand:
 //   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests \
 //     --gtest_also_run_disabled_tests --gtest_filter='AosRareProperty.*'
 RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
   ForEachWorld(CheckInvariantsInFreeSpace, kRareRanges);
 }
-RC_GTEST_PROP(AosRareProperty, DISABLED_SignatureMatchesTheGraphInEveryKind, ()) {
+RC_GTEST_PROP(AosRareProperty, SignatureMatchesTheGraphInEveryKind, ()) {
   ForEachWorld(CheckSignatures, kRareRanges);
 }
 RC_GTEST_PROP(AosRareProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
