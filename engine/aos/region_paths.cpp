@@ -75,25 +75,12 @@ void RegionPaths::Expand() {
     for (const AosGateway& g : gateways_) AddSpokes(c.p, g.p1, g.FarEnd(o.robot_width), tol, c.spokes);
     std::sort(c.spokes.begin(), c.spokes.end());
   }
-  auto reach = [&](int k, const Vec2& from) {
-    const int sector = Sector(corners_[k], from - corners_[k].p);
-    if (sector < 0) return;
-    for (const State& s : reached_)
-      if (s.corner == k && s.sector == sector) return;
-    reached_.push_back({k, sector});
-  };
+  // The corners the robot sees, each with the sector it comes in through.
   const Vec2& r = scene_.robot();
-  for (int k = 0; k < static_cast<int>(corners_.size()); ++k)
-    if ((corners_[k].p - r).norm() > tol && Clear(r, corners_[k].p, nullptr)) reach(k, r);
-  // Breadth first: from each corner reached, on to every corner it sees
-  // leaving through the sector it was reached in.
-  for (std::size_t next = 0; next < reached_.size(); ++next) {
-    const State from = reached_[next];
-    const Corner& c = corners_[from.corner];
-    for (int k = 0; k < static_cast<int>(corners_.size()); ++k) {
-      if (k == from.corner || Sector(c, corners_[k].p - c.p) != from.sector) continue;
-      if (Clear(c.p, corners_[k].p, nullptr)) reach(k, c.p);
-    }
+  for (int k = 0; k < static_cast<int>(corners_.size()); ++k) {
+    if ((corners_[k].p - r).norm() <= tol || !Clear(r, corners_[k].p, nullptr)) continue;
+    const int sector = Sector(corners_[k], r - corners_[k].p);
+    if (sector >= 0) reached_.push_back({k, sector});
   }
 }
 

@@ -8,14 +8,19 @@
 // meeting at an acute tip inside a junction hide the next mouth from the
 // robot, rare Y seeds 154, 92, 1648).
 //
-// A trajectory here is a polyline from the robot that bends only at wall
-// endpoints in the field of interest and goes round each bend through free
-// space: at a bend the way in and the way out lie in one sector of that
-// corner, between the walls and gateways that end there (a gateway hanging
-// on a corner splits its free space). Bending only at wall corners, never at
-// a gateway's loose end, keeps an undetermined gateway (drawn robot_width
-// long) a boundary. Built once per step-6 call, expanded on the first point
-// the robot does not see directly.
+// A trajectory here is the straight line from the robot, or a line that
+// bends once, at a wall endpoint in the field of interest that the robot
+// sees, going round it through free space: the way in and the way out lie
+// in one sector of that corner, between the walls and gateways that end
+// there (a gateway hanging on a corner splits its free space). One bend
+// round a corner is what a junction region bounded by its mouths needs (the
+// tip between two acute arms); more bends let a trajectory slip round the
+// ends of crossing corridors' openings under partial knowledge (a sampled
+// sequence gave 33 same-direction pairs with unlimited bends, 0 with one).
+// Bending only at wall corners, never at a gateway's loose end, keeps an
+// undetermined gateway (drawn robot_width long) a boundary. Built once per
+// step-6 call; the corners are listed on the first gateway the robot does
+// not see directly.
 
 #include <vector>
 
@@ -32,7 +37,7 @@ class RegionPaths {
 
   // True when a trajectory from the robot reaches gateway c's centre
   // crossing no wall and no other gateway: in a straight line (RobotSees),
-  // or round wall corners in the field up to the point reach_inset before
+  // or round one wall corner in the field up to the point reach_inset before
   // the centre on the robot's side (so that the way in at a corner c hangs
   // on lies on the robot's side of c).
   bool Reaches(const AosGateway& c);
@@ -60,7 +65,7 @@ class RegionPaths {
   struct State {
     int corner, sector;
   };
-  std::vector<State> reached_;
+  std::vector<State> reached_;  // the corners the robot sees, and the sector it comes in through
   bool expanded_ = false;
 };
 

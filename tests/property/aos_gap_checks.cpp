@@ -81,8 +81,12 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
       ++v.wall_crossings;
       if (v.first.empty()) v.first = Describe("crosses an observed wall", o);
     }
-    const Vec2 centre = GatewayPoint(knowledge, r, g);
-    if (!testing::ReachedThroughFreeSpace(knowledge, r, centre, kReachRadius)) {
+    // An undetermined gateway stands for both sides of its anchor.
+    const Vec2 along = 0.3 * UnitVector(g.psi + std::numbers::pi / 2);
+    const bool reached = g.p2 ? testing::ReachedThroughFreeSpace(knowledge, r, GatewayPoint(knowledge, r, g), kReachRadius)
+                              : testing::ReachedThroughFreeSpace(knowledge, r, g.p1 + along, kReachRadius) ||
+                                    testing::ReachedThroughFreeSpace(knowledge, r, g.p1 - along, kReachRadius);
+    if (!reached) {
       ++v.unreached;
       if (v.first.empty()) v.first = Describe("not reached through free space (behind an observed wall)", o);
     }
