@@ -48,6 +48,15 @@ bool RegionPaths::Clear(const Vec2& a, const Vec2& b, const AosGateway* self) co
     if (CrossProperly({a, b}, {s.a, s.b}, o.corner_tolerance)) return false;
   for (const AosGateway& c : gateways_)
     if (&c != self && CrossProperly({a, b}, {c.p1, c.FarEnd(o.robot_width)}, o.corner_tolerance)) return false;
+  // Nor through a corner on the way (within edge_on_tolerance): touching a
+  // corner is not crossing any of the walls and gateways that meet there,
+  // so a line through one would slip out of the region (from an end
+  // corner of a stub, through the junction's inner corner, on to the next
+  // arm's mouth).
+  for (const AosSegment& s : scene_.segments())
+    for (const Vec2& e : {s.a, s.b})
+      if ((e - a).norm() > o.corner_tolerance && (e - b).norm() > o.corner_tolerance && DistanceToSegment(e, {a, b}) < o.edge_on_tolerance)
+        return false;
   return true;
 }
 

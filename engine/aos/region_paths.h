@@ -55,7 +55,8 @@ class RegionPaths {
   // along a spoke or does not leave c into free space.
   int Sector(const Corner& c, const Vec2& d) const;
   // True when the segment a -> b properly crosses no wall and no gateway
-  // other than `self`.
+  // other than `self`, and passes through no wall endpoint (within
+  // edge_on_tolerance) on the way.
   bool Clear(const Vec2& a, const Vec2& b, const AosGateway* self) const;
   void Expand();
 

@@ -53,5 +53,21 @@ TEST(AosRegionPaths, KeepRobotRegionKeepsTheGatewayRoundTheCorner) {
   EXPECT_NEAR(gateways[0].p1.y(), 3, 1e-12);
 }
 
+// The main job's kind of leak, found at 2000 cases of AosProperty (an L's
+// stub seen from its dead end): a line from a corner of the region through
+// the reflex corner, where the walls and the mouth only touch it, on into
+// the arm beyond the mouth. A line through a corner is no way round it.
+TEST(AosRegionPaths, NoTrajectoryPassesThroughACorner) {
+  const AosOptions o;
+  const Vec2 r(3, 0.5);
+  const AosScene scene(Room(), {r.x(), r.y(), 0}, o);
+  // The mouth hangs on the reflex corner (1, 1); beyond it, a gateway whose
+  // near point lies on the line from the corner (4, 0) through (1, 1).
+  const double y = 1.2 + o.reach_inset;
+  const std::vector<AosGateway> gateways = {MakeGateway({1, 1}, {0, 1}, r), MakeGateway({0, y}, {0.8, y}, r)};
+  RegionPaths paths(scene, gateways);
+  EXPECT_FALSE(paths.Reaches(gateways[1]));
+}
+
 }  // namespace
 }  // namespace hallway

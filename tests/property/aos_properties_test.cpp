@@ -176,8 +176,9 @@ void CheckRegions(const Case& c) {
       for (std::size_t j = 0; j < aos.opportunities.size(); ++j) {
         const Gateway& x = aos.opportunities[j].gateway;
         const Gateway& y = at_centre.opportunities[j].gateway;
-        RC_ASSERT((x.p1 - y.p1).norm() < 1e-9);
-        RC_ASSERT(x.p2.has_value() == y.p2.has_value());
+        if ((x.p1 - y.p1).norm() >= 1e-9 || x.p2.has_value() != y.p2.has_value())
+          RC_FAIL("inside the region, gateway " + std::to_string(j) + " differs from the one at the centre (" + Signature(aos) + ")\n" +
+                  Replay(at) + "\ncentre: " + Replay({centre.x(), centre.y(), 0}));
       }
     }
     // Just past each mouth, inside the arm: a different star.
