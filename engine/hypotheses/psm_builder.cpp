@@ -161,6 +161,39 @@ void Tidy(WallDraft* d, const PsmBuilderOptions& o) {
   d->pieces = std::move(out);
 }
 
+// Walls do not pass through each other. Where two pieces cross (each
+// beyond the other's line by more than kCrossing), the one whose part on the
+// other's back side is shorter pokes through (an overshoot of its evidence,
+// or a floor line running on under a wall): that part is cut off at the
+// crossing, where seeing it stopped (indefinite). Two walls' parts on each
+// other's back sides cannot both have been seen from free space.
+void CutCrossings(std::vector<WallDraft>* drafts) {
+  constexpr double kCrossing = 0.01;
+  for (std::size_t i = 0; i < drafts->size(); ++i) {
+    for (std::size_t j = i + 1; j < drafts->size(); ++j) {
+      WallDraft& a = (*drafts)[i];
+      WallDraft& b = (*drafts)[j];
+      const auto x = Intersect(a.cluster->line(), b.cluster->line());
+      if (!x) continue;
+      const double sa = a.cluster->Coordinate(*x), sb = b.cluster->Coordinate(*x);
+      for (Piece& pa : a.pieces) {
+        for (Piece& pb : b.pieces) {
+          if (!(sa > pa.lo.s + kCrossing && sa < pa.hi.s - kCrossing && sb > pb.lo.s + kCrossing && sb < pb.hi.s - kCrossing)) continue;
+          // Which end of each lies on the other's back side, and how far past the crossing.
+          const bool a_lo_behind = b.cluster->Distance(a.cluster->PointAt(pa.lo.s)) < 0;
+          const bool b_lo_behind = a.cluster->Distance(b.cluster->PointAt(pb.lo.s)) < 0;
+          const double over_a = a_lo_behind ? sa - pa.lo.s : pa.hi.s - sa;
+          const double over_b = b_lo_behind ? sb - pb.lo.s : pb.hi.s - sb;
+          if (over_a <= over_b)
+            (a_lo_behind ? pa.lo : pa.hi) = {sa, EndpointType::kIndefinite, false};
+          else
+            (b_lo_behind ? pb.lo : pb.hi) = {sb, EndpointType::kIndefinite, false};
+        }
+      }
+    }
+  }
+}
+
 Psm ToPsm(const std::vector<WallDraft>& drafts) {
   Psm psm;
   for (const WallDraft& d : drafts) {
@@ -218,6 +251,8 @@ Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, cons
     if (!d.pieces.empty()) drafts.push_back(std::move(d));
   }
   SnapCorners(&drafts, o);
+  for (WallDraft& d : drafts) Tidy(&d, o);
+  CutCrossings(&drafts);
   for (WallDraft& d : drafts) Tidy(&d, o);
   TypeFreeEnds(&drafts, o);
   Psm psm = ToPsm(drafts);

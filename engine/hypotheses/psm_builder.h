@@ -19,6 +19,8 @@
 //    edge, the range, a nearer wall in front).
 // Gaps in a wall's evidence narrower than opening_gap are bridged (a door's
 // dark foot, a missed detection); wider ones split the wall into segments.
+// Walls do not pass through each other: where two pieces cross, the one
+// with the shorter part on the other's back side is cut at the crossing.
 
 #include <string>
 #include <vector>

@@ -98,5 +98,25 @@ TEST(EnginePsmBuilder, AWallCutByTheImageBorderNearTheCornerMakesNoDihedral) {
   EXPECT_EQ(b, EndpointType::kIndefinite);
 }
 
+TEST(EnginePsmBuilder, AWallPokingThroughAnotherIsCutWhereTheyCross) {
+  // Wall A along y = 1 (free space below), x from 0 to 3; a line across
+  // the floor, B along x = 2 (going -y, free space at x < 2), from y = 1.3
+  // down to y = -1: B runs 0.3 m on behind A. Walls do not pass through
+  // each other, so B's 0.3 m beyond A is cut off at y = 1 (and A stays whole).
+  BoundaryMap map;
+  map.Add(0, Seen({0, 1}, {3, 1}, {0, 0}, false, false));
+  map.Add(1, Seen({2, 1.3}, {2, -1}, {0, 0}, false, false));
+  ASSERT_EQ(map.clusters().size(), 2u);
+  const Psm psm = BuildPsm(map, {map.clusters()[0].id, map.clusters()[1].id});
+  ASSERT_EQ(psm.walls.size(), 2u);
+  ASSERT_EQ(psm.walls[0].segments.size(), 1u);
+  ASSERT_EQ(psm.walls[1].segments.size(), 1u);
+  EXPECT_NEAR(psm.walls[0].segments[0].first.p.x(), 0.0, 1e-6);
+  EXPECT_NEAR(psm.walls[0].segments[0].second.p.x(), 3.0, 1e-6);
+  EXPECT_NEAR(psm.walls[1].segments[0].first.p.y(), 1.0, 1e-6);
+  EXPECT_EQ(psm.walls[1].segments[0].first.type, EndpointType::kIndefinite);
+  EXPECT_NEAR(psm.walls[1].segments[0].second.p.y(), -1.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace hallway
