@@ -311,6 +311,9 @@ bool HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m,
     if (in.length() > 2 * options_.seen_through_margin)
       pieces.push_back({m.PointAt(in.lo + options_.seen_through_margin), m.PointAt(in.hi - options_.seen_through_margin)});
   if (pieces.empty()) return false;
+  // The box of the pieces: a sighting whose sight lines' box misses it crosses none.
+  Vec2 lo = pieces.front().a, hi = pieces.front().a;
+  for (const Segment2& piece : pieces) lo = lo.cwiseMin(piece.a).cwiseMin(piece.b), hi = hi.cwiseMax(piece.a).cwiseMax(piece.b);
   const double evidence = Evidence(m.id);
   int through = 0;
   for (int id : walls) {
@@ -319,6 +322,8 @@ bool HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m,
     // weigh alike, the nearer stays (the hidden test's tie goes to it).
     if (!w || w->id == m.id || !(Evidence(id) > evidence)) continue;
     for (const Sighting& s : w->sightings) {
+      const Vec2 s_lo = s.camera.cwiseMin(s.seen.a).cwiseMin(s.seen.b), s_hi = s.camera.cwiseMax(s.seen.a).cwiseMax(s.seen.b);
+      if ((s_lo.array() > hi.array()).any() || (lo.array() > s_hi.array()).any()) continue;
       // The sight lines to the middle and both ends of what was seen.
       bool crossed = false;
       for (const Vec2& target : {s.point, s.seen.a, s.seen.b}) {
@@ -327,6 +332,7 @@ bool HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m,
         if (dist < 1e-6) continue;
         for (const Segment2& piece : pieces)
           if (const auto t = RaySegmentHit(s.camera, ray / dist, piece); t && *t < dist - options_.occlusion_margin) crossed = true;
+        if (crossed) break;
       }
       if (crossed && ++through >= options_.seen_through_sightings) return true;
     }
