@@ -39,8 +39,15 @@ struct BoundaryOptions {
   double max_range = 10.0;
   // Shortest map segment (m) kept as a candidate.
   double min_map_length = 0.15;
-  // An end within this many pixels (at 965 wide) of the image border is cut by it.
-  double border_margin_px = 8.0;
+  // An end within this many pixels (at 965 wide) of the image border is cut
+  // by it. LSD stops a line that leaves the image well short of the border
+  // (its gradients need neighbours, and the line's last pixels fall below
+  // its density threshold), so a tight margin takes border cuts for ends
+  // seen inside the image, which then make occluding ends and corners that
+  // were never seen. Measured over the defaults and the development sweep
+  // (6,472 frames), 8 / 20 / 40 / 80: PSM 21.2 / 23.7 / 24.8 / 23.9%, AOS
+  // 65.3 / 72.9 / 76.5 / 73.1%.
+  double border_margin_px = 40.0;
   bool IsValid(std::string* why) const;
 };
 
