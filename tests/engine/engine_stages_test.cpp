@@ -85,6 +85,46 @@ TEST(EngineStages, BoundaryCandidatesAtGroundWallEdgesLieOnTruthWalls) {
   EXPECT_GE(on_wall, on_edge - 1) << on_wall << " of " << on_edge << " ground-wall candidates within 5 cm of a truth wall";
 }
 
+// LSD stops a line that leaves the image short of the border (2 to 54 px
+// at 482 wide on these frames). An end it stopped within the border margin,
+// on a ground-wall edge that runs on to the border, was cut by the border,
+// not seen inside the image: it must not be marked inside (it would make an
+// occluding end or a corner never seen). The edge "runs on" when the
+// labels along the line's extension show a wall just above and the ground
+// just below at every column up to the border. With the old 8 px margin
+// all 4 such ends on these frames were marked inside.
+TEST(EngineStages, BoundaryEndsStoppedShortOfTheImageBorderAreCutByIt) {
+  const testing::RenderedRun run = testing::RenderDefaultWorld("T", 40, 12, 1);
+  const double margin = BoundaryOptions{}.border_margin_px * run.K.width / 965.0;
+  int border_runs = 0, marked_inside = 0;
+  for (const auto& f : run.frames) {
+    const FrameBoundaries b = ExtractBoundaries(DetectLineSegments(Gray(f.frame.image)), run.K, f.frame.T_world_camera);
+    for (const BoundaryCandidate& c : b.candidates) {
+      for (int end = 0; end < 2; ++end) {
+        const Vec2 p = end == 0 ? c.image.a : c.image.b, q = end == 0 ? c.image.b : c.image.a;
+        const Vec2 dir = (p - q).normalized();
+        if (std::abs(dir.x()) < 0.5) continue;  // follow mostly horizontal lines to the left or right border
+        bool runs_on = true;
+        int steps = 0;
+        for (Vec2 x = p + dir; x.x() >= 1 && x.x() < run.K.width - 1; x += dir, ++steps) {
+          const int col = static_cast<int>(x.x()), row = static_cast<int>(x.y());
+          if (row < 3 || row + 3 >= run.K.height) break;
+          const int above = f.images.labels.at<std::uint16_t>(row - 3, col), below = f.images.labels.at<std::uint16_t>(row + 3, col);
+          if (above < 100 || below != 1) {
+            runs_on = false;
+            break;
+          }
+        }
+        if (!runs_on || steps == 0 || steps > margin - 2) continue;
+        ++border_runs;
+        marked_inside += c.end_inside[end];
+      }
+    }
+  }
+  ASSERT_GE(border_runs, 3);
+  EXPECT_EQ(marked_inside, 0) << marked_inside << " of " << border_runs << " ends stopped within the margin marked inside";
+}
+
 TEST(EngineStages, TrackLikelihoodPrefersTheTruthToLessOrMovedWalls) {
   const testing::RenderedRun run = testing::RenderDefaultWorld("T", 30, 5, 1);
   PointTracker tracker;
