@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "engine/geometry/psm_ray_caster.h"
+#include "engine/hypotheses/alternative_cache.h"
 
 namespace hallway {
 
@@ -203,7 +204,8 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
   }
   // 2. Slots from the eligible clusters, and what the others hide.
   Regroup(map, camera_now);
-  FindHidden(map);
+  AlternativeCache cache(map, builder_, K, pairs, likelihood_);
+  FindHidden(map, cache);
   // 3. Each near slot's alternatives against the MAP of the other near ones.
   if (!pairs.pairs.empty()) {
     const std::vector<int> picks = NearPicks();
@@ -229,39 +231,37 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
     for (std::size_t i = 0; i < slots_.size(); ++i) {
       const Slot& slot = slots_[i];
       if (!slot.near) continue;
-      std::vector<Segment2> extents;
-      for (std::size_t k = 0; k < slot.members.size(); ++k) {
-        const LineCluster* m = slot.members[k];
-        if (slot.member_near[k]) extents.push_back({m->PointAt(m->support.front().lo - pad), m->PointAt(m->support.back().hi + pad)});
-      }
-      // The tracks whose map ray (up to where it meets the ground) crosses a member.
-      TrackPairs relevant;
-      relevant.frame_before = pairs.frame_before;
-      relevant.T_world_before = pairs.T_world_before;
-      relevant.T_world_now = pairs.T_world_now;
-      for (std::size_t k = 0; k < pairs.pairs.size(); ++k) {
-        if (!rays[k]) continue;
-        bool crosses = false;
-        for (const Segment2& s : extents)
-          if (const auto t = RaySegmentHit(camera, rays[k]->dir, s); t && *t <= rays[k]->reach) crosses = true;
-        if (crosses) relevant.pairs.push_back(pairs.pairs[k]);
-      }
-      if (relevant.pairs.empty()) continue;
-      std::vector<int> alt = picks;
-      alt[i] = -1;
-      const double none = TrackLogLikelihood(BuildPsm(map, WallsOf(alt), builder_), K, relevant, likelihood_);
+      // Each near member's tracks: those whose map ray (up to where it
+      // meets the ground) crosses it. Only they can tell it from no wall.
+      std::vector<std::size_t> members;
+      std::vector<std::vector<std::size_t>> relevant;
       for (std::size_t k = 0; k < slot.members.size(); ++k) {
         if (!slot.member_near[k]) continue;
-        alt[i] = static_cast<int>(k);
-        const double with = TrackLogLikelihood(BuildPsm(map, WallsOf(alt), builder_), K, relevant, likelihood_);
-        evidence_[slot.members[k]->id] += likelihood_.tempering * (with - none);
+        const LineCluster* m = slot.members[k];
+        const Segment2 extent{m->PointAt(m->support.front().lo - pad), m->PointAt(m->support.back().hi + pad)};
+        std::vector<std::size_t> crossing;
+        for (std::size_t t = 0; t < pairs.pairs.size(); ++t)
+          if (rays[t])
+            if (const auto hit = RaySegmentHit(camera, rays[t]->dir, extent); hit && *hit <= rays[t]->reach) crossing.push_back(t);
+        if (crossing.empty()) continue;
+        members.push_back(k);
+        relevant.push_back(std::move(crossing));
+      }
+      if (members.empty()) continue;
+      std::vector<int> alt = picks;
+      alt[i] = -1;
+      const std::vector<int> none = WallsOf(alt);
+      for (std::size_t j = 0; j < members.size(); ++j) {
+        alt[i] = static_cast<int>(members[j]);
+        const double with = cache.LogLikelihood(WallsOf(alt), relevant[j]);
+        evidence_[slot.members[members[j]]->id] += likelihood_.tempering * (with - cache.LogLikelihood(none, relevant[j]));
       }
     }
   }
-  Report(map);
+  Report(cache);
 }
 
-void HypothesisFilter::FindHidden(const BoundaryMap& map) {
+void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cache) {
   // Near members are tested again; the others keep their last verdict.
   std::vector<int> kept;
   for (const Slot& slot : slots_)
@@ -276,8 +276,8 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map) {
     std::vector<int> others = picks;
     others[i] = -1;
     const std::vector<int> context_walls = WallsOf(others);
-    const Psm context = BuildPsm(map, context_walls, builder_);
-    const PsmRayCaster caster(context);
+    const Psm& context = cache.PsmOf(context_walls);
+    const PsmRayCaster& caster = cache.CasterOf(context_walls);
     for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
       const LineCluster* m = slots_[i].members[k];
       if (!slots_[i].member_near[k] || m->sightings.empty()) continue;
@@ -340,7 +340,7 @@ bool HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m,
   return false;
 }
 
-void HypothesisFilter::Report(const BoundaryMap& map) {
+void HypothesisFilter::Report(AlternativeCache& cache) {
   const std::vector<int> picks = Picks();
   auto score = [&](const std::vector<int>& p) {
     double s = 0;
@@ -376,7 +376,7 @@ void HypothesisFilter::Report(const BoundaryMap& map) {
     if (static_cast<int>(hypotheses_.size()) >= options_.reported_hypotheses) break;
     hypotheses_.push_back(h);
   }
-  best_psm_ = BuildPsm(map, hypotheses_.front().walls, builder_);
+  best_psm_ = cache.PsmOf(hypotheses_.front().walls);
 }
 
 std::vector<ClusterVerdict> HypothesisFilter::Explain() const {

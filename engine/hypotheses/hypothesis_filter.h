@@ -17,8 +17,10 @@
 //                                         - log p(tracks | slot = none, rest = MAP)],
 // the coordinate-wise (Gibbs-like) update of each slot's choice in the
 // context of the maximum a posteriori choice of the others. Only tracks whose
-// map ray crosses the slot can tell its alternatives apart, so only those are
-// weighed (engine/hypotheses/track_likelihood.h). log posterior of a
+// map ray crosses a member (up to where the ray meets the ground, and
+// corner_snap beyond the member's ends, where its corners move its
+// neighbours' ends) can tell it from no wall, so A_c sums over those alone
+// (engine/hypotheses/track_likelihood.h). log posterior of a
 // hypothesis = sum over its picks of (prior + A). Nothing is pruned: every
 // alternative keeps its evidence, so an opening far ahead that shows no
 // parallax yet is never lost; the summary reports the best few joint
@@ -47,6 +49,8 @@
 #include "engine/hypotheses/track_likelihood.h"
 
 namespace hallway {
+
+class AlternativeCache;
 
 struct FilterOptions {
   // A cluster may be picked as a wall once seen in this many frames over
@@ -167,9 +171,10 @@ class HypothesisFilter {
   std::vector<int> WallsOf(const std::vector<int>& picks) const;
   // Marks the members of near slots hidden behind other near walls of the
   // MAP, or seen through: crossed by the sight lines to them.
-  void FindHidden(const BoundaryMap& map);
+  void FindHidden(const BoundaryMap& map, AlternativeCache& cache);
   bool SeenThrough(const BoundaryMap& map, const LineCluster& member, const std::vector<int>& walls) const;
-  void Report(const BoundaryMap& map);
+  // The MAP and its rivals, and the MAP's PSM.
+  void Report(AlternativeCache& cache);
 
   FilterOptions options_;
   PsmBuilderOptions builder_;

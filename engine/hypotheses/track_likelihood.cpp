@@ -4,7 +4,6 @@
 #include <numbers>
 
 #include "engine/geometry/back_projection.h"
-#include "engine/geometry/psm_ray_caster.h"
 
 namespace hallway {
 
@@ -41,29 +40,29 @@ TrackPairs PairTracks(const std::vector<Track>& tracks, const std::deque<std::pa
   return out;
 }
 
+TrackScorer::TrackScorer(const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& o)
+    : K_(K), T_world_before_(pairs.T_world_before), T_now_world_(pairs.T_world_now.inverse()) {
+  sigma_ = o.sigma_px * K.width / 965.0;
+  outlier_ = (1.0 - o.inlier_weight) / (static_cast<double>(K.width) * K.height);
+  norm_ = o.inlier_weight / (2.0 * std::numbers::pi * sigma_ * sigma_);
+  log_outlier_ = std::log(outlier_);
+}
+
+double TrackScorer::LogLikelihood(const PsmRayCaster& caster, const TrackPair& p) const {
+  const PixelSurface s = caster.SurfaceAt(K_, T_world_before_, p.uv_before);
+  if (s.kind == PixelSurface::Kind::kNothing) return log_outlier_;
+  const auto predicted = ProjectWorld(K_, T_now_world_, s.p_world);
+  if (!predicted) return log_outlier_;
+  const double e2 = (*predicted - p.uv_now).squaredNorm();
+  return std::log(norm_ * std::exp(-0.5 * e2 / (sigma_ * sigma_)) + outlier_);
+}
+
 std::vector<double> TrackLogLikelihoods(const Psm& psm, const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& o) {
   const PsmRayCaster caster(psm);
-  const double sigma = o.sigma_px * K.width / 965.0;
-  const double outlier = (1.0 - o.inlier_weight) / (static_cast<double>(K.width) * K.height);
-  const double norm = o.inlier_weight / (2.0 * std::numbers::pi * sigma * sigma);
-  const double log_outlier = std::log(outlier);
-  const Isometry3 T_now_world = pairs.T_world_now.inverse();
+  const TrackScorer scorer(K, pairs, o);
   std::vector<double> out;
   out.reserve(pairs.pairs.size());
-  for (const TrackPair& p : pairs.pairs) {
-    const PixelSurface s = caster.SurfaceAt(K, pairs.T_world_before, p.uv_before);
-    if (s.kind == PixelSurface::Kind::kNothing) {
-      out.push_back(log_outlier);
-      continue;
-    }
-    const auto predicted = ProjectWorld(K, T_now_world, s.p_world);
-    if (!predicted) {
-      out.push_back(log_outlier);
-      continue;
-    }
-    const double e2 = (*predicted - p.uv_now).squaredNorm();
-    out.push_back(std::log(norm * std::exp(-0.5 * e2 / (sigma * sigma)) + outlier));
-  }
+  for (const TrackPair& p : pairs.pairs) out.push_back(scorer.LogLikelihood(caster, p));
   return out;
 }
 

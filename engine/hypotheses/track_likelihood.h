@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/geometry/camera.h"
+#include "engine/geometry/psm_ray_caster.h"
 #include "engine/model/psm.h"
 #include "engine/vision/point_tracker.h"
 
@@ -68,6 +69,24 @@ struct TrackPairs {
 // before, with the camera poses of both frames from `poses` (frame, pose;
 // no pairs when the earlier pose is not there).
 TrackPairs PairTracks(const std::vector<Track>& tracks, const std::deque<std::pair<int, Isometry3>>& poses, int frame, int gap);
+
+// The mixture above for one frame's pairs: scores a pair under a PSM (its
+// caster), so that a caller weighing many PSMs on overlapping subsets of the
+// pairs can score each pair under each PSM once.
+class TrackScorer {
+ public:
+  TrackScorer(const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& options);
+  double LogLikelihood(const PsmRayCaster& caster, const TrackPair& pair) const;
+
+ private:
+  PinholeIntrinsics K_;
+  Isometry3 T_world_before_;
+  Isometry3 T_now_world_;
+  double sigma_ = 1.0;
+  double norm_ = 1.0;
+  double outlier_ = 0.0;
+  double log_outlier_ = 0.0;
+};
 
 // The summed log-likelihood of the pairs under `psm` (before tempering).
 double TrackLogLikelihood(const Psm& psm, const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& options);
