@@ -75,6 +75,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "occlusion_margin", o.filter.occlusion_margin);
   v("filter", "seen_through_sightings", o.filter.seen_through_sightings);
   v("filter", "seen_through_margin", o.filter.seen_through_margin);
+  v("filter", "seen_through_width", o.filter.seen_through_width);
+  v("filter", "seen_through_fraction", o.filter.seen_through_fraction);
   v("filter", "context_radius", o.filter.context_radius);
   v("filter", "reported_hypotheses", o.filter.reported_hypotheses);
   kAosOptionFields(o.aos, [&](const char* key, auto& value) { v("aos", key, value); });

@@ -3,12 +3,12 @@
 namespace hallway {
 
 AlternativeCache::AlternativeCache(const BoundaryMap& map, const PsmBuilderOptions& builder, const PinholeIntrinsics& K,
-                                   const TrackPairs& pairs, const LikelihoodOptions& likelihood)
-    : map_(map), builder_(builder), pairs_(pairs), scorer_(K, pairs, likelihood) {}
+                                   const TrackPairs& pairs, const LikelihoodOptions& likelihood, const Refutations& refuted)
+    : map_(map), builder_(builder), pairs_(pairs), scorer_(K, pairs, likelihood), refuted_(refuted) {}
 
 AlternativeCache::Entry& AlternativeCache::Get(const std::vector<int>& walls) {
   auto it = entries_.find(walls);
-  if (it == entries_.end()) it = entries_.emplace(walls, Entry(BuildPsm(map_, walls, builder_))).first;
+  if (it == entries_.end()) it = entries_.emplace(walls, Entry(BuildPsm(map_, walls, builder_, refuted_))).first;
   return it->second;
 }
 

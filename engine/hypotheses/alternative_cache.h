@@ -23,11 +23,12 @@ namespace hallway {
 
 class AlternativeCache {
  public:
-  // `map` and `pairs` must outlive the cache (one filter step).
+  // `map`, `pairs` and `refuted` must outlive the cache (one filter step),
+  // and `refuted` must not change once a PSM is built.
   AlternativeCache(const BoundaryMap& map, const PsmBuilderOptions& builder, const PinholeIntrinsics& K, const TrackPairs& pairs,
-                   const LikelihoodOptions& likelihood);
+                   const LikelihoodOptions& likelihood, const Refutations& refuted);
 
-  // BuildPsm(map, walls) (walls: cluster ids, sorted) and its caster.
+  // BuildPsm(map, walls, builder, refuted) (walls: cluster ids, sorted) and its caster.
   const Psm& PsmOf(const std::vector<int>& walls) { return Get(walls).psm; }
   const PsmRayCaster& CasterOf(const std::vector<int>& walls) { return Get(walls).caster; }
   // The summed log-likelihood under BuildPsm(map, walls) of pairs.pairs[i]
@@ -50,6 +51,7 @@ class AlternativeCache {
   PsmBuilderOptions builder_;
   const TrackPairs& pairs_;
   TrackScorer scorer_;
+  const Refutations& refuted_;
   std::map<std::vector<int>, Entry> entries_;
 };
 

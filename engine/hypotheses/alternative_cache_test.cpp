@@ -55,7 +55,8 @@ TEST(EngineAlternativeCache, BuildsEachWallSetOnceAndScoresAsAFreshScoreWould) {
   ASSERT_EQ(ids.size(), 2u);
   const PinholeIntrinsics K;
   const LikelihoodOptions likelihood;
-  AlternativeCache cache(scene.map, {}, K, scene.pairs, likelihood);
+  const Refutations none;
+  AlternativeCache cache(scene.map, {}, K, scene.pairs, likelihood, none);
   // Every other pair, then all of them, under the near wall alone and both.
   std::vector<std::size_t> odd, all;
   TrackPairs odd_pairs = scene.pairs;

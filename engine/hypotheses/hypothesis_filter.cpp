@@ -27,6 +27,8 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!(context_radius > 0)) return fail("filter.context_radius must be > 0");
   if (seen_through_sightings < 0) return fail("filter.seen_through_sightings must be >= 0");
   if (!(seen_through_margin >= 0 && std::isfinite(seen_through_margin))) return fail("filter.seen_through_margin must be >= 0");
+  if (!(seen_through_width > 0 && std::isfinite(seen_through_width))) return fail("filter.seen_through_width must be > 0");
+  if (!(seen_through_fraction >= 0 && seen_through_fraction <= 1)) return fail("filter.seen_through_fraction must be in [0, 1]");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
 }
@@ -204,7 +206,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
   }
   // 2. Slots from the eligible clusters, and what the others hide.
   Regroup(map, camera_now);
-  AlternativeCache cache(map, builder_, K, pairs, likelihood_);
+  AlternativeCache cache(map, builder_, K, pairs, likelihood_, refuted_);
   FindHidden(map, cache);
   // 3. Each near slot's alternatives against the MAP of the other near ones.
   if (!pairs.pairs.empty()) {
@@ -264,24 +266,56 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
 void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cache) {
   // Near members are tested again; the others keep their last verdict.
   std::vector<int> kept;
+  Refutations kept_refuted;
   for (const Slot& slot : slots_)
-    for (std::size_t k = 0; k < slot.members.size(); ++k)
-      if (!slot.member_near[k] && Hidden(*slot.members[k])) kept.push_back(slot.members[k]->id);
+    for (std::size_t k = 0; k < slot.members.size(); ++k) {
+      if (slot.member_near[k]) continue;
+      const int id = slot.members[k]->id;
+      if (Hidden(*slot.members[k])) kept.push_back(id);
+      if (const auto it = refuted_.find(id); it != refuted_.end()) kept_refuted.emplace(id, it->second);
+    }
   std::sort(kept.begin(), kept.end());
   hidden_ = std::move(kept);
+  refuted_ = std::move(kept_refuted);
   const std::vector<int> picks = NearPicks();
+  // The near MAP without each slot: what could hide its members, or be seen past them.
+  std::vector<std::vector<int>> context_walls(slots_.size());
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     if (!slots_[i].near) continue;
-    // The near MAP without this slot: what could hide its members.
     std::vector<int> others = picks;
     others[i] = -1;
-    const std::vector<int> context_walls = WallsOf(others);
-    const Psm& context = cache.PsmOf(context_walls);
-    const PsmRayCaster& caster = cache.CasterOf(context_walls);
+    context_walls[i] = WallsOf(others);
+  }
+  // 1. What was seen through, before any PSM is built (they leave it out).
+  std::vector<int> seen_through;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (!slots_[i].near) continue;
     for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
       const LineCluster* m = slots_[i].members[k];
       if (!slots_[i].member_near[k] || m->sightings.empty()) continue;
-      if (SeenThrough(map, *m, context_walls)) {
+      std::vector<Interval> cut = SeenThrough(map, *m, context_walls[i]);
+      if (cut.empty()) continue;
+      double left = 0;
+      for (const Interval& in : m->support) {
+        double covered = 0;
+        for (const Interval& c : cut) covered += std::max(0.0, std::min(in.hi, c.hi) - std::max(in.lo, c.lo));
+        left += in.length() - covered;
+      }
+      if (left < options_.min_cluster_length || left < (1.0 - options_.seen_through_fraction) * m->supported_length())
+        seen_through.push_back(m->id);
+      else
+        refuted_.emplace(m->id, std::move(cut));
+    }
+  }
+  // 2. What the near MAP of the others hides.
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (!slots_[i].near) continue;
+    const Psm& context = cache.PsmOf(context_walls[i]);
+    const PsmRayCaster& caster = cache.CasterOf(context_walls[i]);
+    for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
+      const LineCluster* m = slots_[i].members[k];
+      if (!slots_[i].member_near[k] || m->sightings.empty()) continue;
+      if (std::find(seen_through.begin(), seen_through.end(), m->id) != seen_through.end()) {
         hidden_.push_back(m->id);
         continue;
       }
@@ -303,41 +337,56 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
   std::sort(hidden_.begin(), hidden_.end());
 }
 
-bool HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m, const std::vector<int>& walls) const {
-  if (options_.seen_through_sightings <= 0) return false;
+std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m, const std::vector<int>& walls) const {
+  if (options_.seen_through_sightings <= 0) return {};
   // m's evidence, less a margin at each end (a far wall seen past m's end).
   std::vector<Segment2> pieces;
   for (const Interval& in : m.support)
     if (in.length() > 2 * options_.seen_through_margin)
       pieces.push_back({m.PointAt(in.lo + options_.seen_through_margin), m.PointAt(in.hi - options_.seen_through_margin)});
-  if (pieces.empty()) return false;
+  if (pieces.empty()) return {};
   // The box of the pieces: a sighting whose sight lines' box misses it crosses none.
   Vec2 lo = pieces.front().a, hi = pieces.front().a;
   for (const Segment2& piece : pieces) lo = lo.cwiseMin(piece.a).cwiseMin(piece.b), hi = hi.cwiseMax(piece.a).cwiseMax(piece.b);
   const double evidence = Evidence(m.id);
-  int through = 0;
+  // Where sight lines crossed m's evidence (along m), and by which sighting.
+  std::vector<std::pair<double, int>> crossings;
+  int sighting = 0;
   for (int id : walls) {
     const LineCluster* w = map.Find(id);
     // Strictly more: between a wall and a line behind it that the tracks
     // weigh alike, the nearer stays (the hidden test's tie goes to it).
     if (!w || w->id == m.id || !(Evidence(id) > evidence)) continue;
     for (const Sighting& s : w->sightings) {
+      ++sighting;
       const Vec2 s_lo = s.camera.cwiseMin(s.seen.a).cwiseMin(s.seen.b), s_hi = s.camera.cwiseMax(s.seen.a).cwiseMax(s.seen.b);
       if ((s_lo.array() > hi.array()).any() || (lo.array() > s_hi.array()).any()) continue;
       // The sight lines to the middle and both ends of what was seen.
-      bool crossed = false;
       for (const Vec2& target : {s.point, s.seen.a, s.seen.b}) {
         const Vec2 ray = target - s.camera;
         const double dist = ray.norm();
         if (dist < 1e-6) continue;
         for (const Segment2& piece : pieces)
-          if (const auto t = RaySegmentHit(s.camera, ray / dist, piece); t && *t < dist - options_.occlusion_margin) crossed = true;
-        if (crossed) break;
+          if (const auto t = RaySegmentHit(s.camera, ray / dist, piece); t && *t < dist - options_.occlusion_margin)
+            crossings.emplace_back(m.Coordinate(s.camera + *t * ray / dist), sighting);
       }
-      if (crossed && ++through >= options_.seen_through_sightings) return true;
     }
   }
-  return false;
+  std::sort(crossings.begin(), crossings.end());
+  // Stretches of crossings, each kept when enough sightings crossed it.
+  const double w = options_.seen_through_width;
+  std::vector<Interval> out;
+  for (std::size_t a = 0; a < crossings.size();) {
+    std::size_t b = a + 1;
+    while (b < crossings.size() && crossings[b].first - crossings[b - 1].first <= 2 * w) ++b;
+    std::vector<int> by;
+    for (std::size_t k = a; k < b; ++k) by.push_back(crossings[k].second);
+    std::sort(by.begin(), by.end());
+    if (std::unique(by.begin(), by.end()) - by.begin() >= options_.seen_through_sightings)
+      out.push_back({crossings[a].first - w, crossings[b - 1].first + w});
+    a = b;
+  }
+  return out;
 }
 
 void HypothesisFilter::Report(AlternativeCache& cache) {
@@ -405,7 +454,7 @@ Psm HypothesisFilter::HypothesisSet(const BoundaryMap& map) const {
   for (const Slot& s : slots_)
     for (std::size_t k = 0; k < s.members.size(); ++k)
       if (s.member_near[k] && Pickable(*s.members[k]))
-        for (Wall& w : BuildPsm(map, {s.members[k]->id}, builder_).walls) set.walls.push_back(std::move(w));
+        for (Wall& w : BuildPsm(map, {s.members[k]->id}, builder_, refuted_).walls) set.walls.push_back(std::move(w));
   std::sort(set.walls.begin(), set.walls.end(), [](const Wall& a, const Wall& b) { return a.id < b.id; });
   return set;
 }

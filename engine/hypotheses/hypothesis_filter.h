@@ -83,13 +83,28 @@ struct FilterOptions {
   // behind another MAP wall by more than occlusion_margin (m).
   double hidden_fraction = 0.5;
   double occlusion_margin = 0.15;
-  // A member is seen through when this many sightings of other MAP walls
-  // with more evidence than it were made along rays that cross its evidence
-  // (less seen_through_margin, m, at each end) more than occlusion_margin
-  // before they reached what they saw: a wall there would have hidden them.
-  // 0 turns the test off.
+  // Evidence is seen through where sightings of other MAP walls with more
+  // evidence than the member were made along rays that cross it (less
+  // seen_through_margin, m, at each end of its evidence) more than
+  // occlusion_margin before they reached what they saw: a wall there would
+  // have hidden them. Crossings within 2 seen_through_width (m) of each
+  // other form one stretch, which reaches seen_through_width past its
+  // outer crossings; a stretch that at least seen_through_sightings
+  // sightings crossed is no wall. A member with at least
+  // seen_through_fraction of its evidence seen through, or less than
+  // min_cluster_length left, is no wall at all (a floor line); otherwise
+  // its walls are built without those stretches (a floor joint across an
+  // opening that continues a wall's foot leaves the opening open). Over
+  // the defaults and the development sweep (6,472 frames), against
+  // rejecting a member at any 2 crossing sightings (PSM 24.8%, AOS 76.4%):
+  // fraction 0.1 / 0.2 / 0.3 / 0.5 gave PSM 24.8 / 24.8 / 24.3 / 23.5%,
+  // AOS 77.0 / 77.7 / 76.8 / 75.3%; with the 1 m left alone 23.1% / 73.6%
+  // (patchy crossings left floor lines standing). 0 sightings turn the
+  // test off.
   int seen_through_sightings = 2;
   double seen_through_margin = 0.1;
+  double seen_through_width = 0.4;
+  double seen_through_fraction = 0.2;
   // Only clusters with evidence within context_radius (m) of the camera are
   // weighed and tested for being hidden, against the MAP walls of the
   // slots near it; a cluster farther away keeps its evidence and its hidden
@@ -172,7 +187,8 @@ class HypothesisFilter {
   // Marks the members of near slots hidden behind other near walls of the
   // MAP, or seen through: crossed by the sight lines to them.
   void FindHidden(const BoundaryMap& map, AlternativeCache& cache);
-  bool SeenThrough(const BoundaryMap& map, const LineCluster& member, const std::vector<int>& walls) const;
+  // The stretches of the member's evidence seen through past `walls` (sorted, disjoint).
+  std::vector<Interval> SeenThrough(const BoundaryMap& map, const LineCluster& member, const std::vector<int>& walls) const;
   // The MAP and its rivals, and the MAP's PSM.
   void Report(AlternativeCache& cache);
 
@@ -182,6 +198,7 @@ class HypothesisFilter {
   std::map<int, double> evidence_;  // cluster id -> A_c
   std::vector<Slot> slots_;
   std::vector<int> hidden_;  // cluster ids hidden (as last tested), sorted
+  Refutations refuted_;      // evidence seen through (as last tested), by cluster id
   std::vector<Hypothesis> hypotheses_;
   Psm best_psm_;
 };

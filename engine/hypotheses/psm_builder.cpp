@@ -72,9 +72,25 @@ double SightedEnd(const LineCluster& c, double s, bool second, const PsmBuilderO
   return agree >= 2 && 2 * agree >= near.size() && hi - lo >= o.end_parallax ? median : s;
 }
 
-std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o) {
+// `from` less `cut` (both sorted, disjoint).
+std::vector<Interval> Subtract(const std::vector<Interval>& from, const std::vector<Interval>& cut) {
+  std::vector<Interval> out;
+  for (Interval in : from) {
+    for (const Interval& c : cut) {
+      if (c.hi <= in.lo || c.lo >= in.hi) continue;
+      if (c.lo > in.lo) out.push_back({in.lo, c.lo});
+      in.lo = c.hi;
+      if (in.lo >= in.hi) break;
+    }
+    if (in.lo < in.hi) out.push_back(in);
+  }
+  return out;
+}
+
+std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o, const Refutations& refuted) {
   std::vector<Interval> joined;
   for (const Interval& in : c.support) AddInterval(&joined, in, o.opening_gap);
+  if (const auto it = refuted.find(c.id); it != refuted.end()) joined = Subtract(joined, it->second);
   std::vector<Piece> out;
   for (Interval in : joined) {
     in = {SightedEnd(c, in.lo, false, o), SightedEnd(c, in.hi, true, o)};
@@ -242,12 +258,12 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
 
 }  // namespace
 
-Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& o) {
+Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& o, const Refutations& refuted) {
   std::vector<WallDraft> drafts;
   for (int id : wall_clusters) {
     const LineCluster* c = map.Find(id);
     if (!c) continue;
-    WallDraft d{c, Pieces(*c, o)};
+    WallDraft d{c, Pieces(*c, o, refuted)};
     if (!d.pieces.empty()) drafts.push_back(std::move(d));
   }
   SnapCorners(&drafts, o);

@@ -21,7 +21,11 @@
 // dark foot, a missed detection); wider ones split the wall into segments.
 // Walls do not pass through each other: where two pieces cross, the one
 // with the shorter part on the other's back side is cut at the crossing.
+// Evidence the filter found seen through (sight lines to walls beyond
+// crossed it: a floor line across an opening that continues a wall's foot)
+// is cut out of a wall, after the bridging, so an opening stays open.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -64,9 +68,14 @@ struct PsmBuilderOptions {
   bool IsValid(std::string* why) const;
 };
 
-// The PSM of the walls `wall_clusters` (cluster ids) of `map`. Wall ids are
-// the cluster ids, so a wall keeps its id from frame to frame. The result
-// passes ValidatePsm.
-Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& options = {});
+// Stretches of a cluster's evidence (along its line, sorted, disjoint) that
+// are no wall, by cluster id.
+using Refutations = std::map<int, std::vector<Interval>>;
+
+// The PSM of the walls `wall_clusters` (cluster ids) of `map`, less the
+// `refuted` stretches. Wall ids are the cluster ids, so a wall keeps its id
+// from frame to frame. The result passes ValidatePsm.
+Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& options = {},
+             const Refutations& refuted = {});
 
 }  // namespace hallway

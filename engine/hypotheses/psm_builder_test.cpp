@@ -118,5 +118,28 @@ TEST(EnginePsmBuilder, AWallPokingThroughAnotherIsCutWhereTheyCross) {
   EXPECT_NEAR(psm.walls[1].segments[0].second.p.y(), -1.0, 1e-6);
 }
 
+TEST(EnginePsmBuilder, EvidenceSeenThroughIsCutOutOfTheWallEvenWhereAGapWouldBeBridged) {
+  // A wall's foot along y = 1 from x = 0 to 4, continued by a floor joint
+  // across an opening at x in [1.8, 2.4] (narrower than opening_gap, so a
+  // gap there would be bridged): the filter found that stretch seen through.
+  BoundaryMap map;
+  map.Add(0, Seen({0, 1}, {4, 1}, {0, 0}, false, false));
+  ASSERT_EQ(map.clusters().size(), 1u);
+  const LineCluster& c = map.clusters().front();
+  const double s0 = c.Coordinate({1.8, 1}), s1 = c.Coordinate({2.4, 1});
+  const Refutations refuted{{c.id, {{std::min(s0, s1), std::max(s0, s1)}}}};
+  ASSERT_EQ(BuildPsm(map, {c.id}).walls.front().segments.size(), 1u);
+  const Psm psm = BuildPsm(map, {c.id}, {}, refuted);
+  ASSERT_EQ(psm.walls.size(), 1u);
+  ASSERT_EQ(psm.walls[0].segments.size(), 2u);
+  std::vector<double> xs;
+  for (const WallSegment& s : psm.walls[0].segments) xs.push_back(s.first.p.x()), xs.push_back(s.second.p.x());
+  std::sort(xs.begin(), xs.end());
+  EXPECT_NEAR(xs[0], 0.0, 1e-6);
+  EXPECT_NEAR(xs[1], 1.8, 1e-6);
+  EXPECT_NEAR(xs[2], 2.4, 1e-6);
+  EXPECT_NEAR(xs[3], 4.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace hallway
