@@ -194,6 +194,29 @@ TEST(AosExtract, MouthsEndingOnEitherWallOfATipAreTwoGaps) {
   }
 }
 
+// Rare network seed 810432514436, the T at node 3: a 4.49 m corridor ends
+// in a short stub (a dead end), and beside the stub a 1.36 m slot leaves it,
+// its walls 1.1 deg off perpendicular. The slot's cross-section from the
+// block's corner passes 2.7 cm beside the slot's outer corner and runs on
+// along the stub to its end wall; the one from the outer corner ends on the
+// block's wall 3 cm from that corner. The two lie across each other (one
+// passage cut twice), though the way between their near ends runs round
+// the block's corner: the longer one hid the stub's mouth. (World
+// coordinates of the generated truth, the far ends cut off.)
+TEST(AosExtract, TwoCutsOfOneSlotBesideAStubAreOneGap) {
+  const Vec2 block{7.4104483463684225, 3.5466060754985382}, outer{8.431608058543492, 4.447922831043245};
+  const Vec2 end_r{10.199844513267442, 6.00863965663461}, end_l{7.228870439720138, 9.374647235168608};
+  const Vec2 along{0.7497309480948213, 0.661742778932147}, slot{0.6763152356933239, -0.7366123145651883};
+  const Vec2 back = block - 8 * along;
+  const Psm t = PsmFromPolygon({block, block + 6 * slot, outer + 6 * slot, outer, end_r, end_l, back + (end_l - end_r), back});
+  const Aos aos = Extract(t, {6.4394584365400211, 5.6748138861655057, 0});
+  EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kObserved, OT::kObserved, OT::kUnnavigable})) << DumpJson(ToJson(aos));
+  ASSERT_EQ(aos.opportunities.size(), 4u);
+  EXPECT_NEAR(aos.opportunities[2].gateway.psi, 0.7231409223068423, 1e-6);  // the stub's mouth, along the corridor
+  EXPECT_EQ(aos.paths, 2);
+  EXPECT_TRUE(SamePath(aos, 0, 2));
+}
+
 // A stem 36 - 39 deg off the main corridor (rare T seed 1743): its opening
 // along the main wall and its cross-section travel more than
 // similar_gateway_angle apart, yet they cut one passage (the triangle

@@ -19,9 +19,10 @@ std::optional<std::pair<Vec2, Vec2>> OtherEnds(const AosScene& scene, const AosG
 
 // True when the nearest ends of two determined gateways lie on walls and
 // the way from one to the other runs behind the wall it leaves (within
-// corner_tolerance): a wall stands between them, so they are two gaps side
-// by side (the mouths of two acute arms, each anchored at its outer corner,
-// ending on either wall of the tip between the arms).
+// corner_tolerance): a wall stands between them, so when they lie side by
+// side (SideBySide) they are two gaps (the mouths of two acute arms, each
+// anchored at its outer corner, ending on either wall of the tip between
+// the arms).
 bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
   const double tol = scene.options().corner_tolerance;
   const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
@@ -35,6 +36,20 @@ bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b
     if (DistanceToSegment(y, {s.a, s.b}) < tol && (x - y).dot(s.n) < -tol) return true;
   }
   return false;
+}
+
+// True when the two determined gateways lie side by side: neither's centre
+// projects onto the other's span (between its ends), so no trajectory
+// across one runs on across the other. Otherwise one lies across the
+// other's way: one passage cut twice (two cross-sections of a slot, one
+// from each corner, the one from the inner corner running on past the
+// slot's outer corner along a stub, rare network seed 810432514436).
+bool SideBySide(const AosGateway& a, const AosGateway& b) {
+  const auto within = [](const AosGateway& x, const Vec2& q) {
+    const double t = (q - x.p1).dot(x.g);
+    return t > 0 && t < x.length;
+  };
+  return !within(a, b.Centre(0)) && !within(b, a.Centre(0));
 }
 
 }  // namespace
@@ -53,7 +68,7 @@ bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
       // cross-section are more than similar_gateway_angle apart).
       return scene.OnOneSegment(others->first, others->second);
     }
-    if (WallBetween(scene, a, b)) return false;
+    if (SideBySide(a, b) && WallBetween(scene, a, b)) return false;
   }
   if (cos_ab < scene.cos_similar()) return false;
   return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;
