@@ -19,8 +19,8 @@ std::optional<std::pair<Vec2, Vec2>> OtherEnds(const AosScene& scene, const AosG
 
 // True when the nearest ends of two determined gateways lie on walls and
 // the way from one to the other runs behind the wall it leaves (within
-// corner_tolerance): a wall stands between them, so when they lie side by
-// side (SideBySide) they are two gaps (the mouths of two acute arms, each
+// corner_tolerance): a wall stands between them, so unless one runs along
+// the other (OneAlongTheOther) they are two gaps (the mouths of two acute arms, each
 // anchored at its outer corner, ending on either wall of the tip between
 // the arms).
 bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
@@ -38,18 +38,18 @@ bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b
   return false;
 }
 
-// True when the two determined gateways lie side by side: neither's centre
-// projects onto the other's span (between its ends), so no trajectory
-// across one runs on across the other. Otherwise one lies across the
-// other's way: one passage cut twice (two cross-sections of a slot, one
-// from each corner, the one from the inner corner running on past the
-// slot's outer corner along a stub, rare network seed 810432514436).
-bool SideBySide(const AosGateway& a, const AosGateway& b) {
-  const auto within = [](const AosGateway& x, const Vec2& q) {
-    const double t = (q - x.p1).dot(x.g);
-    return t > 0 && t < x.length;
+// True when both ends of one of two determined gateways lie within
+// similar_gateway_offset of the other: one runs along the other, the same
+// passage cut twice however their near ends lie (a slot's cross-sections
+// from its two corners, 1.1 deg apart and 2.7 cm from each other, the one
+// from the inner corner running on past the outer corner along a stub:
+// rare network seed 810432514436). Ends too similar, in the seed's words.
+bool OneAlongTheOther(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  const double offset = scene.options().similar_gateway_offset;
+  const auto along = [offset](const AosGateway& x, const AosGateway& y) {
+    return DistanceToSegment(x.p1, {y.p1, y.p2}) <= offset && DistanceToSegment(x.p2, {y.p1, y.p2}) <= offset;
   };
-  return !within(a, b.Centre(0)) && !within(b, a.Centre(0));
+  return along(a, b) || along(b, a);
 }
 
 }  // namespace
@@ -68,7 +68,7 @@ bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
       // cross-section are more than similar_gateway_angle apart).
       return scene.OnOneSegment(others->first, others->second);
     }
-    if (SideBySide(a, b) && WallBetween(scene, a, b)) return false;
+    if (!OneAlongTheOther(scene, a, b) && WallBetween(scene, a, b)) return false;
   }
   if (cos_ab < scene.cos_similar()) return false;
   return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;
