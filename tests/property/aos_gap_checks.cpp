@@ -6,6 +6,7 @@
 
 #include "engine/geometry/line2.h"
 #include "tests/testing/free_space_reach.h"
+#include "tests/testing/invariants.h"
 
 namespace hallway::aos_testing {
 namespace {
@@ -13,7 +14,6 @@ namespace {
 constexpr double kTol = 1e-4;  // the AOS corner tolerance: touching at a corner is not crossing
 constexpr double kSameAngle = std::numbers::pi / 180.0;
 constexpr double kSameGap = 0.5;
-constexpr double kSideBySideDepth = 1.0;  // m beyond the gateways
 constexpr double kReachRadius = 12.0;     // m: the corners a trajectory may bend at (field 4 m + longest gateway 8 m)
 
 bool Navigable(const Opportunity& o) { return o.type != OpportunityType::kUnnavigable; }
@@ -29,25 +29,6 @@ double GapDistance(const Gateway& a, const Gateway& b) {
   const Vec2 a2 = a.p2.value_or(a.p1), b2 = b.p2.value_or(b.p1);
   return std::min({DistanceToSegment(a.p1, {b.p1, b2}), DistanceToSegment(a2, {b.p1, b2}), DistanceToSegment(b.p1, {a.p1, a2}),
                    DistanceToSegment(b2, {a.p1, a2})});
-}
-
-// The point that stands for an opportunity's gateway: its centre, or just
-// past p1 on the side that is not behind a wall (an undetermined gateway
-// runs perpendicular to psi).
-Vec2 GatewayPoint(const Psm& knowledge, const Vec2& r, const Gateway& g) {
-  if (g.p2) return 0.5 * (g.p1 + *g.p2);
-  const Vec2 along = UnitVector(g.psi + std::numbers::pi / 2);
-  const Vec2 c1 = g.p1 + 0.3 * along, c2 = g.p1 - 0.3 * along;
-  return CrossesAWall(knowledge, r, c1) ? c2 : c1;
-}
-
-// Two openings side by side that point the same way: an observed wall
-// separates the ways beyond them (the line joining the two points
-// kSideBySideDepth ahead of each gateway crosses a wall).
-bool SideBySide(const Psm& knowledge, const Vec2& r, const Opportunity& a, const Opportunity& b) {
-  const Vec2 pa = GatewayPoint(knowledge, r, a.gateway) + kSideBySideDepth * UnitVector(a.gateway.psi);
-  const Vec2 pb = GatewayPoint(knowledge, r, b.gateway) + kSideBySideDepth * UnitVector(b.gateway.psi);
-  return CrossesAWall(knowledge, pa, pb);
 }
 
 std::string Describe(const char* what, const Opportunity& o) {
@@ -83,7 +64,7 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
     }
     // An undetermined gateway stands for both sides of its anchor.
     const Vec2 along = 0.3 * UnitVector(g.psi + std::numbers::pi / 2);
-    const bool reached = g.p2 ? testing::ReachedThroughFreeSpace(knowledge, r, GatewayPoint(knowledge, r, g), kReachRadius)
+    const bool reached = g.p2 ? testing::ReachedThroughFreeSpace(knowledge, r, testing::GatewayPoint(knowledge, r, g), kReachRadius)
                               : testing::ReachedThroughFreeSpace(knowledge, r, g.p1 + along, kReachRadius) ||
                                     testing::ReachedThroughFreeSpace(knowledge, r, g.p1 - along, kReachRadius);
     if (!reached) {
@@ -94,7 +75,7 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
       const Opportunity& p = ops[j];
       if (!Navigable(p) || p.path == o.path) continue;
       if (std::abs(WrapAngle(p.gateway.psi - g.psi)) >= kSameAngle) continue;
-      if (SideBySide(knowledge, r, o, p)) continue;
+      if (testing::WaysSeparatedByAWall(knowledge, r, g, p.gateway)) continue;
       ++v.same_direction;
       if (v.first_same.empty()) v.first_same = Describe("same direction", o) + " / " + Describe("and", p);
       if (GapDistance(g, p.gateway) <= kSameGap) {

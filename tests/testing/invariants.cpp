@@ -33,7 +33,31 @@ const Endpoint* EndpointAt(const Psm& psm, const Vec2& p, double tol, std::optio
   return nullptr;
 }
 
+constexpr double kCornerTolerance = 1e-4;  // the AOS corner tolerance: touching at a corner is not crossing
+constexpr double kUndeterminedPoint = 0.3;  // m from p1 along an undetermined gateway
+constexpr double kWaysDepth = 1.0;          // m beyond the gateways
+
+bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
+  for (const Wall& w : psm.walls)
+    for (const WallSegment& s : w.segments)
+      if (CrossProperly({p, q}, s.segment(), kCornerTolerance)) return true;
+  return false;
+}
+
 }  // namespace
+
+Vec2 GatewayPoint(const Psm& knowledge, const Vec2& r, const Gateway& g) {
+  if (g.p2) return 0.5 * (g.p1 + *g.p2);
+  const Vec2 along = UnitVector(g.psi + std::numbers::pi / 2);
+  const Vec2 c1 = g.p1 + kUndeterminedPoint * along, c2 = g.p1 - kUndeterminedPoint * along;
+  return CrossesAWall(knowledge, r, c1) ? c2 : c1;
+}
+
+bool WaysSeparatedByAWall(const Psm& knowledge, const Vec2& r, const Gateway& a, const Gateway& b) {
+  const Vec2 pa = GatewayPoint(knowledge, r, a) + kWaysDepth * UnitVector(a.psi);
+  const Vec2 pb = GatewayPoint(knowledge, r, b) + kWaysDepth * UnitVector(b.psi);
+  return CrossesAWall(knowledge, pa, pb);
+}
 
 std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot, const Aos& aos, const AosOptions& options) {
   std::vector<Violation> out;
@@ -85,7 +109,10 @@ std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot
   // opposite).
   // Parallel gateways at least a robot's width apart are distinct ways
   // (two side branches of one corridor), so "twice" also needs the two
-  // gateways within options.robot_width of each other.
+  // gateways within options.robot_width of each other, and no observed wall
+  // between the ways beyond them (WaysSeparatedByAWall: two beginnings on
+  // either side of a 0.56 m block cut by the edge of what is seen, rare
+  // network seed 31165384).
   auto gateway_distance = [](const Gateway& a, const Gateway& b) {
     const Segment2 sa{a.p1, a.p2.value_or(a.p1)}, sb{b.p1, b.p2.value_or(b.p1)};
     return std::min({DistanceToSegment(sa.a, sb), DistanceToSegment(sa.b, sb), DistanceToSegment(sb.a, sa), DistanceToSegment(sb.b, sa)});
@@ -94,7 +121,8 @@ std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot
     for (std::size_t j = i + 1; j < ops.size(); ++j)
       if (ops[i].type == ops[j].type && ops[i].path != ops[j].path &&
           std::abs(std::remainder(ops[i].gateway.psi - ops[j].gateway.psi, 2 * std::numbers::pi)) < 0.05 &&
-          gateway_distance(ops[i].gateway, ops[j].gateway) < options.robot_width)
+          gateway_distance(ops[i].gateway, ops[j].gateway) < options.robot_width &&
+          !WaysSeparatedByAWall(psm, r, ops[i].gateway, ops[j].gateway))
       {
         std::string all;
         for (std::size_t k = 0; k < ops.size(); ++k) all += "\n  " + Describe(ops[k], k) + " path " + std::to_string(ops[k].path);

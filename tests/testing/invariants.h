@@ -28,4 +28,16 @@ std::vector<Violation> PsmViolations(const Psm& psm);
 // listed at ExpectAosInvariants (tests/testing/aos_checks.h). Empty when all hold.
 std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot, const Aos& aos, const AosOptions& options = {});
 
+// The point that stands for a gateway seen from r: its centre, or for an
+// undetermined gateway the point 0.3 m from p1 along it on the side that the
+// sight line from r reaches without crossing a wall of `knowledge`.
+Vec2 GatewayPoint(const Psm& knowledge, const Vec2& r, const Gateway& g);
+
+// True when two gateways that point the same way lead into ways that an
+// observed wall separates: the line joining the points 1 m beyond each
+// (GatewayPoint + 1 m along psi) crosses a wall of `knowledge`. Two
+// openings side by side, not one way found twice (two beginnings on either
+// side of a thin block, the block's walls cut by the edge of what is seen).
+bool WaysSeparatedByAWall(const Psm& knowledge, const Vec2& r, const Gateway& a, const Gateway& b);
+
 }  // namespace hallway::testing
