@@ -26,7 +26,11 @@ AosScene::AosScene(const Psm& psm, const Pose2& robot, const AosOptions& options
   cos_similar_ = std::cos(o_.similar_gateway_angle);
 }
 
-bool AosScene::FreeDirection(const Vec2& p, const Vec2& d) const {
+bool AosScene::FreeDirection(const Vec2& p, const Vec2& d) const { return LeavesIntoFreeSpace(p, d, cos_along_); }
+
+bool AosScene::FreeSector(const Vec2& p, const Vec2& d) const { return LeavesIntoFreeSpace(p, d, 1.0); }
+
+bool AosScene::LeavesIntoFreeSpace(const Vec2& p, const Vec2& d, double cos_along) const {
   const double tol = o_.corner_tolerance;
   int count = 0;
   double best_delta = 10.0;
@@ -37,7 +41,7 @@ bool AosScene::FreeDirection(const Vec2& p, const Vec2& d) const {
       const Vec2& q = end == 0 ? s.a : s.b;
       if (std::abs(q.x() - p.x()) > tol || std::abs(q.y() - p.y()) > tol) continue;
       const Vec2 e = end == 0 ? s.u : Vec2(-s.u);
-      if (e.dot(d) > cos_along_) return false;  // runs along this segment (within perpendicular_tolerance)
+      if (e.dot(d) > cos_along) return false;  // runs along this segment (within the tolerance)
       ++count;
       single_n = s.n;
       // CCW angle from e to d in (0, 2 pi); the smallest names the sector.

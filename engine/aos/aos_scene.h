@@ -57,6 +57,10 @@ class AosScene {
   // corner_tolerance), and not along one of them (within
   // perpendicular_tolerance).
   bool FreeDirection(const Vec2& p, const Vec2& d) const;
+  // The same without the tolerance: d leaves p into a free sector however
+  // close it runs to a wall there (a trajectory along a wall on its free
+  // side, step 6; a gateway that close to a wall runs along it).
+  bool FreeSector(const Vec2& p, const Vec2& d) const;
 
   // The first wall the ray p + t d (t > 0, d unit) meets, classified for a
   // gateway: an end within corner_tolerance of the ray's line is met there,
@@ -90,6 +94,8 @@ class AosScene {
   double cos_similar() const { return cos_similar_; }
 
  private:
+  bool LeavesIntoFreeSpace(const Vec2& p, const Vec2& d, double cos_along) const;
+
   const AosOptions& o_;
   Vec2 r_;
   double heading_;

@@ -32,7 +32,7 @@ void AddSpokes(const Vec2& p, const Vec2& a, const Vec2& b, double tol, std::vec
 RegionPaths::RegionPaths(const AosScene& scene, const std::vector<AosGateway>& gateways) : scene_(scene), gateways_(gateways) {}
 
 int RegionPaths::Sector(const Corner& c, const Vec2& d) const {
-  if (!scene_.FreeDirection(c.p, d.normalized())) return -1;
+  if (!scene_.FreeSector(c.p, d.normalized())) return -1;
   const double a = AngleOf(d);
   for (double s : c.spokes)
     if (std::abs(std::remainder(a - s, 2 * std::numbers::pi)) < kSpokeAngle) return -1;

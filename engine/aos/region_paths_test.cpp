@@ -31,6 +31,24 @@ TEST(AosRegionPaths, AGatewayRoundACornerIsReachedOneBehindItOrAWallIsNot) {
   EXPECT_FALSE(paths.Reaches(gateways[2]));
 }
 
+// A robot 1 cm from the wall y = 1 sees the corner (1, 1) 0.16 deg off that
+// wall: a trajectory along a wall on its free side still leaves the corner
+// into free space (rare Y seed 258445801: the centroid of a Y lies 1.1 cm
+// from a narrow arm's wall, 1.4 deg off it seen from the tip, and the next
+// arm's mouth round the tip was dropped). A gateway direction that close to
+// a wall runs along it; a trajectory does not.
+TEST(AosRegionPaths, ATrajectoryAlongAWallStillGoesRoundItsCorner) {
+  const AosOptions o;
+  // The room's lower arm runs on to x = 8, so that (1, 1) is the only
+  // corner in the field from which the far arm is seen.
+  const Vec2 r(4.5, 0.99);
+  const AosScene scene(testing::PsmFromPolygon({{0, 0}, {8, 0}, {8, 1}, {1, 1}, {1, 4}, {0, 4}}), {r.x(), r.y(), 0}, o);
+  const std::vector<AosGateway> gateways = {MakeGateway({0, 1.8}, {1, 1.8}, r)};
+  EXPECT_FALSE(RobotSees(scene, gateways, gateways[0].Centre(o.robot_width), &gateways[0]));
+  RegionPaths paths(scene, gateways);
+  EXPECT_TRUE(paths.Reaches(gateways[0]));
+}
+
 TEST(AosRegionPaths, AGatewayHangingOnTheCornerSplitsItsFreeSpace) {
   const AosOptions o;
   const Vec2 r(3, 0.5);
