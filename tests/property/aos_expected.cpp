@@ -239,10 +239,19 @@ std::optional<ExpectedStar> ExpectedCorridorStar(const LayoutGraph& graph, int e
     if (graph.nodes[k].id == e.b) ib = static_cast<int>(k);
   }
   if (ia < 0 || ib < 0) return std::nullopt;
+  // Where the plain stretch begins: past the arm's mouth and past every
+  // corner of the junction's region (a tip between two narrow arms can lie
+  // beyond a much wider arm's mouth line, inside that arm: rare Y seeds
+  // 21893493733 and 86737435, a 4.5 m arm beside two 1 m arms, whose tip
+  // splits the way back into two exits).
   auto mouth = [&](int node, int other) {
     if (graph.nodes[node].kind == NodeKind::kDeadEnd) return 0.0;
     for (const Arm& a : Arms(graph, node))
-      if (a.edge == edge_index && a.other == other) return a.mouth;
+      if (a.edge == edge_index && a.other == other) {
+        double far = a.mouth;
+        for (const Vec2& q : JunctionPolygon(graph, node)) far = std::max(far, (q - graph.nodes[node].p).dot(a.u));
+        return far;
+      }
     return 0.0;
   };
   const Vec2 pa = graph.nodes[ia].p, pb = graph.nodes[ib].p;

@@ -18,7 +18,8 @@
 //    one path: a place, the end of a path. None when that point is not at
 //    least 0.2 m past the far junction's mouth (a stub shorter than its
 //    half width: the point is in the junction).
-//  - In the middle of a corridor whose plain stretch is longer than
+//  - In the middle of a corridor whose plain stretch (from beyond the
+//    mouths and every corner of the junctions at its ends) is longer than
 //    2 R + 2 m: two exiting opportunities on one path (on a path).
 
 #include <optional>
