@@ -64,8 +64,12 @@ AosGateway UnnavigableOpposite(const AosScene& scene, const AosGateway& lone) {
   u.has_p2 = false;
   u.length = 0;
   const Vec2 from = lone.Centre(o.robot_width);
-  double t = scene.FirstWall(from, u.psi_v);
-  if (!(t <= 2 * o.field_radius + o.max_gateway_length)) t = 2 * (from - scene.robot()).dot(lone.psi_v);
+  // The first wall within the range a path through the field can reach
+  // (across the field and one gateway more), else the range's end: from
+  // the lone gateway alone, so the same wherever in its region the robot
+  // stands.
+  const double range = 2 * o.field_radius + o.max_gateway_length;
+  const double t = std::min(scene.FirstWall(from, u.psi_v), range);
   u.p1 = from + t * u.psi_v;
   u.g = Perp(u.psi_v);
   return u;

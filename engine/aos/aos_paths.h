@@ -27,10 +27,14 @@ PathCandidates FindPathCandidates(const AosScene& scene, const std::vector<AosGa
 // number of paths.
 int MatchPaths(const PathCandidates& candidates, std::vector<AosGateway>& gateways);
 
-// The unnavigable opposite of a lone gateway: psi + pi, its gateway the
-// point where the line from the lone gateway's centre along -psi meets the
-// first wall (or that centre mirrored across the robot when no wall is
-// near), p2 undetermined, on the lone gateway's path.
+// The unnavigable opposite of a lone gateway: psi + pi, on the lone
+// gateway's path, p2 undetermined; its gateway a marker point, where the
+// line from the lone gateway's centre along -psi meets the first wall
+// within 2 field_radius + max_gateway_length, or that far along the line
+// when no wall is met (the obstacle is beyond what the field can say). The
+// marker depends on the lone gateway alone, never on where the robot stands
+// in its region (docs/aos.md, step 8). Scoring compares type, psi and
+// pairing, not the marker.
 AosGateway UnnavigableOpposite(const AosScene& scene, const AosGateway& lone);
 
 // Appends the unnavigable opposite of every gateway alone on its path.

@@ -55,9 +55,15 @@ TEST(AosPaths, TheUnnavigableOppositeMeetsTheFirstWall) {
   EXPECT_FALSE(u.has_p2);
   EXPECT_NEAR((u.p1 - Vec2(0, 1)).norm(), 0, 1e-12);  // the far wall of the through corridor
   EXPECT_NEAR((u.psi_v - Vec2(0, 1)).norm(), 0, 1e-12);
-  // No wall near: the lone gateway's centre mirrored across the robot.
-  const AosGateway mirrored = UnnavigableOpposite(AosScene(Psm{}, {0, 0, 0}, o), stem);
-  EXPECT_NEAR((mirrored.p1 - Vec2(0, 1)).norm(), 0, 1e-12);
+  // No wall within 2 field radii + the longest gateway: the marker lies at
+  // that distance behind the lone gateway's centre (0, -1), wherever the
+  // robot stands in the region (it was the centre mirrored across the
+  // robot, and moved with it: a rare plus's region, RC seeds 5 - 7).
+  const double range = 2 * o.field_radius + o.max_gateway_length;
+  for (const Vec2 robot : {Vec2(0, 0), Vec2(0.4, 0.3), Vec2(-0.5, -0.2)}) {
+    const AosGateway far = UnnavigableOpposite(AosScene(Psm{}, {robot.x(), robot.y(), 0}, o), stem);
+    EXPECT_NEAR((far.p1 - Vec2(0, -1 + range)).norm(), 0, 1e-12) << robot.transpose();
+  }
 
   std::vector<AosGateway> mouths = TeeMouths();
   const int paths = MatchPaths(FindPathCandidates(scene, mouths), mouths);

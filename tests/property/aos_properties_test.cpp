@@ -292,12 +292,10 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
 
 // The same properties over the rare ranges (kRareRanges: acute and mixed-width
 // junctions, exact right angles at any rotation, jogs, connected turns). The
-// ones that hold there run by default; the DISABLED_ ones still fail on rare
-// layouts (issue 11, docs/aos.md "Known failures": an acute plus whose star
-// keeps its signature but not its gateways across its region, an acute stem
-// whose cut arm's frontier is merged with the stem's cross-section, a skew
-// plus whose cut arm moves the wide corridor's boundary) and are kept to be
-// run by hand:
+// ones that hold there run by default; the DISABLED_ one still fails on rare
+// layouts (issue 11, docs/aos.md "Known failures": an acute stem whose cut
+// arm's frontier is merged with the stem's cross-section, a skew plus whose
+// cut arm moves the wide corridor's boundary) and is kept to be run by hand:
 //   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests \
 //     --gtest_also_run_disabled_tests --gtest_filter='AosRareProperty.*'
 RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
@@ -309,7 +307,7 @@ RC_GTEST_PROP(AosRareProperty, SignatureMatchesTheGraphInEveryKind, ()) {
 RC_GTEST_PROP(AosRareProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ()) {
   ForEachWorld(CheckRigidMotionAndMirror, kRareRanges);
 }
-RC_GTEST_PROP(AosRareProperty, DISABLED_SameStarWithinAJunctionRegionAndADifferentOneAcrossItsBoundary, ()) {
+RC_GTEST_PROP(AosRareProperty, SameStarWithinAJunctionRegionAndADifferentOneAcrossItsBoundary, ()) {
   ForEachWorld(CheckRegions, kRareRanges);
 }
 RC_GTEST_PROP(AosRareProperty, DISABLED_CuttingAnArmMakesItsOpportunityPotential, ()) {
