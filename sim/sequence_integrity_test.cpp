@@ -14,6 +14,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/json_reader.h"
+#include "engine/model/model_json.h"
 #include "sim/png_writer.h"
 #include "sim/sequence_format.h"
 #include "sim/sequence_reader.h"
@@ -196,11 +197,14 @@ TEST_F(SimSequenceIntegrity, EveryTruthFileOfAWrittenSequenceReads) {
 }
 
 TEST_F(SimSequenceIntegrity, ATruthFileWhoseAosContradictsItsPsmIsRefused) {
-  Write(dir_, 6);
+  // 44 frames: the first 43 see one beginning from one region, so their
+  // stars are one star (the unnavigable marker no longer moves with the
+  // robot, docs/aos.md step 8), and frame 43 is the first whose star differs.
+  Write(dir_, 44);
   // The writer records each truth file's digest, which would refuse any
   // edit first; the star's own check is for a manifest without them.
   Json manifest = ReadJsonFile(dir_ / "manifest.json");
-  ASSERT_EQ(manifest.at("frame_digests").at("truth").size(), 6u);
+  ASSERT_EQ(manifest.at("frame_digests").at("truth").size(), 44u);
   manifest.erase("frame_digests");
   WriteJsonFile(dir_ / "manifest.json", manifest);
   const fs::path file = dir_ / "truth" / "000003.json";
@@ -215,9 +219,12 @@ TEST_F(SimSequenceIntegrity, ATruthFileWhoseAosContradictsItsPsmIsRefused) {
   EXPECT_NE(e.find("000003.json: its aos contradicts its psm: at the frame's pose (pose.txt), in the PSM's star, opportunity"), std::string::npos) << e;
   EXPECT_NE(e.find("has another gateway end p1"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
-  // The star of another frame.
+  // The star of another frame, one that differs (frame 0's is frame 3's
+  // star: the same region).
   doc = good;
-  doc["aos"] = ReadJsonFile(dir_ / "truth" / "000000.json").at("aos");
+  const Json first = ReadJsonFile(dir_ / "truth" / "000000.json");
+  EXPECT_TRUE(SameAos(AosFromJson(JsonReader(first.at("aos"), "aos")), AosFromJson(JsonReader(good.at("aos"), "aos"))));
+  doc["aos"] = ReadJsonFile(dir_ / "truth" / "000043.json").at("aos");
   ASSERT_NE(doc["aos"], good["aos"]);
   ForgeTruth(dir_, 3, doc);
   e = InputErrorOf([&] { SequenceReader::Open(dir_).ReadTruth(3); });
