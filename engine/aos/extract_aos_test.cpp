@@ -233,6 +233,30 @@ TEST(AosExtract, AcuteSkewStemIsCutOnceAcrossIt) {
   }
 }
 
+// A stem wider than the corridor it leaves, 30.3 deg off it (rare T seed
+// 28824: a 3.11 m stem off a 1.27 m corridor; rare T seed 4736589584 is the
+// same at 37 deg). The stem's opening along the main wall (6.2 m) and its
+// cross-section from the obtuse corner (3.11 m) share that corner, and
+// their other ends lie on the stem's other wall: the triangle between them
+// is walled on its third side, one passage cut twice, though they travel
+// 120 deg apart (more than similar_gateway_angle from opposite). Kept
+// apart, the triangle was a region of its own, and the corridor's two arms
+// lay beyond the opening: 2 observed on 2 paths instead of the T's 3
+// observed (eq. 6 does not pair the narrow through corridor beside so wide
+// a stem, as on the graph's mouths, so each has its unnavigable opposite).
+TEST(AosExtract, AWideSkewStemIsCutOnceAcrossIt) {
+  const double a = 30.3 * kPi / 180;
+  const Psm t = Junction({0, a, kPi}, {0.635, 1.556, 0.635});
+  // Points of the triangle from which every mouth corner lies in the field.
+  for (const Pose2 at : {Pose2{1.1, 1.2, 0}, Pose2{1.2, 1.0, 2}, Pose2{0.9, 1.4, -1}}) {
+    const Aos aos = Extract(t, at);
+    ExpectPsis(aos, {WrapAngle(a - kPi), 0, 0, a, kPi, kPi});
+    EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kUnnavigable, OT::kObserved, OT::kUnnavigable, OT::kObserved, OT::kObserved, OT::kUnnavigable}))
+        << DumpJson(ToJson(aos));
+    EXPECT_EQ(aos.paths, 3);
+  }
+}
+
 TEST(AosExtract, MiddleOfALongCorridorIsOnAPath) {
   const Pose2 at{0.0, 0.3, 0.0};
   const Aos aos = Extract(Corridor(), at);

@@ -122,7 +122,7 @@ void RemoveSimilarGateways(const AosScene& scene, std::vector<AosGateway>& gatew
       const AosGateway& b = gateways[j];
       const double cos_ab = a.psi_v.dot(b.psi_v);
       const bool same_way = SameGap(scene, a, b) || (cos_ab >= cos_similar && InSeries(scene, a, b)) ||
-                            (-cos_ab >= cos_similar && SpanOnePassage(scene, a, b));
+                            (cos_ab < 0 && SpanOnePassage(scene, a, b));
       if (!same_way) continue;
       if (Better(scene, a, b)) {
         dead[j] = 1;

@@ -39,8 +39,9 @@ bool SpanOnePassage(const AosScene& scene, const AosGateway& a, const AosGateway
 bool Better(const AosScene& scene, const AosGateway& a, const AosGateway& b);
 
 // Drops the worse of every pair that is one way found twice (SameGap, or
-// within the similar angle and InSeries, or within it of opposite and
-// SpanOnePassage), in order.
+// within the similar angle and InSeries, or travelling apart (more than 90
+// deg) and SpanOnePassage: the triangle between them is walled on its third
+// side), in order.
 void RemoveSimilarGateways(const AosScene& scene, std::vector<AosGateway>& gateways);
 
 // Drops every undetermined gateway of full knowledge whose ray reaches an
