@@ -19,9 +19,10 @@ std::optional<std::pair<Vec2, Vec2>> OtherEnds(const AosScene& scene, const AosG
 
 // True when the nearest ends of two determined gateways lie on walls and
 // the way from one to the other runs behind the wall it leaves (within
-// corner_tolerance): a wall stands between them, so they are two gaps side
-// by side (the mouths of two acute arms, each anchored at its outer corner,
-// ending on either wall of the tip between the arms).
+// corner_tolerance): a wall stands between them, so unless one runs along
+// the other (OneAlongTheOther) they are two gaps (the mouths of two acute arms, each
+// anchored at its outer corner, ending on either wall of the tip between
+// the arms).
 bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
   const double tol = scene.options().corner_tolerance;
   const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
@@ -35,6 +36,20 @@ bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b
     if (DistanceToSegment(y, {s.a, s.b}) < tol && (x - y).dot(s.n) < -tol) return true;
   }
   return false;
+}
+
+// True when both ends of one of two determined gateways lie within
+// similar_gateway_offset of the other: one runs along the other, the same
+// passage cut twice however their near ends lie (a slot's cross-sections
+// from its two corners, 1.1 deg apart and 2.7 cm from each other, the one
+// from the inner corner running on past the outer corner along a stub:
+// rare network seed 810432514436). Ends too similar, in the seed's words.
+bool OneAlongTheOther(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  const double offset = scene.options().similar_gateway_offset;
+  const auto along = [offset](const AosGateway& x, const AosGateway& y) {
+    return DistanceToSegment(x.p1, {y.p1, y.p2}) <= offset && DistanceToSegment(x.p2, {y.p1, y.p2}) <= offset;
+  };
+  return along(a, b) || along(b, a);
 }
 
 }  // namespace
@@ -53,7 +68,7 @@ bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
       // cross-section are more than similar_gateway_angle apart).
       return scene.OnOneSegment(others->first, others->second);
     }
-    if (WallBetween(scene, a, b)) return false;
+    if (!OneAlongTheOther(scene, a, b) && WallBetween(scene, a, b)) return false;
   }
   if (cos_ab < scene.cos_similar()) return false;
   return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;
@@ -107,7 +122,7 @@ void RemoveSimilarGateways(const AosScene& scene, std::vector<AosGateway>& gatew
       const AosGateway& b = gateways[j];
       const double cos_ab = a.psi_v.dot(b.psi_v);
       const bool same_way = SameGap(scene, a, b) || (cos_ab >= cos_similar && InSeries(scene, a, b)) ||
-                            (-cos_ab >= cos_similar && SpanOnePassage(scene, a, b));
+                            (cos_ab < 0 && SpanOnePassage(scene, a, b));
       if (!same_way) continue;
       if (Better(scene, a, b)) {
         dead[j] = 1;
