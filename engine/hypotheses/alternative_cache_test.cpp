@@ -2,19 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/hypotheses/boundary_test_scenes.h"
+
 #include <numbers>
 
 namespace hallway {
 namespace {
 
-// The boundary y = y from x = x0 to x1, seen from the origin (free space below).
-BoundaryCandidate Candidate(double y, double x0, double x1) {
-  BoundaryCandidate c;
-  c.map = {{x0, y}, {x1, y}};
-  c.range = y;
-  c.metres_per_pixel = 0.01;
-  return c;
-}
+using testing_scenes::Candidate;
 
 // A map of two walls ahead of a camera facing +y (the far one wider), and
 // the tracks of points on both walls and the ground over a 0.2 m step.

@@ -2,20 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/hypotheses/boundary_test_scenes.h"
+
 #include <algorithm>
 
 namespace hallway {
 namespace {
 
-// The boundary y = y from x = x0 to x1 seen from the camera at the origin
-// (free space below it).
-BoundaryCandidate Candidate(double y, double x0, double x1) {
-  BoundaryCandidate c;
-  c.map = {{x0, y}, {x1, y}};
-  c.range = y;
-  c.metres_per_pixel = 0.01;
-  return c;
-}
+using testing_scenes::Candidate;
 
 // The filter's verdict on the cluster at y after `frames` frames that see
 // the given boundaries from the origin, with no tracks (so every weighed
