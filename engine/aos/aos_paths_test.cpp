@@ -60,7 +60,7 @@ TEST(AosPaths, TheUnnavigableOppositeMeetsTheFirstWall) {
   // robot stands in the region (it was the centre mirrored across the
   // robot, and moved with it: a rare plus's region, RC seeds 5 - 7).
   const double range = 2 * o.field_radius + o.max_gateway_length;
-  for (const Vec2 robot : {Vec2(0, 0), Vec2(0.4, 0.3), Vec2(-0.5, -0.2)}) {
+  for (const Vec2& robot : {Vec2(0, 0), Vec2(0.4, 0.3), Vec2(-0.5, -0.2)}) {
     const AosGateway far = UnnavigableOpposite(AosScene(Psm{}, {robot.x(), robot.y(), 0}, o), stem);
     EXPECT_NEAR((far.p1 - Vec2(0, -1 + range)).norm(), 0, 1e-12) << robot.transpose();
   }
