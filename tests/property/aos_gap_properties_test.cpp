@@ -9,8 +9,9 @@
 // gives one opportunity (tests/property/aos_gap_checks.h).
 //
 // The default run is small; the sweep is sized by the environment:
-//   HALLWAY_SWEEP_WORLDS=10000 HALLWAY_SWEEP_SEQUENCES=100 \
+//   HALLWAY_SWEEP_WORLDS=10000 HALLWAY_SWEEP_SEQUENCES=100
 //     build/tests/hallway_property_tests --gtest_filter='AosGapSweep.*'
+// (one command line).
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -296,8 +296,9 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
 // layouts (issue 11, docs/aos.md "Known failures": an acute stem whose cut
 // arm's frontier is merged with the stem's cross-section, a skew plus whose
 // cut arm moves the wide corridor's boundary) and is kept to be run by hand:
-//   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests \
+//   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests
 //     --gtest_also_run_disabled_tests --gtest_filter='AosRareProperty.*'
+// (one command line).
 RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
   ForEachWorld(CheckInvariantsInFreeSpace, kRareRanges);
 }

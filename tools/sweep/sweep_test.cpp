@@ -157,7 +157,9 @@ TEST(SweepCase, TheEngineStageScoresEveryFrameAndFailsOnlyBelowAThreshold) {
   EXPECT_TRUE(r_above.first_failing_frame["engine"].contains("truth"));
   // Same input, same figures (the engine's time aside).
   for (const auto& [k, v] : r.figures) {
-    if (k.find("_ms") == std::string::npos) EXPECT_EQ(r_at.figures.at(k), v) << k;
+    if (k.find("_ms") == std::string::npos) {
+      EXPECT_EQ(r_at.figures.at(k), v) << k;
+    }
   }
   // An accuracy failure keeps its frames when shrunk: fewer frames would change what is measured.
   for (const ShrinkCandidate& k : ShrinkCandidates(above, r_above)) EXPECT_EQ(k.spec.trajectory.max_frames, above.trajectory.max_frames) << k.step;

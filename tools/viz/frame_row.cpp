@@ -42,8 +42,8 @@ std::vector<Projected> ProjectBoundaries(const Psm& psm, const PinholeIntrinsics
       const int id = psm.walls[k].id, wall = static_cast<int>(k);
       constexpr int kSteps = 64;
       std::vector<cv::Point> pts;
-      for (int k = 0; k <= kSteps; ++k) {
-        const Vec2 p = s.first.p + (s.second.p - s.first.p) * (static_cast<double>(k) / kSteps);
+      for (int step = 0; step <= kSteps; ++step) {
+        const Vec2 p = s.first.p + (s.second.p - s.first.p) * (static_cast<double>(step) / kSteps);
         if (auto uv = ProjectWorld(K, T_camera_world, Vec3(p.x(), p.y(), 0.0))) {
           pts.emplace_back(static_cast<int>(std::lround(uv->x() * scale)), static_cast<int>(std::lround(uv->y() * scale)));
         } else if (!pts.empty()) {
