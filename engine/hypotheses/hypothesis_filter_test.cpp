@@ -5,6 +5,7 @@
 #include "engine/hypotheses/boundary_test_scenes.h"
 
 #include <algorithm>
+#include <numbers>
 
 namespace hallway {
 namespace {
@@ -47,6 +48,64 @@ TEST(EngineHypothesisFilter, ALineSeenPastTheEndOfANearerWallStaysAWall) {
   const ClusterVerdict far = VerdictOn(3.0, {Candidate(1.0, 2, 3), Candidate(3.0, -1, 1)}, 8);
   EXPECT_FALSE(far.hidden);
   EXPECT_TRUE(far.picked);
+}
+
+// A wall's foot along y = 2 with an opening at |x| < 0.5 that a floor joint
+// crosses on the same line, so every frame sees one boundary from x = -3
+// to 3; a far wall along y = 4 seen through the opening. The camera drives
+// up the corridor's axis towards it; the tracks are points on both walls
+// and the floor, moved exactly as the camera moves. The sight lines to the
+// far wall cross the joint, so that stretch is no wall, but the rest of the
+// line (under a fifth of it is crossed) is: the wall is built with the
+// opening open. Rejecting the whole line at any 2 crossing sightings (the
+// rule before, seen_through_fraction 0) loses the wall.
+TEST(EngineHypothesisFilter, AFloorJointAcrossAnOpeningIsCutOutOfTheWallItContinues) {
+  const PinholeIntrinsics K;
+  const CameraMount mount;
+  BoundaryMap map;
+  HypothesisFilter filter;
+  auto pose = [&](int i) { return CameraPoseOnRobot({0, 0.05 * i, std::numbers::pi / 2}, mount); };
+  for (int i = 0; i < 12; ++i) {
+    FrameBoundaries f;
+    f.camera = pose(i).translation().head<2>();
+    BoundaryCandidate near = Candidate(2.0, -6.0, 6.0), far = Candidate(4.0, -1.0, 1.0);
+    near.range = 2.0 - f.camera.y(), far.range = 4.0 - f.camera.y();
+    f.candidates = {near, far};
+    const auto merges = map.Add(i, f);
+    TrackPairs pairs;
+    if (i >= 4) {
+      pairs.frame_before = i - 4;
+      pairs.T_world_before = pose(i - 4);
+      pairs.T_world_now = pose(i);
+      int id = 0;
+      auto track = [&](const Vec3& p) {
+        const auto before = K.Project(pairs.T_world_before.inverse() * p), now = K.Project(pairs.T_world_now.inverse() * p);
+        if (before && now && before->x() > 0 && before->x() < K.width && before->y() > 0 && before->y() < K.height)
+          pairs.pairs.push_back({*before, *now, id++});
+      };
+      for (double z = 0.1; z < 1.9; z += 0.3) {
+        for (double x = -2.8; x <= 2.8; x += 0.35)
+          if (std::abs(x) > 0.6) track({x, 2.0, z});  // the near wall, either side of the opening
+        for (double x = -0.9; x <= 0.9; x += 0.15) track({x, 4.0, z});  // the far wall
+      }
+      for (double y = 0.8; y < 3.9; y += 0.3)
+        for (double x = -0.4; x <= 0.4; x += 0.2) track({x, y, 0.0});  // the floor, through the opening
+    }
+    filter.Step(map, merges, K, pairs, f.camera);
+  }
+  const LineCluster* near = nullptr;
+  for (const LineCluster& c : map.clusters())
+    if (std::abs(std::abs(c.offset) - 2.0) < 0.05) near = &c;
+  ASSERT_NE(near, nullptr);
+  const Psm& psm = filter.BestPsm();
+  const Wall* wall = nullptr;
+  for (const Wall& w : psm.walls)
+    if (w.id == near->id) wall = &w;
+  ASSERT_NE(wall, nullptr) << "the wall either side of the opening stays";
+  ASSERT_EQ(wall->segments.size(), 2u) << "the joint across the opening is cut out";
+  for (const WallSegment& s : wall->segments)
+    for (const Vec2& p : {s.first.p, s.second.p}) EXPECT_GT(std::abs(p.x()), 0.2) << "no end inside the opening's middle";
+  EXPECT_EQ(psm.walls.size(), 2u) << "and the far wall is one";
 }
 
 }  // namespace
