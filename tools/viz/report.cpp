@@ -142,8 +142,12 @@ void WriteText(const fs::path& file, const std::string& text) {
 }  // namespace
 
 bool ReportOptions::IsValid(std::string* why) const {
-  if (gallery < 0 || gallery > 1000) return (why && (*why = "gallery: must be in [0, 1000]", true)), false;
-  if (row_height != 0 && (row_height < 64 || row_height > 4096)) return (why && (*why = "row_height: must be 0 or in [64, 4096]", true)), false;
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (gallery < 0 || gallery > 1000) return fail("gallery: must be in [0, 1000]");
+  if (row_height != 0 && (row_height < 64 || row_height > 4096)) return fail("row_height: must be 0 or in [64, 4096]");
   return true;
 }
 
