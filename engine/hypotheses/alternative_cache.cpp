@@ -14,17 +14,11 @@ AlternativeCache::Entry& AlternativeCache::Get(const std::vector<int>& walls) {
 
 double AlternativeCache::LogLikelihood(const std::vector<int>& walls, const std::vector<std::size_t>& indices) {
   Entry& e = Get(walls);
-  if (e.scores.empty()) {
-    e.scores.assign(pairs_.pairs.size(), 0.0);
-    e.scored.assign(pairs_.pairs.size(), false);
-  }
+  if (e.scores.empty()) e.scores.resize(pairs_.pairs.size());
   double sum = 0;
   for (std::size_t i : indices) {
-    if (!e.scored[i]) {
-      e.scores[i] = scorer_.LogLikelihood(e.caster, pairs_.pairs[i]);
-      e.scored[i] = true;
-    }
-    sum += e.scores[i];
+    if (!e.scores[i]) e.scores[i] = scorer_.LogLikelihood(e.caster, pairs_.pairs[i]);
+    sum += *e.scores[i];
   }
   return sum;
 }

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "engine/geometry/psm_ray_caster.h"
@@ -42,8 +43,7 @@ class AlternativeCache {
     explicit Entry(Psm p) : psm(std::move(p)), caster(psm) {}
     Psm psm;
     PsmRayCaster caster;
-    std::vector<double> scores;  // per pair; scored[i] says whether scores[i] holds it
-    std::vector<bool> scored;
+    std::vector<std::optional<double>> scores;  // per pair, once scored
   };
   Entry& Get(const std::vector<int>& walls);
 

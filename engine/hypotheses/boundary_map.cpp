@@ -49,6 +49,20 @@ void AddInterval(std::vector<Interval>* intervals, Interval in, double gap) {
   *intervals = std::move(out);
 }
 
+std::vector<Interval> Subtract(const std::vector<Interval>& from, const std::vector<Interval>& cut) {
+  std::vector<Interval> out;
+  for (Interval in : from) {
+    for (const Interval& c : cut) {
+      if (c.hi <= in.lo || c.lo >= in.hi) continue;
+      if (c.lo > in.lo) out.push_back({in.lo, c.lo});
+      in.lo = c.hi;
+      if (in.lo >= in.hi) break;
+    }
+    if (in.lo < in.hi) out.push_back(in);
+  }
+  return out;
+}
+
 BoundaryMap::BoundaryMap(const BoundaryMapOptions& options) : options_(options) {}
 
 const LineCluster* BoundaryMap::Find(int id) const {
@@ -106,7 +120,7 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   // (both have free space on the right), so a is its first end.
   if (cand.end_inside[0]) AddEnd(&c.ends, {sa, false, VerticalRisesAt(frame_evidence, cand.image.a, vertical_join), camera, frame});
   if (cand.end_inside[1]) AddEnd(&c.ends, {sb, true, VerticalRisesAt(frame_evidence, cand.image.b, vertical_join), camera, frame});
-  c.sightings.push_back({camera, cand.map.midpoint(), cand.map});
+  c.sightings.push_back({camera, cand.map});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
   if (c.last_frame != frame) {

@@ -71,11 +71,10 @@ struct EndSighting {
   int frame = 0;
 };
 
-// One sighting of a cluster's evidence: the camera, the middle of what it
-// saw and its ends (the candidate on the map).
+// One sighting of a cluster's evidence: the camera and what it saw (the
+// candidate on the map).
 struct Sighting {
   Vec2 camera = Vec2::Zero();
-  Vec2 point = Vec2::Zero();
   Segment2 seen;
 };
 
@@ -139,5 +138,8 @@ class BoundaryMap {
 
 // Adds [lo, hi] to sorted disjoint intervals, joining those within gap.
 void AddInterval(std::vector<Interval>* intervals, Interval in, double gap);
+
+// `from` less `cut` (both sorted, disjoint).
+std::vector<Interval> Subtract(const std::vector<Interval>& from, const std::vector<Interval>& cut);
 
 }  // namespace hallway

@@ -121,5 +121,18 @@ TEST(EngineBoundaryMap, IntervalsJoinAcrossSmallGaps) {
   EXPECT_DOUBLE_EQ(v.front().hi, 3);
 }
 
+TEST(EngineBoundaryMap, SubtractingIntervalsSplitsTrimsAndDropsWhatTheyCover) {
+  const std::vector<Interval> from{{0, 4}, {5, 6}, {7, 8}};
+  const std::vector<Interval> left = Subtract(from, {{1, 2}, {3.5, 5.5}, {7, 8}});
+  ASSERT_EQ(left.size(), 3u);
+  EXPECT_EQ(left[0].lo, 0.0);
+  EXPECT_EQ(left[0].hi, 1.0);
+  EXPECT_EQ(left[1].lo, 2.0);
+  EXPECT_EQ(left[1].hi, 3.5);
+  EXPECT_EQ(left[2].lo, 5.5);
+  EXPECT_EQ(left[2].hi, 6.0);
+  EXPECT_EQ(Subtract(from, {}).size(), 3u);
+}
+
 }  // namespace
 }  // namespace hallway

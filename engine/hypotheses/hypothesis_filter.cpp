@@ -296,11 +296,7 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
       std::vector<Interval> cut = SeenThrough(map, *m, context_walls[i]);
       if (cut.empty()) continue;
       double left = 0;
-      for (const Interval& in : m->support) {
-        double covered = 0;
-        for (const Interval& c : cut) covered += std::max(0.0, std::min(in.hi, c.hi) - std::max(in.lo, c.lo));
-        left += in.length() - covered;
-      }
+      for (const Interval& in : Subtract(m->support, cut)) left += in.length();
       if (left < options_.min_cluster_length || left < (1.0 - options_.seen_through_fraction) * m->supported_length())
         seen_through.push_back(m->id);
       else
@@ -321,7 +317,7 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
       }
       int hidden = 0;
       for (const Sighting& s : m->sightings) {
-        const Vec2 ray = s.point - s.camera;
+        const Vec2 ray = s.seen.midpoint() - s.camera;
         const double dist = ray.norm();
         if (dist < 1e-6) continue;
         const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
@@ -362,7 +358,7 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
       const Vec2 s_lo = s.camera.cwiseMin(s.seen.a).cwiseMin(s.seen.b), s_hi = s.camera.cwiseMax(s.seen.a).cwiseMax(s.seen.b);
       if ((s_lo.array() > hi.array()).any() || (lo.array() > s_hi.array()).any()) continue;
       // The sight lines to the middle and both ends of what was seen.
-      for (const Vec2& target : {s.point, s.seen.a, s.seen.b}) {
+      for (const Vec2& target : {s.seen.midpoint(), s.seen.a, s.seen.b}) {
         const Vec2 ray = target - s.camera;
         const double dist = ray.norm();
         if (dist < 1e-6) continue;

@@ -72,21 +72,6 @@ double SightedEnd(const LineCluster& c, double s, bool second, const PsmBuilderO
   return agree >= 2 && 2 * agree >= near.size() && hi - lo >= o.end_parallax ? median : s;
 }
 
-// `from` less `cut` (both sorted, disjoint).
-std::vector<Interval> Subtract(const std::vector<Interval>& from, const std::vector<Interval>& cut) {
-  std::vector<Interval> out;
-  for (Interval in : from) {
-    for (const Interval& c : cut) {
-      if (c.hi <= in.lo || c.lo >= in.hi) continue;
-      if (c.lo > in.lo) out.push_back({in.lo, c.lo});
-      in.lo = c.hi;
-      if (in.lo >= in.hi) break;
-    }
-    if (in.lo < in.hi) out.push_back(in);
-  }
-  return out;
-}
-
 std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o, const Refutations& refuted) {
   std::vector<Interval> joined;
   for (const Interval& in : c.support) AddInterval(&joined, in, o.opening_gap);
