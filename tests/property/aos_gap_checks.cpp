@@ -11,19 +11,11 @@
 namespace hallway::aos_testing {
 namespace {
 
-constexpr double kTol = 1e-4;  // the AOS corner tolerance: touching at a corner is not crossing
 constexpr double kSameAngle = std::numbers::pi / 180.0;
 constexpr double kSameGap = 0.5;
 constexpr double kReachRadius = 12.0;     // m: the corners a trajectory may bend at (field 4 m + longest gateway 8 m)
 
 bool Navigable(const Opportunity& o) { return o.type != OpportunityType::kUnnavigable; }
-
-bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
-  for (const Wall& w : psm.walls)
-    for (const WallSegment& s : w.segments)
-      if (CrossProperly({p, q}, s.segment(), kTol)) return true;
-  return false;
-}
 
 double GapDistance(const Gateway& a, const Gateway& b) {
   const Vec2 a2 = a.p2.value_or(a.p1), b2 = b.p2.value_or(b.p1);
@@ -58,7 +50,7 @@ GapViolations CheckGaps(const Psm& knowledge, const Pose2& robot, const Aos& aos
     const Opportunity& o = ops[i];
     if (!Navigable(o)) continue;
     const Gateway& g = o.gateway;
-    if (g.p2 && CrossesAWall(knowledge, g.p1, *g.p2)) {
+    if (g.p2 && testing::CrossesAWall(knowledge, g.p1, *g.p2)) {
       ++v.wall_crossings;
       if (v.first.empty()) v.first = Describe("crosses an observed wall", o);
     }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/geometry/line2.h"
+#include "tests/testing/invariants.h"
 
 namespace hallway::testing {
 namespace {
@@ -42,12 +43,7 @@ int FreeSector(const Corner& c, const Vec2& d) {
   return w.e.x() * w.n.y() - w.e.y() * w.n.x() > 0 ? best : -1;
 }
 
-bool Clear(const Psm& psm, const Vec2& a, const Vec2& b) {
-  for (const Wall& w : psm.walls)
-    for (const WallSegment& s : w.segments)
-      if (CrossProperly({a, b}, s.segment(), kTol)) return false;
-  return true;
-}
+bool Clear(const Psm& psm, const Vec2& a, const Vec2& b) { return !CrossesAWall(psm, a, b); }
 
 }  // namespace
 

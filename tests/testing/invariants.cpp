@@ -37,14 +37,14 @@ constexpr double kCornerTolerance = 1e-4;  // the AOS corner tolerance: touching
 constexpr double kUndeterminedPoint = 0.3;  // m from p1 along an undetermined gateway
 constexpr double kWaysDepth = 1.0;          // m beyond the gateways
 
+}  // namespace
+
 bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
   for (const Wall& w : psm.walls)
     for (const WallSegment& s : w.segments)
       if (CrossProperly({p, q}, s.segment(), kCornerTolerance)) return true;
   return false;
 }
-
-}  // namespace
 
 Vec2 GatewayPoint(const Psm& knowledge, const Vec2& r, const Gateway& g) {
   if (g.p2) return 0.5 * (g.p1 + *g.p2);

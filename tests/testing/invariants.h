@@ -28,6 +28,10 @@ std::vector<Violation> PsmViolations(const Psm& psm);
 // listed at ExpectAosInvariants (tests/testing/aos_checks.h). Empty when all hold.
 std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot, const Aos& aos, const AosOptions& options = {});
 
+// True when the segment p-q crosses a wall segment of `psm` properly
+// (touching at a corner, within the AOS corner tolerance 1e-4 m, is not crossing).
+bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q);
+
 // The point that stands for a gateway seen from r: its centre, or for an
 // undetermined gateway the point 0.3 m from p1 along it on the side that the
 // sight line from r reaches without crossing a wall of `knowledge`.
