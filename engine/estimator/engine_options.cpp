@@ -34,6 +34,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("tracker", "max_forward_backward_px", o.tracker.max_forward_backward_px);
   v("tracker", "history", o.tracker.history);
   v("lines", "min_length_px", o.lines.min_length_px);
+  v("lines", "lsd_scale", o.lines.lsd_scale);
+  v("lines", "lsd_sigma_scale", o.lines.lsd_sigma_scale);
   v("boundary", "vertical_tolerance", o.boundary.vertical_tolerance);
   v("boundary", "horizon_margin_px", o.boundary.horizon_margin_px);
   v("boundary", "max_range", o.boundary.max_range);

@@ -90,7 +90,7 @@ Estimate PsmEstimator::Step(const EngineFrame& frame) {
   // 1. Features.
   e.tracks = static_cast<int>(tracker_.Update(frame.index, gray).size());
   e.times.tracking_ms = clock.Lap();
-  const std::vector<ImageSegment> segments = DetectLineSegments(gray, options_.lines);
+  const std::vector<ImageSegment> segments = DetectLineSegments(gray, options_.lines, static_cast<double>(frame.K.width) / K.width);
   e.segments = static_cast<int>(segments.size());
   e.times.lines_ms = clock.Lap();
   // 2. Boundary evidence, merged into the map.

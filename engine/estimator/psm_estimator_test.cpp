@@ -60,10 +60,14 @@ TEST(EnginePsmEstimator, SameFramesGiveTheSameEstimates) {
 
 TEST(EnginePsmEstimator, WideFramesAreReducedWithTheirIntrinsics) {
   // A 964-wide frame is seen by every stage as the 482-wide frame reduced
-  // by area averaging, with fx, fy, cx, cy halved: the same estimates.
+  // by area averaging, with fx, fy, cx, cy halved, and which LSD does not
+  // subsample again (as a 482-wide frame with lines.lsd_scale 1): the same
+  // estimates.
   EngineOptions o;
   o.input.max_width = 482;
-  PsmEstimator wide(o), reduced(o);
+  EngineOptions given_reduced = o;
+  given_reduced.lines.lsd_scale = 1.0;
+  PsmEstimator wide(o), reduced(given_reduced);
   for (int i = 0; i < 5; ++i) {
     const EngineFrame f = Frame(i, Synthetic(964, 400, 3 * i));
     EngineFrame g = f;

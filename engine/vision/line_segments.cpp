@@ -1,5 +1,6 @@
 #include "engine/vision/line_segments.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -12,16 +13,20 @@ bool LineOptions::IsValid(std::string* why) const {
     if (why) *why = "lines.min_length_px must be >= 1";
     return false;
   }
+  if (!(lsd_scale > 0 && lsd_scale <= 1) || !(lsd_sigma_scale > 0 && lsd_sigma_scale <= 10)) {
+    if (why) *why = "lines.lsd_scale must be in (0, 1] and lines.lsd_sigma_scale in (0, 10]";
+    return false;
+  }
   return true;
 }
 
 const char* ToString(LineDetector detector) { return detector == LineDetector::kLsd ? "lsd" : "fld"; }
 
-std::vector<ImageSegment> DetectLineSegments(const cv::Mat& gray, const LineOptions& options) {
+std::vector<ImageSegment> DetectLineSegments(const cv::Mat& gray, const LineOptions& options, double reduced_by) {
   const double min_length = options.min_length_px * gray.cols / 965.0;
   std::vector<cv::Vec4f> raw;
   if (options.detector == LineDetector::kLsd) {
-    cv::Ptr<cv::LineSegmentDetector> lsd = cv::createLineSegmentDetector(cv::LSD_REFINE_STD);
+    cv::Ptr<cv::LineSegmentDetector> lsd = cv::createLineSegmentDetector(cv::LSD_REFINE_STD, std::min(1.0, options.lsd_scale * std::max(1.0, reduced_by)), options.lsd_sigma_scale);
     lsd->detect(gray, raw);
   } else {
     cv::Ptr<cv::ximgproc::FastLineDetector> fld =
