@@ -86,12 +86,14 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene) {
   return out;
 }
 
-void TypeGateway(const AosScene& scene, AosGateway& c) {
+void TypeGateway(AosGateway& c) {
   if (c.full_knowledge) {
     c.type = c.has_p2 ? OpportunityType::kObserved : OpportunityType::kPartiallyObserved;
     return;
   }
-  const bool robot_observed = (scene.robot() - c.anchor).dot(c.observed_normal) > 0;
+  // The robot's side is the near side, behind the travel direction (the
+  // side its trajectories come from, step 6).
+  const bool robot_observed = c.psi_v.dot(c.observed_normal) < 0;
   c.type = robot_observed ? OpportunityType::kPotential : OpportunityType::kBeginning;
   // Right of p1 -> p2 is -Perp(g); swap the ends when observed is on the left.
   if (c.has_p2 && (-Perp(c.g)).dot(c.observed_normal) < 0) {
@@ -122,7 +124,7 @@ std::vector<AosGateway> AnchoredGateways(const AosScene& scene) {
     }
   }
   for (const AosGateway& f : FrontierGateways(scene)) out.push_back(f);
-  for (AosGateway& c : out) TypeGateway(scene, c);
+  for (AosGateway& c : out) TypeGateway(c);
   return out;
 }
 

@@ -46,10 +46,13 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene);
 
 // Step 4: the type (seed 3.1). Full knowledge (dihedral or occluding
 // anchor): observed when p2 is determined, else partially observed.
-// Indefinite anchor: potential when the robot is on the observed side,
+// Indefinite anchor: potential when the robot's side is the observed one,
 // beginning otherwise, and p1 -> p2 ordered with the observed side on the
-// right (when p2 is determined).
-void TypeGateway(const AosScene& scene, AosGateway& gateway);
+// right (when p2 is determined). The robot's side is the near side, behind
+// the travel direction psi_v: where the robot stands, for a gateway it
+// sees, and where its trajectories come from, for one it reaches round a
+// corner on the far side of the gateway's line (step 6 re-types those).
+void TypeGateway(AosGateway& gateway);
 
 // Steps 2 - 4: every anchored and frontier gateway, typed, in a fixed order
 // (by segment, end, across before past the end; then the frontiers).

@@ -58,32 +58,41 @@ TEST(AosAnchoredGateways, NarrowGatewaysAreDropped) {
 }
 
 TEST(AosAnchoredGateways, TypeFromTheAnchorP2AndTheRobotsSide) {
-  const AosOptions o;
   AosGateway full = MakeRay({0, 0}, {0, 1});
   full.full_knowledge = true;
-  TypeGateway(AosScene(Psm{}, {1, 0, 0}, o), full);
+  TypeGateway(full);
   EXPECT_EQ(full.type, OT::kPartiallyObserved);
   full = MakeGateway({0, 0}, {0, 2});
-  TypeGateway(AosScene(Psm{}, {1, 0, 0}, o), full);
+  TypeGateway(full);
   EXPECT_EQ(full.type, OT::kObserved);
   // Indefinite anchor, observed side +x: potential when the robot is there,
   // beginning otherwise; p1 -> p2 ordered with the observed side on the right.
-  AosGateway frontier = MakeGateway({0, 0}, {0, 2});
+  // (The robot's side is the near side, behind psi, which MakeGateway turns
+  // away from the robot.)
+  AosGateway frontier = MakeGateway({0, 0}, {0, 2}, {1, 1});
   frontier.full_knowledge = false;
   frontier.observed_normal = {1, 0};
   AosGateway seen = frontier;
-  TypeGateway(AosScene(Psm{}, {1, 1, 0}, o), seen);
+  TypeGateway(seen);
   EXPECT_EQ(seen.type, OT::kPotential);
   EXPECT_LT(Cross(seen.p2 - seen.p1, Vec2(1, 1) - seen.p1), 0);  // the robot (observed side) on the right
-  AosGateway behind = frontier;
-  TypeGateway(AosScene(Psm{}, {-1, 1, 0}, o), behind);
+  AosGateway behind = MakeGateway({0, 0}, {0, 2}, {-1, 1});
+  behind.full_knowledge = false;
+  behind.observed_normal = {1, 0};
+  TypeGateway(behind);
   EXPECT_EQ(behind.type, OT::kBeginning);
   EXPECT_NEAR((behind.p1 - Vec2(0, 0)).norm(), 0, 1e-12);
-  AosGateway swapped = frontier;
+  AosGateway swapped = behind;
   swapped.observed_normal = {-1, 0};
-  TypeGateway(AosScene(Psm{}, {-1, 1, 0}, o), swapped);
+  TypeGateway(swapped);
   EXPECT_EQ(swapped.type, OT::kPotential);
   EXPECT_NEAR((swapped.p1 - Vec2(0, 2)).norm(), 0, 1e-12);  // observed (-x) now on the right of p1 -> p2
+  // Crossed from the +x side (step 6: the robot's trajectories come round a
+  // corner there), the robot at -x is typed from +x: potential.
+  AosGateway round = behind;
+  round.psi_v = {-1, 0};
+  TypeGateway(round);
+  EXPECT_EQ(round.type, OT::kPotential);
 }
 
 // Two walls of a corridor leaving towards -y whose tops, at y = 0, are
@@ -102,10 +111,10 @@ TEST(AosAnchoredGateways, FrontierBetweenIndefiniteEndsFacingEachOther) {
   EXPECT_NEAR((inside[0].p1 - Vec2(-1, 0)).norm(), 0, 1e-12);  // observed (-y) on the right of p1 -> p2
   EXPECT_NEAR((inside[0].p2 - Vec2(1, 0)).norm(), 0, 1e-12);
   AosGateway typed = inside[0];
-  TypeGateway(AosScene(OpenCorridorTop(), {0, -2, 0}, o), typed);
+  TypeGateway(typed);
   EXPECT_EQ(typed.type, OT::kPotential);
   typed = FrontierGateways(AosScene(OpenCorridorTop(), {0, 2, 0}, o)).at(0);
-  TypeGateway(AosScene(OpenCorridorTop(), {0, 2, 0}, o), typed);
+  TypeGateway(typed);
   EXPECT_EQ(typed.type, OT::kBeginning);
   // Walls that leave the frontier's line by less than frontier_min_side do
   // not say which side is observed.

@@ -177,6 +177,59 @@ TEST(AosExtract, AMouthHiddenByAnAcuteTipStillBoundsTheRegion) {
   EXPECT_EQ(aos.paths, 2);
 }
 
+// Rare Y seed 4507561325404332 (RC seed 4 of the region property): a 2.56 m
+// arm (N) between a 4.40 m one (SE) and a 1.48 m one (NW). The N mouth runs
+// from the N arm's east corner to its west wall, 6 cm from the acute tip
+// between the N and NW arms; beyond the tip its line runs on through the
+// junction. A robot there, on the far side of that line, reaches the mouth
+// round the tip, and its trajectories cross it northward, as from the
+// centre: psi is taken from the side they come from, not from the side of
+// the line the robot stands on (which reversed the N mouth: observed
+// southward and unnavigable northward). On the line itself the tip hides
+// the mouth's near end, so it is not seen edge-on (before, it was dropped:
+// one path of two observed). Rare Y seed 8125726058407671 (RC seed 6) is
+// the same beyond the tip of its W and SW arms. (The generated truth's
+// corners.)
+void ExpectTheCentresStarAcrossAMouthsLine(const Psm& y, const Pose2& centre_at, const Vec2& on_line, const Vec2& across, int hidden, double psi) {
+  const Aos centre = Extract(y, centre_at);
+  ASSERT_EQ(centre.opportunities.size(), 4u) << DumpJson(ToJson(centre));
+  EXPECT_NEAR(centre.opportunities[hidden].gateway.psi, psi, 1e-3);  // the hidden mouth, along its arm
+  // On one side of the mouth's line, 1 mm from it, on it, 1 mm beyond it and beyond.
+  for (const double t : {-0.05, -0.001, 0.0, 0.001, 0.05, 0.2}) {
+    const Vec2 p = on_line + t * across;
+    const Aos aos = Extract(y, {p.x(), p.y(), 1.57});
+    EXPECT_EQ(Types(aos), Types(centre)) << t << ": " << DumpJson(ToJson(aos));
+    ASSERT_EQ(aos.opportunities.size(), 4u) << t;
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_NEAR(aos.opportunities[i].gateway.psi, centre.opportunities[i].gateway.psi, 1e-9) << t << " " << i;
+      EXPECT_NEAR((aos.opportunities[i].gateway.p1 - centre.opportunities[i].gateway.p1).norm(), 0, 1e-9) << t << " " << i;
+    }
+  }
+}
+
+TEST(AosExtract, AMouthReachedRoundATipIsCrossedTheWayItsTrajectoriesGo) {
+  const Psm y4 = PsmFromPolygon({{-1.4971913483374535, 2.380606810830585},
+                                 {-4.502745123763626, 5.139253328210051},
+                                 {-5.505468994810204, 4.046782619350678},
+                                 {-3.953644569716155, 2.622441095046037},
+                                 {3.2074619361487127, -10.412392397938106},
+                                 {7.068088133922922, -8.291432786411528},
+                                 {1.0462421908427082, 2.6696888117894138},
+                                 {0.2757538629934616, 11.29858580548697},
+                                 {-2.2731697228056715, 11.070988248942689}});
+  ExpectTheCentresStarAcrossAMouthsLine(y4, {-1.6, 1.8, 0}, {-2.1531213208251936, 2.3840}, {0, 1}, 2, 1.6598);
+  const Psm y6 = PsmFromPolygon({{-2.6511272179364744, -6.961400853920779},
+                                 {-0.419999615943722, -7.437282951270557},
+                                 {0.6848014517045231, -2.2575290364488643},
+                                 {10.245400910277018, 6.23728310462521},
+                                 {7.399313149180953, 9.440450479712613},
+                                 {-4.806720919859757, -1.4048910549208882},
+                                 {-12.840191234172362, -5.386001083245933},
+                                 {-12.062655399711415, -6.954988375738392},
+                                 {-1.5372183343568828, -1.7389458170533938}});
+  ExpectTheCentresStarAcrossAMouthsLine(y6, {-2.3, -2.0, 0}, {-2.5537324809118322, -1.5657547190121941}, {0, 1}, 1, -1.7809);
+}
+
 // Rare Y seed 1648: the mouths of a 1.45 m S arm and a 2.63 m SE arm, each
 // anchored at its outer corner, end 0.35 m apart on either wall of the tip
 // between the arms, 49.6 deg apart: two gaps with a wall between them, not one

@@ -93,17 +93,28 @@ void RegionPaths::Expand() {
   }
 }
 
-bool RegionPaths::Reaches(const AosGateway& g) {
+std::optional<Vec2> RegionPaths::Reach(const AosGateway& g) {
   const AosOptions& o = scene_.options();
   const Vec2 centre = g.Centre(o.robot_width);
-  if (RobotSees(scene_, gateways_, centre, &g)) return true;
+  if (RobotSees(scene_, gateways_, centre, &g)) return g.psi_v;
   if (!expanded_) Expand();
-  const Vec2 q = centre - o.reach_inset * g.psi_v;
+  // Round a corner: the trajectory comes in on the corner's side of the
+  // gateway's line, to the point reach_inset before the centre on that
+  // side. A corner on the line (one the gateway hangs on) comes in on the
+  // robot's side, as its sector decides. The robot's side first: only a
+  // gateway no trajectory reaches from there is crossed the other way.
+  const Vec2 near = centre - o.reach_inset * g.psi_v, far = centre + o.reach_inset * g.psi_v;
+  bool other_side = false;
   for (const State& s : reached_) {
     const Corner& c = corners_[s.corner];
-    if (Sector(c, q - c.p) == s.sector && Clear(c.p, q, &g)) return true;
+    const bool beyond = (c.p - g.p1).dot(g.psi_v) > o.corner_tolerance;
+    const Vec2& q = beyond ? far : near;
+    if (Sector(c, q - c.p) != s.sector || !Clear(c.p, q, &g)) continue;
+    if (!beyond) return g.psi_v;
+    other_side = true;
   }
-  return false;
+  if (other_side) return Vec2(-g.psi_v);
+  return std::nullopt;
 }
 
 }  // namespace hallway

@@ -22,6 +22,7 @@
 // step-6 call; the corners are listed on the first gateway the robot does
 // not see directly.
 
+#include <optional>
 #include <vector>
 
 #include "engine/aos/aos_gateway.h"
@@ -40,7 +41,20 @@ class RegionPaths {
   // or round one wall corner in the field up to the point reach_inset before
   // the centre on the robot's side (so that the way in at a corner c hangs
   // on lies on the robot's side of c).
-  bool Reaches(const AosGateway& c);
+  bool Reaches(const AosGateway& c) { return Reach(c).has_value(); }
+
+  // The way a trajectory that reaches c's centre crosses it, or none when
+  // no trajectory does: c's travel direction (psi_v, away from the robot)
+  // when the robot sees the centre or comes round a corner on the robot's
+  // side of c's line (or on that line: a corner c hangs on), else the
+  // reverse of it when a corner on the other side of the line reaches it.
+  // A trajectory crosses a gateway "from the side closer to the robot to
+  // the side farther from the robot" (seed section 3); when the robot
+  // stands beyond an acute tip, on the far side of the line of a mouth the
+  // tip hides, the side the robot stands on is not the side its
+  // trajectories come from (rare Y seeds 4507561325404332 and
+  // 8125726058407671).
+  std::optional<Vec2> Reach(const AosGateway& c);
 
  private:
   // A wall endpoint in the field, with the directions (angles, sorted) of

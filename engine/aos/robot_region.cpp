@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
+#include "engine/aos/anchored_gateways.h"
 #include "engine/aos/region_paths.h"
 #include "engine/aos/similar_gateways.h"
 
@@ -53,12 +55,28 @@ void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gate
 void KeepRobotRegion(const AosScene& scene, std::vector<AosGateway>& gateways) {
   const AosOptions& o = scene.options();
   std::vector<char> dead(gateways.size(), 0);
+  std::vector<std::optional<Vec2>> ways(gateways.size());
   RegionPaths paths(scene, gateways);
   for (std::size_t i = 0; i < gateways.size(); ++i) {
     const AosGateway& c = gateways[i];
-    const bool edge_on = std::abs(Cross(c.g, scene.robot() - c.p1)) < o.edge_on_tolerance;
-    dead[i] = edge_on || !paths.Reaches(c);
+    // Edge-on: on the gateway's line past its end, seeing along it to the
+    // nearer end (not when a wall hides that end: the robot beyond an
+    // acute tip, on the line of the mouth the tip hides).
+    const Vec2& r = scene.robot();
+    const Vec2 far = c.FarEnd(o.robot_width);
+    const Vec2& nearer = (c.p1 - r).squaredNorm() <= (far - r).squaredNorm() ? c.p1 : far;
+    const bool edge_on = std::abs(Cross(c.g, r - c.p1)) < o.edge_on_tolerance && !scene.SightCrossesWall(nearer);
+    if (!edge_on) ways[i] = paths.Reach(c);
+    dead[i] = !ways[i].has_value();
   }
+  // A gateway that its trajectories cross the other way (they come round a
+  // corner on the far side of its line from the robot) travels that way,
+  // and is typed from that side.
+  for (std::size_t i = 0; i < gateways.size(); ++i)
+    if (ways[i] && ways[i]->dot(gateways[i].psi_v) < 0) {
+      gateways[i].psi_v = *ways[i];
+      TypeGateway(gateways[i]);
+    }
   CompactGateways(gateways, dead);
 }
 

@@ -24,8 +24,12 @@ void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gate
 // Keeps the gateways whose centre the robot reaches (RegionPaths: in a
 // straight line, or round wall corners, crossing no wall and no other of
 // them) and that it does not see edge-on (the robot within
-// edge_on_tolerance of the gateway's line, past its end: the sight line only
-// grazes the corner the gateway hangs on).
+// edge_on_tolerance of the gateway's line, past its end, seeing that end:
+// the sight line only grazes the corner the gateway hangs on). A gateway
+// whose trajectories all come round a corner on the far side of its line
+// from the robot (the robot beyond an acute tip, across the line of the
+// mouth the tip hides) travels the way they cross it, and is typed from
+// that side (RegionPaths::Reach, TypeGateway).
 void KeepRobotRegion(const AosScene& scene, std::vector<AosGateway>& gateways);
 
 // Drops an undetermined gateway when straight ahead of it (from its centre

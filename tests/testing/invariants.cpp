@@ -37,6 +37,12 @@ constexpr double kCornerTolerance = 1e-4;  // the AOS corner tolerance: touching
 constexpr double kUndeterminedPoint = 0.3;  // m from p1 along an undetermined gateway
 constexpr double kWaysDepth = 1.0;          // m beyond the gateways
 
+// True when psi_v points away from the side of the gateway through `centre`
+// that the robot reaches it from: the robot's own side when it sees the
+// centre; otherwise the side of (or the line through) a wall endpoint
+// within `radius` that the robot sees and that sees the centre.
+bool NearSideIsTheRobots(const Psm& psm, const Vec2& r, const Vec2& centre, const Vec2& psi_v, double radius);
+
 }  // namespace
 
 bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
@@ -45,6 +51,21 @@ bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
       if (CrossProperly({p, q}, s.segment(), kCornerTolerance)) return true;
   return false;
 }
+
+namespace {
+
+bool NearSideIsTheRobots(const Psm& psm, const Vec2& r, const Vec2& centre, const Vec2& psi_v, double radius) {
+  constexpr double tol = 1e-6;
+  if (!CrossesAWall(psm, r, centre)) return (centre - r).dot(psi_v) >= -tol;
+  for (const Wall& w : psm.walls)
+    for (const WallSegment& s : w.segments)
+      for (const Vec2& e : {s.first.p, s.second.p})
+        if ((e - r).norm() <= radius && (centre - e).dot(psi_v) >= -tol && !CrossesAWall(psm, r, e) && !CrossesAWall(psm, e, centre))
+          return true;
+  return false;
+}
+
+}  // namespace
 
 Vec2 GatewayPoint(const Psm& knowledge, const Vec2& r, const Gateway& g) {
   if (g.p2) return 0.5 * (g.p1 + *g.p2);
@@ -143,7 +164,13 @@ std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot
       if (nav && along.norm() < options.robot_width - tol) fail("narrower-than-robot", what + ": narrower than the robot");
     }
     const Vec2 centre = g.p2 ? Vec2(0.5 * (g.p1 + *g.p2)) : g.p1;
-    if (nav && (centre - r).dot(psi_v) < -tol) fail("psi-towards-robot", what + ": psi points towards the robot");
+    // psi points away from the robot's side: the side the robot stands on
+    // when it sees the centre, else the side of a wall corner through
+    // which a trajectory bending once reaches it (seed 3: trajectories
+    // cross a gateway from the side closer to the robot; beyond an acute
+    // tip the robot can stand across the line of a mouth the tip hides).
+    if (nav && !NearSideIsTheRobots(psm, r, centre, psi_v, options.field_radius + options.max_gateway_length))
+      fail("psi-towards-robot", what + ": psi points towards the robot (the side it reaches the gateway from)");
     const Vec2 far = g.p2 ? *g.p2 : g.p1;
     for (const Wall& w : psm.walls)
       for (const WallSegment& s : w.segments) {
@@ -171,7 +198,8 @@ std::vector<Violation> AosInvariantViolations(const Psm& psm, const Pose2& robot
         const bool at2 = g.p2 && EndpointAt(psm, *g.p2, 1e-6, EndpointType::kIndefinite) != nullptr;
         if (!at1 && !at2) fail("no-indefinite-endpoint", what + ": no indefinite endpoint at either end");
         if (g.p2) {
-          const bool right = Cross(*g.p2 - g.p1, r - g.p1) < 0;
+          // The robot's side is the near one, behind psi (checked above).
+          const bool right = Cross(*g.p2 - g.p1, Vec2(-psi_v)) < 0;
           if (right != (o.type == OpportunityType::kPotential))
             fail("wrong-side", what + ": the robot is on the " + (right ? "right (observed)" : "left (unobserved)") + " side");
         }
