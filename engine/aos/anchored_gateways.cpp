@@ -66,9 +66,27 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene) {
       // Nothing in between: the first wall the ray meets is b's end.
       const GatewayRayHit hit = scene.CastGatewayRay(a.p, d);
       if (hit.kind != GatewayRayHit::Kind::kValid || std::abs(hit.t - len) > o.corner_tolerance) continue;
+      const bool observed_left = side > 0;
+      // Nothing of full knowledge on the unobserved side: a dihedral or
+      // occluding endpoint in the field beyond the line, within its span,
+      // says that side is observed there (a frontier from the near wall's
+      // end of a T, across the junction, to the far wall's end, with the
+      // stem's seen corners beyond it; at a plus, the far wall's two ends
+      // with the fourth corner 5 cm beyond: the main job's T-3 frames 97 -
+      // 139 and network-29 frames 257 - 278).
+      const Vec2 unobserved = observed_left ? Vec2(-Perp(d)) : Perp(d);
+      bool seen_beyond = false;
+      for (const AosSegment& s : scene.segments())
+        for (int k = 0; k < 2 && !seen_beyond; ++k) {
+          const Vec2& q = k == 0 ? s.a : s.b;
+          if ((k == 0 ? s.ta : s.tb) == EndpointType::kIndefinite || !scene.InField(q)) continue;
+          const double along = (q - a.p).dot(d), off = (q - a.p).dot(unobserved);
+          seen_beyond = along > 0 && along < len && off > o.corner_tolerance;
+        }
+      if (seen_beyond) continue;
       AosGateway c;
       // Observed on the right of p1 -> p2 (right of d is -Perp(d)).
-      const bool observed_left = side > 0;
+
       c.p1 = observed_left ? b.p : a.p;
       c.p2 = observed_left ? a.p : b.p;
       c.g = observed_left ? Vec2(-d) : d;

@@ -40,8 +40,10 @@ std::optional<AosGateway> AnchoredGateway(const AosScene& scene, const GatewayAn
 // Step 2's extension of the seed: the frontier between two indefinite
 // endpoints of different walls, at least one in the field, that face each
 // other across free space with both walls on one side of the line between
-// them (at least one by frontier_min_side): the gateway of an unobserved
-// gap, untyped, p1 -> p2 oriented with the observed side on the right.
+// them (at least one by frontier_min_side), and no endpoint of full
+// knowledge in the field on the other side within the frontier's span
+// (there that side is observed): the gateway of an unobserved gap, untyped,
+// p1 -> p2 oriented with the observed side on the right.
 std::vector<AosGateway> FrontierGateways(const AosScene& scene);
 
 // Step 4: the type (seed 3.1). Full knowledge (dihedral or occluding

@@ -127,5 +127,25 @@ TEST(AosAnchoredGateways, FrontierBetweenIndefiniteEndsFacingEachOther) {
   EXPECT_TRUE(FrontierGateways(AosScene(slanted, {0, -0.1, 0}, strict)).empty());
 }
 
+// A corner of full knowledge beyond the frontier's line, within its span
+// and the field, says that side is observed there: no frontier (the main
+// job's T-3 frames 97 - 139, a frontier from the near wall's end across the
+// junction to the far wall's end with the stem's seen corners beyond it;
+// network-29 frames 257 - 278, the far wall's two ends at a plus with its
+// fourth corner 5 cm beyond). An indefinite end there, or a corner beyond
+// the span, says nothing of the gap.
+TEST(AosAnchoredGateways, NoFrontierWithACornerOfFullKnowledgeBeyondIt) {
+  const AosOptions o;
+  const auto with_wall = [](const Vec2& q, EndpointType t) {
+    Psm psm = OpenCorridorTop();
+    psm.walls.push_back(MakeWall(2, {{{q, t}, {q + Vec2(0, 2.5), EndpointType::kDihedral}}}));
+    return psm;
+  };
+  EXPECT_TRUE(FrontierGateways(AosScene(with_wall({0.3, 0.05}, EndpointType::kOccluding), {0, -2, 0}, o)).empty());
+  EXPECT_TRUE(FrontierGateways(AosScene(with_wall({-0.9, 1.0}, EndpointType::kDihedral), {0, -2, 0}, o)).empty());
+  EXPECT_EQ(FrontierGateways(AosScene(with_wall({0.3, 0.05}, EndpointType::kIndefinite), {0, -2, 0}, o)).size(), 1u);
+  EXPECT_EQ(FrontierGateways(AosScene(with_wall({1.5, 0.05}, EndpointType::kOccluding), {0, -2, 0}, o)).size(), 1u);
+}
+
 }  // namespace
 }  // namespace hallway

@@ -367,6 +367,40 @@ TEST(AosExtract, CutArmBecomesPotential) {
   EXPECT_LT(Cross(*g.p2 - g.p1, Vec2(-1, 0)), 0);
 }
 
+// A T whose stem leaves the through corridor 49.6 deg off its west arm (as
+// at rare network seed 0, node 0), the west arm cut at its mouth: the tip B
+// between the arm and the stem and the corner A above it are indefinite.
+// The across gateway from A ends at B (the arm's mouth line, potential,
+// westward) and the stem's cross-section from B (beginning) shares B, 49.6
+// deg apart, its other end on the stem's other wall: two gaps meeting at
+// the tip, as the mouths of an acute fork's branches are (step 5). Merged
+// as one way, the shorter cross-section won and the west way was
+// unnavigable.
+TEST(AosExtract, ACutArmsMouthAndTheNextArmsCrossSectionAtTheTipAreTwoGaps) {
+  const Vec2 u = UnitVector(kPi + 49.6 * kPi / 180), n = Perp(u);
+  const double w = 0.81;  // the stem's half width
+  // The stem's walls meet the corridor's bottom wall y = -1 at the tip B
+  // (west) and the obtuse corner C.
+  const double sb = (1 - w * n.y()) / -u.y(), sc = (1 + w * n.y()) / -u.y();
+  const Vec2 B = sb * u - w * n, C = sc * u + w * n, A(B.x(), 1);
+  const Psm t = PsmFromPolygon({{-L, -1}, B, 12 * u - w * n, 12 * u + w * n, C, {L, -1}, {L, 1}, A, {-L, 1}});
+  const Psm cut = CutAway(t, [&](const WallSegment& s) {
+    return std::max(s.first.p.x(), s.second.p.x()) <= B.x() + 1e-9 && std::min(s.first.p.y(), s.second.p.y()) >= -1 - 1e-9;
+  });
+  for (const Pose2 at : {Pose2{-0.8, 0, 0}, Pose2{-1.2, 0.3, 1}, Pose2{-0.5, -0.4, 2}}) {
+    const Aos aos = Extract(cut, at);
+    const Opportunity* west = nullptr;
+    for (const Opportunity& o : aos.opportunities)
+      if (!west || std::abs(std::remainder(o.gateway.psi - kPi, 2 * kPi)) < std::abs(std::remainder(west->gateway.psi - kPi, 2 * kPi))) west = &o;
+    ASSERT_NE(west, nullptr);
+    EXPECT_EQ(west->type, OT::kPotential) << DumpJson(ToJson(aos));
+    EXPECT_NEAR(std::abs(std::remainder(west->gateway.psi - kPi, 2 * kPi)), 0, 1e-9);
+    ASSERT_TRUE(west->gateway.p2);
+    EXPECT_NEAR(std::min((west->gateway.p1 - A).norm(), (west->gateway.p1 - B).norm()), 0, 1e-9);  // from A to B
+    EXPECT_NEAR(std::min((*west->gateway.p2 - A).norm(), (*west->gateway.p2 - B).norm()), 0, 1e-9);
+  }
+}
+
 TEST(AosExtract, WallsSeenOnlyAheadGiveABeginning) {
   // Seed figure 5, frame 20: the robot stands behind what it has observed.
   Psm psm = Corridor(2.0, L);

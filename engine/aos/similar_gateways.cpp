@@ -69,6 +69,15 @@ bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
       return scene.OnOneSegment(others->first, others->second);
     }
     if (!OneAlongTheOther(scene, a, b) && WallBetween(scene, a, b)) return false;
+  } else if (a.has_p2 && b.has_p2) {
+    // Of incomplete knowledge, the same: two determined gateways that
+    // share one end are one passage cut twice only when their other ends
+    // lie on one wall segment (the opening and cross-section of a skew
+    // branch, below); otherwise they are two gaps meeting at that end (a
+    // cut arm's mouth line and the next arm's cross-section at the tip
+    // between them, 49.7 deg apart at rare network seed 0).
+    if (const auto others = OtherEnds(scene, a, b))
+      if ((others->first - others->second).norm() >= o.corner_tolerance && !scene.OnOneSegment(others->first, others->second)) return false;
   }
   if (cos_ab < scene.cos_similar()) return false;
   return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;

@@ -18,6 +18,10 @@ namespace hallway {
 // and across the branch; then at any angle below 90 deg, since the
 // triangle between them is walled on its third side); otherwise they are two gaps side by side (the
 // mouths of the two arms of an acute fork meet at the corner between them).
+// Two determined gateways of incomplete knowledge that share one end are
+// likewise two gaps when their other ends lie on no one wall segment (a cut
+// arm's mouth line and the next arm's cross-section at the tip between
+// them).
 bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b);
 
 // True when one of a and b is undetermined, anchored at an end of a wall
