@@ -293,9 +293,16 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
 // The same properties over the rare ranges (kRareRanges: acute and mixed-width
 // junctions, exact right angles at any rotation, jogs, connected turns). The
 // ones that hold there run by default; the DISABLED_ one still fails on rare
-// layouts (issue 11, docs/aos.md "Known failures": an acute stem whose cut
-// arm's frontier is merged with the stem's cross-section, a skew plus whose
-// cut arm moves the wide corridor's boundary) and is kept to be run by hand:
+// layouts and is kept to be run by hand (issue 11, docs/aos.md "Known
+// failures"). Its skew-T case is fixed (2026-12-22: a cut arm's mouth line
+// and the stem's cross-section sharing the tip are two gaps, step 5); what
+// still fails, at every RC seed tried, is the skew crossing of two corridors
+// of unequal widths (rare network seed 0 node 4, rare plus seeds 1 and 4):
+// the complete star bounds the junction at an arm's farther corner because
+// a crossing corridor's wall line runs on through the wide corridor as an
+// opening (step 6); the cut removes or makes indefinite an end of that
+// opening, the nearer cross-section of the wide corridor then bounds the
+// region, and the cut arm's frontier lies beyond it:
 //   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests
 //     --gtest_also_run_disabled_tests --gtest_filter='AosRareProperty.*'
 // (one command line).
