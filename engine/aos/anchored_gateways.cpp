@@ -66,9 +66,27 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene) {
       // Nothing in between: the first wall the ray meets is b's end.
       const GatewayRayHit hit = scene.CastGatewayRay(a.p, d);
       if (hit.kind != GatewayRayHit::Kind::kValid || std::abs(hit.t - len) > o.corner_tolerance) continue;
+      const bool observed_left = side > 0;
+      // Nothing of full knowledge on the unobserved side: a dihedral or
+      // occluding endpoint in the field beyond the line, within its span,
+      // says that side is observed there (a frontier from the near wall's
+      // end of a T, across the junction, to the far wall's end, with the
+      // stem's seen corners beyond it; at a plus, the far wall's two ends
+      // with the fourth corner 5 cm beyond: the main job's T-3 frames 97 -
+      // 139 and network-29 frames 257 - 278).
+      const Vec2 unobserved = observed_left ? Vec2(-Perp(d)) : Perp(d);
+      bool seen_beyond = false;
+      for (const AosSegment& s : scene.segments())
+        for (int k = 0; k < 2 && !seen_beyond; ++k) {
+          const Vec2& q = k == 0 ? s.a : s.b;
+          if ((k == 0 ? s.ta : s.tb) == EndpointType::kIndefinite || !scene.InField(q)) continue;
+          const double along = (q - a.p).dot(d), off = (q - a.p).dot(unobserved);
+          seen_beyond = along > 0 && along < len && off > o.corner_tolerance;
+        }
+      if (seen_beyond) continue;
       AosGateway c;
       // Observed on the right of p1 -> p2 (right of d is -Perp(d)).
-      const bool observed_left = side > 0;
+
       c.p1 = observed_left ? b.p : a.p;
       c.p2 = observed_left ? a.p : b.p;
       c.g = observed_left ? Vec2(-d) : d;
@@ -86,12 +104,14 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene) {
   return out;
 }
 
-void TypeGateway(const AosScene& scene, AosGateway& c) {
+void TypeGateway(AosGateway& c) {
   if (c.full_knowledge) {
     c.type = c.has_p2 ? OpportunityType::kObserved : OpportunityType::kPartiallyObserved;
     return;
   }
-  const bool robot_observed = (scene.robot() - c.anchor).dot(c.observed_normal) > 0;
+  // The robot's side is the near side, behind the travel direction (the
+  // side its trajectories come from, step 6).
+  const bool robot_observed = c.psi_v.dot(c.observed_normal) < 0;
   c.type = robot_observed ? OpportunityType::kPotential : OpportunityType::kBeginning;
   // Right of p1 -> p2 is -Perp(g); swap the ends when observed is on the left.
   if (c.has_p2 && (-Perp(c.g)).dot(c.observed_normal) < 0) {
@@ -122,7 +142,7 @@ std::vector<AosGateway> AnchoredGateways(const AosScene& scene) {
     }
   }
   for (const AosGateway& f : FrontierGateways(scene)) out.push_back(f);
-  for (AosGateway& c : out) TypeGateway(scene, c);
+  for (AosGateway& c : out) TypeGateway(c);
   return out;
 }
 

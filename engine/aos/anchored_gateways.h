@@ -40,16 +40,21 @@ std::optional<AosGateway> AnchoredGateway(const AosScene& scene, const GatewayAn
 // Step 2's extension of the seed: the frontier between two indefinite
 // endpoints of different walls, at least one in the field, that face each
 // other across free space with both walls on one side of the line between
-// them (at least one by frontier_min_side): the gateway of an unobserved
-// gap, untyped, p1 -> p2 oriented with the observed side on the right.
+// them (at least one by frontier_min_side), and no endpoint of full
+// knowledge in the field on the other side within the frontier's span
+// (there that side is observed): the gateway of an unobserved gap, untyped,
+// p1 -> p2 oriented with the observed side on the right.
 std::vector<AosGateway> FrontierGateways(const AosScene& scene);
 
 // Step 4: the type (seed 3.1). Full knowledge (dihedral or occluding
 // anchor): observed when p2 is determined, else partially observed.
-// Indefinite anchor: potential when the robot is on the observed side,
+// Indefinite anchor: potential when the robot's side is the observed one,
 // beginning otherwise, and p1 -> p2 ordered with the observed side on the
-// right (when p2 is determined).
-void TypeGateway(const AosScene& scene, AosGateway& gateway);
+// right (when p2 is determined). The robot's side is the near side, behind
+// the travel direction psi_v: where the robot stands, for a gateway it
+// sees, and where its trajectories come from, for one it reaches round a
+// corner on the far side of the gateway's line (step 6 re-types those).
+void TypeGateway(AosGateway& gateway);
 
 // Steps 2 - 4: every anchored and frontier gateway, typed, in a fixed order
 // (by segment, end, across before past the end; then the frontiers).
