@@ -1,5 +1,6 @@
 #include "engine/aos/anchored_gateways.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hallway {
@@ -75,18 +76,16 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene) {
       // with the fourth corner 5 cm beyond: the main job's T-3 frames 97 -
       // 139 and network-29 frames 257 - 278).
       const Vec2 unobserved = observed_left ? Vec2(-Perp(d)) : Perp(d);
-      bool seen_beyond = false;
-      for (const AosSegment& s : scene.segments())
-        for (int k = 0; k < 2 && !seen_beyond; ++k) {
-          const Vec2& q = k == 0 ? s.a : s.b;
-          if ((k == 0 ? s.ta : s.tb) == EndpointType::kIndefinite || !scene.InField(q)) continue;
-          const double along = (q - a.p).dot(d), off = (q - a.p).dot(unobserved);
-          seen_beyond = along > 0 && along < len && off > o.corner_tolerance;
-        }
-      if (seen_beyond) continue;
+      const auto seen_beyond = [&](const Vec2& q, EndpointType type) {
+        if (type == EndpointType::kIndefinite || !scene.InField(q)) return false;
+        const double along = (q - a.p).dot(d), off = (q - a.p).dot(unobserved);
+        return along > 0 && along < len && off > o.corner_tolerance;
+      };
+      if (std::any_of(scene.segments().begin(), scene.segments().end(),
+                      [&](const AosSegment& s) { return seen_beyond(s.a, s.ta) || seen_beyond(s.b, s.tb); }))
+        continue;
       AosGateway c;
       // Observed on the right of p1 -> p2 (right of d is -Perp(d)).
-
       c.p1 = observed_left ? b.p : a.p;
       c.p2 = observed_left ? a.p : b.p;
       c.g = observed_left ? Vec2(-d) : d;

@@ -37,12 +37,6 @@ constexpr double kCornerTolerance = 1e-4;  // the AOS corner tolerance: touching
 constexpr double kUndeterminedPoint = 0.3;  // m from p1 along an undetermined gateway
 constexpr double kWaysDepth = 1.0;          // m beyond the gateways
 
-// True when psi_v points away from the side of the gateway through `centre`
-// that the robot reaches it from: the robot's own side when it sees the
-// centre; otherwise the side of (or the line through) a wall endpoint
-// within `radius` that the robot sees and that sees the centre.
-bool NearSideIsTheRobots(const Psm& psm, const Vec2& r, const Vec2& centre, const Vec2& psi_v, double radius);
-
 }  // namespace
 
 bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
@@ -54,6 +48,10 @@ bool CrossesAWall(const Psm& psm, const Vec2& p, const Vec2& q) {
 
 namespace {
 
+// True when psi_v points away from the side of the gateway through `centre`
+// that the robot reaches it from: the robot's own side when it sees the
+// centre; otherwise the side of (or the line through) a wall endpoint
+// within `radius` that the robot sees and that sees the centre.
 bool NearSideIsTheRobots(const Psm& psm, const Vec2& r, const Vec2& centre, const Vec2& psi_v, double radius) {
   constexpr double tol = 1e-6;
   if (!CrossesAWall(psm, r, centre)) return (centre - r).dot(psi_v) >= -tol;
