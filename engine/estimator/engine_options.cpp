@@ -80,6 +80,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "seen_through_width", o.filter.seen_through_width);
   v("filter", "seen_through_fraction", o.filter.seen_through_fraction);
   v("filter", "context_radius", o.filter.context_radius);
+  v("filter", "extra_walls", o.filter.extra_walls);
+  v("filter", "extra_min_evidence", o.filter.extra_min_evidence);
   v("filter", "reported_hypotheses", o.filter.reported_hypotheses);
   kAosOptionFields(o.aos, [&](const char* key, auto& value) { v("aos", key, value); });
 }

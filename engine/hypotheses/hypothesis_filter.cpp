@@ -29,6 +29,7 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!(seen_through_margin >= 0 && std::isfinite(seen_through_margin))) return fail("filter.seen_through_margin must be >= 0");
   if (!(seen_through_width > 0 && std::isfinite(seen_through_width))) return fail("filter.seen_through_width must be > 0");
   if (!(seen_through_fraction >= 0 && seen_through_fraction <= 1)) return fail("filter.seen_through_fraction must be in [0, 1]");
+  if (!(extra_min_evidence >= 0 && std::isfinite(extra_min_evidence))) return fail("filter.extra_min_evidence must be finite and >= 0");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
 }
@@ -61,6 +62,12 @@ bool SameSlot(const LineCluster& a, const LineCluster& b, const FilterOptions& o
   if (overlap < std::min(o.slot_overlap, 0.5 * std::min(a_hi - a_lo, b_hi - b_lo))) return false;
   const double mid = 0.5 * (std::max(a_lo, b_lo) + std::min(a_hi, b_hi));
   return std::abs(b.Distance(a.PointAt(mid))) <= o.slot_offset;
+}
+
+// Whether two members are alternatives of one wall (either way round).
+bool Competes(const LineCluster& a, const LineCluster& b, const FilterOptions& o) {
+  const double c = std::cos(o.slot_angle);
+  return SameSlot(a, b, o, c) || SameSlot(b, a, o, c);
 }
 
 // The axis-aligned box of a cluster's evidence.
@@ -185,6 +192,44 @@ std::vector<int> HypothesisFilter::NearPicks() const {
   return picks;
 }
 
+double HypothesisFilter::Beside(int cluster) const {
+  const auto it = beside_.find(cluster);
+  return it == beside_.end() ? 0.0 : it->second;
+}
+
+std::vector<std::vector<int>> HypothesisFilter::Extras(const std::vector<int>& picks) const {
+  std::vector<std::vector<int>> extras(slots_.size());
+  if (!options_.extra_walls) return extras;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    if (picks[i] < 0) continue;
+    const Slot& s = slots_[i];
+    std::vector<std::pair<double, int>> order;
+    for (std::size_t k = 0; k < s.members.size(); ++k) {
+      if (static_cast<int>(k) == picks[i] || !Pickable(*s.members[k])) continue;
+      const double b = Beside(s.members[k]->id);
+      if (b > options_.extra_min_evidence) order.emplace_back(-b, static_cast<int>(k));
+    }
+    std::sort(order.begin(), order.end());
+    std::vector<const LineCluster*> taken{s.members[static_cast<std::size_t>(picks[i])]};
+    for (const auto& [neg, k] : order) {
+      const LineCluster* m = s.members[static_cast<std::size_t>(k)];
+      if (std::any_of(taken.begin(), taken.end(), [&](const LineCluster* t) { return Competes(*t, *m, options_); })) continue;
+      taken.push_back(m);
+      extras[i].push_back(k);
+    }
+  }
+  return extras;
+}
+
+std::vector<int> HypothesisFilter::WallsWith(const std::vector<int>& picks, const std::vector<std::vector<int>>& extras, int except) const {
+  std::vector<int> walls = WallsOf(picks);
+  for (std::size_t i = 0; i < slots_.size(); ++i)
+    if (static_cast<int>(i) != except && picks[i] >= 0)
+      for (int k : extras[i]) walls.push_back(slots_[i].members[static_cast<std::size_t>(k)]->id);
+  std::sort(walls.begin(), walls.end());
+  return walls;
+}
+
 std::vector<int> HypothesisFilter::WallsOf(const std::vector<int>& picks) const {
   std::vector<int> walls;
   for (std::size_t i = 0; i < slots_.size(); ++i)
@@ -195,15 +240,17 @@ std::vector<int> HypothesisFilter::WallsOf(const std::vector<int>& picks) const 
 
 void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<int, int>>& merges, const PinholeIntrinsics& K,
                             const TrackPairs& pairs, const Vec2& camera_now) {
-  // 1. Evidence follows merged clusters (the stronger of the two is kept).
-  for (const auto& [from, into] : merges) {
-    const auto it = evidence_.find(from);
-    if (it == evidence_.end()) continue;
-    const double a = it->second;
-    evidence_.erase(it);
-    auto [jt, inserted] = evidence_.emplace(into, a);
-    if (!inserted && std::abs(a) > std::abs(jt->second)) jt->second = a;
-  }
+  // 1. Evidence, and evidence beside the MAP, follow merged clusters (the
+  // stronger of the two is kept).
+  for (const auto& [from, into] : merges)
+    for (std::map<int, double>* table : {&evidence_, &beside_}) {
+      const auto it = table->find(from);
+      if (it == table->end()) continue;
+      const double a = it->second;
+      table->erase(it);
+      auto [jt, inserted] = table->emplace(into, a);
+      if (!inserted && std::abs(a) > std::abs(jt->second)) jt->second = a;
+    }
   // 2. Slots from the eligible clusters, and what the others hide.
   Regroup(map, camera_now);
   AlternativeCache cache(map, builder_, K, pairs, likelihood_, refuted_);
@@ -211,6 +258,8 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
   // 3. Each near slot's alternatives against the MAP of the other near ones.
   if (!pairs.pairs.empty()) {
     const std::vector<int> picks = NearPicks();
+    const std::vector<std::vector<int>> extras = Extras(picks);
+    const std::vector<int> full = WallsWith(picks, extras, -1);
     const Vec3 c3 = pairs.T_world_before.translation();
     const Vec2 camera(c3.x(), c3.y());
     // Each track's map ray at the earlier frame, and how far it runs before
@@ -252,11 +301,26 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
       if (members.empty()) continue;
       std::vector<int> alt = picks;
       alt[i] = -1;
-      const std::vector<int> none = WallsOf(alt);
+      const std::vector<int> none = WallsWith(alt, extras, static_cast<int>(i));
       for (std::size_t j = 0; j < members.size(); ++j) {
         alt[i] = static_cast<int>(members[j]);
-        const double with = cache.LogLikelihood(WallsOf(alt), relevant[j]);
+        const double with = cache.LogLikelihood(WallsWith(alt, extras, static_cast<int>(i)), relevant[j]);
         evidence_[slot.members[members[j]]->id] += likelihood_.tempering * (with - cache.LogLikelihood(none, relevant[j]));
+      }
+      // Beside the MAP: each member that competes directly with no pick of
+      // the slot, weighed with the MAP's walls in place.
+      if (!options_.extra_walls || picks[i] < 0) continue;
+      const LineCluster& pick = *slot.members[static_cast<std::size_t>(picks[i])];
+      for (std::size_t j = 0; j < members.size(); ++j) {
+        const LineCluster& m = *slot.members[members[j]];
+        if (static_cast<int>(members[j]) == picks[i] || Competes(pick, m, options_)) continue;
+        std::vector<int> with = full, without = full;
+        const auto at = std::lower_bound(full.begin(), full.end(), m.id);
+        if (at != full.end() && *at == m.id)
+          without.erase(without.begin() + (at - full.begin()));
+        else
+          with.insert(with.begin() + (at - full.begin()), m.id);
+        beside_[m.id] += likelihood_.tempering * (cache.LogLikelihood(with, relevant[j]) - cache.LogLikelihood(without, relevant[j]));
       }
     }
   }
@@ -278,13 +342,14 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
   hidden_ = std::move(kept);
   refuted_ = std::move(kept_refuted);
   const std::vector<int> picks = NearPicks();
+  const std::vector<std::vector<int>> extras = Extras(picks);
   // The near MAP without each slot: what could hide its members, or be seen past them.
   std::vector<std::vector<int>> context_walls(slots_.size());
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     if (!slots_[i].near) continue;
     std::vector<int> others = picks;
     others[i] = -1;
-    context_walls[i] = WallsOf(others);
+    context_walls[i] = WallsWith(others, extras, static_cast<int>(i));
   }
   // 1. What was seen through, before any PSM is built (they leave it out).
   std::vector<int> seen_through;
@@ -387,14 +452,18 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
 
 void HypothesisFilter::Report(AlternativeCache& cache) {
   const std::vector<int> picks = Picks();
+  extras_ = Extras(picks);
+  double extra_score = 0;
+  for (std::size_t i = 0; i < slots_.size(); ++i)
+    for (int k : extras_[i]) extra_score += Beside(slots_[i].members[static_cast<std::size_t>(k)]->id);
   auto score = [&](const std::vector<int>& p) {
-    double s = 0;
+    double s = extra_score;
     for (std::size_t i = 0; i < slots_.size(); ++i)
       if (p[i] >= 0) s += Prior(slots_[i], static_cast<std::size_t>(p[i])) + Evidence(slots_[i].members[static_cast<std::size_t>(p[i])]->id);
     return s;
   };
   hypotheses_.clear();
-  hypotheses_.push_back({WallsOf(picks), score(picks), -1});
+  hypotheses_.push_back({WallsWith(picks, extras_, -1), score(picks), -1});
   // Rivals: each slot flipped to its runner-up alternative.
   std::vector<Hypothesis> rivals;
   for (std::size_t i = 0; i < slots_.size(); ++i) {
@@ -411,7 +480,7 @@ void HypothesisFilter::Report(AlternativeCache& cache) {
     std::vector<int> p = picks;
     p[i] = runner;
     const int flipped = runner >= 0 ? s.members[static_cast<std::size_t>(runner)]->id : s.members[static_cast<std::size_t>(picks[i])]->id;
-    rivals.push_back({WallsOf(p), score(p), flipped});
+    rivals.push_back({WallsWith(p, extras_, static_cast<int>(i)), score(p), flipped});
   }
   std::sort(rivals.begin(), rivals.end(), [](const Hypothesis& a, const Hypothesis& b) {
     if (a.log_posterior != b.log_posterior) return a.log_posterior > b.log_posterior;
@@ -436,9 +505,11 @@ std::vector<ClusterVerdict> HypothesisFilter::Explain() const {
       v.slot = static_cast<int>(i);
       v.eligible = Eligible(m);
       v.hidden = Hidden(m);
-      v.picked = picks[i] == static_cast<int>(k);
+      v.picked = picks[i] == static_cast<int>(k) ||
+                 (i < extras_.size() && std::find(extras_[i].begin(), extras_[i].end(), static_cast<int>(k)) != extras_[i].end());
       v.prior = Prior(s, k);
       v.evidence = Evidence(m.id);
+      v.beside = Beside(m.id);
       out.push_back(v);
     }
   }

@@ -113,6 +113,19 @@ struct FilterOptions {
   // a frame's work bounded by what is near, not by the length of the
   // sequence.
   double context_radius = 20.0;
+  // Walls beside a slot's pick. A slot chains lines a few degrees and a
+  // floor joint apart, so it can hold two real walls that do not compete:
+  // the two faces of a fork's tip, a far wall and the near wall of the
+  // same side chained by the floor's joints between them. With
+  // extra_walls, a member that competes directly with neither the slot's
+  // pick nor another extra is a wall too when the tracks weigh it beside
+  // the MAP (the pick, the extras and the other slots' walls in place) at
+  // more than extra_min_evidence nats: what it explains that the MAP does
+  // not. A line behind the pick explains nothing beside it; one in front
+  // hides what the pick explained. Measured on 2026-12-22 (docs/engine.md):
+  // 20 / 200 / 300 / 500 / 1000 / 2000 nats.
+  bool extra_walls = true;
+  double extra_min_evidence = 500.0;
   // Joint hypotheses reported (the MAP and its nearest rivals).
   int reported_hypotheses = 5;
   bool IsValid(std::string* why) const;
@@ -127,6 +140,7 @@ struct ClusterVerdict {
   bool picked = false;   // a wall of the MAP
   double prior = 0.0;
   double evidence = 0.0;  // A_c
+  double beside = 0.0;    // its evidence beside the slot's MAP walls (extra_walls)
 };
 
 // One joint hypothesis: a pick per slot.
@@ -184,6 +198,11 @@ class HypothesisFilter {
   std::vector<int> Picks() const;
   std::vector<int> NearPicks() const;
   std::vector<int> WallsOf(const std::vector<int>& picks) const;
+  // Per slot, the extra walls (member indices) beside each pick; and the
+  // walls of picks with those extras, but for slot `except` (-1: none).
+  std::vector<std::vector<int>> Extras(const std::vector<int>& picks) const;
+  std::vector<int> WallsWith(const std::vector<int>& picks, const std::vector<std::vector<int>>& extras, int except) const;
+  double Beside(int cluster) const;
   // Marks the members of near slots hidden behind other near walls of the
   // MAP, or seen through: crossed by the sight lines to them.
   void FindHidden(const BoundaryMap& map, AlternativeCache& cache);
@@ -196,6 +215,8 @@ class HypothesisFilter {
   PsmBuilderOptions builder_;
   LikelihoodOptions likelihood_;
   std::map<int, double> evidence_;  // cluster id -> A_c
+  std::map<int, double> beside_;    // cluster id -> its evidence beside its slot's MAP walls
+  std::vector<std::vector<int>> extras_;  // the MAP's extra walls per slot (member indices)
   std::vector<Slot> slots_;
   std::vector<int> hidden_;  // cluster ids hidden (as last tested), sorted
   Refutations refuted_;      // evidence seen through (as last tested), by cluster id

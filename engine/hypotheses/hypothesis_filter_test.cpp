@@ -108,5 +108,64 @@ TEST(EngineHypothesisFilter, AFloorJointAcrossAnOpeningIsCutOutOfTheWallItContin
   EXPECT_EQ(psm.walls.size(), 2u) << "and the far wall is one";
 }
 
+// The walls of the MAP after a camera drives 0.55 m up the y axis past a
+// far wall A (y = 4, x in [-1.2, 0.8]) and a nearer wall B on the right
+// (y = 2.6, x in [1, 2.2]), both facing the camera, with a floor joint F
+// (y = 3.25, x in [-1.2, 2.2]) between them. F competes with both (parallel, overlapping,
+// 0.65 - 0.75 m apart), so the three are one slot, but A and B do not
+// overlap, so they do not compete. The tracks are points on A, on B and on
+// the floor, moved exactly as the camera moves: the floor beyond F refutes
+// it, and B explains points that A, the slot's pick, cannot.
+std::vector<double> WallsAtTwoDepthsChainedByAFloorJoint(const FilterOptions& options) {
+  const PinholeIntrinsics K;
+  const CameraMount mount;
+  BoundaryMap map;
+  HypothesisFilter filter(options);
+  auto pose = [&](int i) { return CameraPoseOnRobot({0, 0.05 * i, std::numbers::pi / 2}, mount); };
+  for (int i = 0; i < 12; ++i) {
+    FrameBoundaries f;
+    f.camera = pose(i).translation().head<2>();
+    BoundaryCandidate a = Candidate(4.0, -1.2, 0.8), b = Candidate(2.6, 1.0, 2.2), joint = Candidate(3.25, -1.2, 2.2);
+    for (BoundaryCandidate* c : {&a, &b, &joint}) c->range = c->map.a.y() - f.camera.y();
+    f.candidates = {a, b, joint};
+    const auto merges = map.Add(i, f);
+    TrackPairs pairs;
+    if (i >= 4) {
+      pairs.frame_before = i - 4;
+      pairs.T_world_before = pose(i - 4);
+      pairs.T_world_now = pose(i);
+      int id = 0;
+      auto track = [&](const Vec3& p) {
+        const auto before = K.Project(pairs.T_world_before.inverse() * p), now = K.Project(pairs.T_world_now.inverse() * p);
+        if (before && now && before->x() > 0 && before->x() < K.width && before->y() > 0 && before->y() < K.height)
+          pairs.pairs.push_back({*before, *now, id++});
+      };
+      for (double z = 0.1; z < 1.9; z += 0.3) {
+        for (double x = -1.1; x <= 0.7; x += 0.15) track({x, 4.0, z});
+        for (double x = 1.05; x <= 2.15; x += 0.1) track({x, 2.6, z});
+      }
+      for (double y = 0.8; y < 3.95; y += 0.15)
+        for (double x = -1.1; x <= 0.7; x += 0.2) track({x, y, 0.0});
+      for (double y = 0.8; y < 2.55; y += 0.15)
+        for (double x = 1.05; x <= 2.15; x += 0.2) track({x, y, 0.0});
+    }
+    filter.Step(map, merges, K, pairs, f.camera);
+  }
+  std::vector<double> depths;
+  for (const Wall& w : filter.BestPsm().walls) depths.push_back(std::abs(map.Find(w.id)->offset));
+  std::sort(depths.begin(), depths.end());
+  return depths;
+}
+
+TEST(EngineHypothesisFilter, TwoWallsThatDoNotCompeteAreBothPickedFromTheSlotAFloorJointChains) {
+  const std::vector<double> depths = WallsAtTwoDepthsChainedByAFloorJoint(FilterOptions{});
+  ASSERT_EQ(depths.size(), 2u) << "B and A, not the joint";
+  EXPECT_NEAR(depths[0], 2.6, 0.05);
+  EXPECT_NEAR(depths[1], 4.0, 0.05);
+  FilterOptions one_pick;
+  one_pick.extra_walls = false;
+  EXPECT_EQ(WallsAtTwoDepthsChainedByAFloorJoint(one_pick).size(), 1u) << "one pick a slot loses a wall";
+}
+
 }  // namespace
 }  // namespace hallway
