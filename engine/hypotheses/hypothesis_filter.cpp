@@ -1,6 +1,7 @@
 #include "engine/hypotheses/hypothesis_filter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -380,17 +381,25 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
         hidden_.push_back(m->id);
         continue;
       }
+      // A sighting is hidden when all that was seen lay behind walls of the
+      // context (at 10%, 30%, ..., 90% of its length): a texture line of a
+      // nearer wall, back-projected beyond it. A line seen partly in front
+      // of the wall is no texture of it (a side wall seen past a floor line
+      // across the corridor, whose far half lies beyond the line).
       int hidden = 0;
       for (const Sighting& s : m->sightings) {
-        const Vec2 ray = s.seen.midpoint() - s.camera;
-        const double dist = ray.norm();
-        if (dist < 1e-6) continue;
-        const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
-        // Only a wall the tracks support at least as well can hide it: a
-        // weak wall in front must not hide a strong one.
-        if (hit && hit->t < dist - options_.occlusion_margin &&
-            Evidence(context.walls[static_cast<std::size_t>(hit->wall)].id) >= Evidence(m->id))
-          ++hidden;
+        auto behind = [&](double t) {
+          const Vec2 ray = s.seen.a + t * (s.seen.b - s.seen.a) - s.camera;
+          const double dist = ray.norm();
+          if (dist < 1e-6) return false;
+          const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
+          // Only a wall the tracks support at least as well can hide it: a
+          // weak wall in front must not hide a strong one.
+          return hit && hit->t < dist - options_.occlusion_margin &&
+                 Evidence(context.walls[static_cast<std::size_t>(hit->wall)].id) >= Evidence(m->id);
+        };
+        const std::array<double, 5> along = {0.5, 0.1, 0.9, 0.3, 0.7};
+        if (std::all_of(along.begin(), along.end(), behind)) ++hidden;
       }
       if (hidden > options_.hidden_fraction * static_cast<double>(m->sightings.size())) hidden_.push_back(m->id);
     }

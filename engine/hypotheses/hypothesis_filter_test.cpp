@@ -50,6 +50,21 @@ TEST(EngineHypothesisFilter, ALineSeenPastTheEndOfANearerWallStaysAWall) {
   EXPECT_TRUE(far.picked);
 }
 
+TEST(EngineHypothesisFilter, ASideWallSeenPastALineAcrossTheCorridorIsNotHiddenByIt) {
+  // A side wall along x = 1 from y = 0.5 to 6 (free space towards the
+  // camera), and a line across the corridor at y = 3. The far half of the
+  // side wall lies behind the line, so the sight line to its middle crosses
+  // it; its near half was seen in front of it, so it is no texture of it.
+  BoundaryCandidate side;
+  side.map = {{1.0, 6.0}, {1.0, 0.5}};
+  side.range = 1.0;
+  side.metres_per_pixel = 0.01;
+  const ClusterVerdict wall = VerdictOn(1.0, {side, Candidate(3.0, -1, 1)}, 8);
+  EXPECT_TRUE(wall.eligible);
+  EXPECT_FALSE(wall.hidden);
+  EXPECT_TRUE(wall.picked);
+}
+
 // A wall's foot along y = 2 with an opening at |x| < 0.5 that a floor joint
 // crosses on the same line, so every frame sees one boundary from x = -3
 // to 3; a far wall along y = 4 seen through the opening. The camera drives
