@@ -145,7 +145,78 @@ std::vector<Segment2> AosScene::WallOpenings() const {
     for (const AosSegment& w : segs_) through_walls = through_walls || CrossProperly({s.b, t.a}, {w.a, w.b}, o_.corner_tolerance);
     if (!through_walls) out.push_back({s.b, t.a});
   }
+  // From a wall end of full knowledge along its own line to the wall end it
+  // meets first, when that end is indefinite: the crossing corridor's wall
+  // line runs on through the wide corridor whether or not the far corner is
+  // known (an arm cut at its mouth leaves that corner an indefinite end of
+  // the far wall, or of the same wall's next segment). Where it meets an end
+  // of full knowledge the rule above has the opening already, when it is
+  // the same wall's next segment; an occluding end of another wall exactly
+  // on the line is a coincidence, and a dihedral one a corner of the free
+  // space (the far corner of a dead-end stub's end wall, which a Y's wall
+  // line can reach across the stub: default Y seed 5140 and rare Y seed
+  // 1519929, whose stubs' mouths crossed it and were dropped, and the dead
+  // end of rare Y seed 4391177501, whose star was empty). With no
+  // indefinite end (complete knowledge) there is nothing to look for.
+  const bool any_indefinite = std::any_of(segs_.begin(), segs_.end(), [](const AosSegment& s) {
+    return s.ta == EndpointType::kIndefinite || s.tb == EndpointType::kIndefinite;
+  });
+  if (!any_indefinite) return out;
+  for (const AosSegment& s : segs_)
+    for (int end = 0; end < 2; ++end) {
+      if ((end == 0 ? s.ta : s.tb) == EndpointType::kIndefinite) continue;
+      const Vec2& p = end == 0 ? s.a : s.b;
+      const Vec2 d = end == 0 ? Vec2(-s.u) : s.u;
+      const auto q = EndMetAlong(p, d);
+      if (!q || q->type != EndpointType::kIndefinite || !FreeDirection(p, d)) continue;
+      const auto same = [&](const Segment2& w) {
+        const double t2 = o_.corner_tolerance * o_.corner_tolerance;
+        return ((w.a - p).squaredNorm() <= t2 && (w.b - q->p).squaredNorm() <= t2) ||
+               ((w.b - p).squaredNorm() <= t2 && (w.a - q->p).squaredNorm() <= t2);
+      };
+      if (std::none_of(out.begin(), out.end(), same)) out.push_back({p, q->p});
+    }
   return out;
+}
+
+std::optional<Endpoint> AosScene::EndMetAlong(const Vec2& p, const Vec2& d) const {
+  const double tol = o_.corner_tolerance;
+  double best_t = std::numeric_limits<double>::infinity();
+  bool best_is_end = false;  // what is met at best_t: a wall's endpoint (best_q), or a wall's middle
+  Endpoint best_q{p, EndpointType::kIndefinite};
+  auto offer = [&](double t, bool is_end, const Endpoint& q) {
+    if (t < best_t - tol) {
+      best_t = t;
+      best_is_end = is_end;
+      best_q = q;
+    } else if (t <= best_t + tol && is_end && !best_is_end) {
+      best_is_end = true;  // a wall's end where another wall is met: the line ends on a wall there
+      best_q = q;
+    }
+  };
+  for (const AosSegment& s : segs_) {
+    const bool on_a = std::abs(Cross(d, s.a - p)) <= tol, on_b = std::abs(Cross(d, s.b - p)) <= tol;
+    const double ta = (s.a - p).dot(d), tb = (s.b - p).dot(d);
+    if (on_a && on_b) {
+      // Collinear: only a segment ahead matters (its nearer end).
+      if (std::max(ta, tb) <= tol) continue;             // behind, or ends at p
+      if (std::min(ta, tb) <= tol) return std::nullopt;  // p inside a wall
+      offer(std::min(ta, tb), true, ta < tb ? Endpoint{s.a, s.ta} : Endpoint{s.b, s.tb});
+      continue;
+    }
+    if (on_a || on_b) {
+      if ((on_a ? ta : tb) > tol) offer(on_a ? ta : tb, true, on_a ? Endpoint{s.a, s.ta} : Endpoint{s.b, s.tb});
+      continue;
+    }
+    const Vec2 e = s.b - s.a;
+    const double den = Cross(d, e);
+    if (std::abs(den) < 1e-12 * s.len) continue;  // parallel, off the line
+    const double t = Cross(s.a - p, e) / den;
+    const double ul = Cross(s.a - p, d) / den * s.len;  // along the segment
+    if (t > tol && ul >= -tol && ul <= s.len + tol) offer(t, false, {p, EndpointType::kIndefinite});
+  }
+  if (!best_is_end) return std::nullopt;
+  return best_q;
 }
 
 }  // namespace hallway

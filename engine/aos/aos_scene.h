@@ -7,6 +7,7 @@
 // it holds a reference to the options, which must outlive it.
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "engine/aos/extract_aos.h"
@@ -78,14 +79,26 @@ class AosScene {
   // True when the sight line from the robot to q properly crosses a wall.
   bool SightCrossesWall(const Vec2& q) const;
 
-  // The openings of the walls: the gap between two consecutive segments of
-  // one wall, from the end of the first to the start of the next, where both
-  // ends are of full knowledge (dihedral or occluding; an indefinite end may
-  // simply be where the wall was not seen) and the gap crosses no other
-  // wall (two walls on one line with solid space between are not an
-  // opening). Where a corridor crosses another, the crossing corridor's
-  // wall line runs on through its opening.
+  // The openings of the walls, where a corridor crosses another and the
+  // crossing corridor's wall line runs on through it:
+  // - the gap between two consecutive segments of one wall, from the end of
+  //   the first to the start of the next, where both ends are of full
+  //   knowledge (dihedral or occluding) and the gap crosses no other wall
+  //   (two walls on one line with solid space between are not an opening);
+  // - from a wall end of full knowledge, along its wall's line into free
+  //   space, to the first wall met, when what it meets there is an
+  //   indefinite endpoint (of the same wall or another) lying on the line
+  //   within corner_tolerance (EndMetAlong): the crossing's far corner may
+  //   be indefinite (its arm not seen beyond the mouth), but the strip
+  //   between the crossing's two cross-sections is the junction's all the
+  //   same.
   std::vector<Segment2> WallOpenings() const;
+
+  // The wall endpoint that the ray p + t d (t > corner_tolerance, d unit)
+  // meets first, when the first wall it meets is met at an endpoint lying
+  // on the ray's line (within corner_tolerance); none when it meets a
+  // wall's middle first, starts inside a wall, or meets nothing.
+  std::optional<Endpoint> EndMetAlong(const Vec2& p, const Vec2& d) const;
 
   // |cos| below which a wall is perpendicular to a ray; cos above which a
   // direction runs along a wall; cos of similar_gateway_angle.

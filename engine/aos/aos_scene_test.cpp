@@ -88,5 +88,49 @@ TEST(AosScene, AGapOfAWallThroughAnotherWallIsNoOpening) {
   EXPECT_TRUE(AosScene(psm, {0, 1, 0}, o).WallOpenings().empty());
 }
 
+// A wall's end of full knowledge D, along its line into free space, to the
+// first wall met: an opening when that is an indefinite endpoint on the
+// line, of any wall, the same one's included (a crossing whose far corner
+// is indefinite, its arm not seen beyond the mouth); none when the line
+// meets a wall's middle first or a dihedral corner (a pocket).
+TEST(AosScene, AWallLineRunsOnToTheWallEndItMeetsFirst) {
+  const AosOptions o;
+  const auto openings = [&](const Psm& psm) { return AosScene(psm, {0, 1, 0}, o).WallOpenings(); };
+  const auto has = [](const std::vector<Segment2>& v, const Vec2& a, const Vec2& b) {
+    for (const Segment2& s : v)
+      if (((s.a - a).norm() < 1e-9 && (s.b - b).norm() < 1e-9) || ((s.a - b).norm() < 1e-9 && (s.b - a).norm() < 1e-9)) return true;
+    return false;
+  };
+  // The same wall, its far segment's end indefinite.
+  Psm same;
+  Wall w{0, {}, {}};
+  w.segments.push_back({{{-6, 0}, EndpointType::kDihedral}, {{-2, 0}, EndpointType::kOccluding}});
+  w.segments.push_back({{{2, 0}, EndpointType::kIndefinite}, {{6, 0}, EndpointType::kDihedral}});
+  same.walls.push_back(w);
+  EXPECT_TRUE(has(openings(same), {-2, 0}, {2, 0}));
+  // Another wall's indefinite end on the line (a wall across it, ending there).
+  Psm other;
+  other.walls.push_back(MakeWall(0, {{{{-6, 0}, EndpointType::kDihedral}, {{-2, 0}, EndpointType::kOccluding}}}));
+  other.walls.push_back(MakeWall(1, {{{{2, 0}, EndpointType::kIndefinite}, {{2, -3}, EndpointType::kDihedral}}}));
+  EXPECT_TRUE(has(openings(other), {-2, 0}, {2, 0}));
+  // A dihedral corner on the line (the far corner of a stub's end wall): the
+  // line runs into a pocket, no opening.
+  Psm pocket;
+  pocket.walls.push_back(MakeWall(0, {{{{-6, 0}, EndpointType::kDihedral}, {{-2, 0}, EndpointType::kOccluding}}}));
+  pocket.walls.push_back(MakeWall(1, {{{{2, 0}, EndpointType::kDihedral}, {{2, -3}, EndpointType::kDihedral}}}));
+  pocket.walls.push_back(MakeWall(2, {{{{5, 3}, EndpointType::kDihedral}, {{2, 0}, EndpointType::kDihedral}}}));
+  EXPECT_TRUE(openings(pocket).empty());
+  // The line meets that wall's middle first: no opening.
+  Psm middle;
+  middle.walls.push_back(MakeWall(0, {{{{-6, 0}, EndpointType::kDihedral}, {{-2, 0}, EndpointType::kOccluding}}}));
+  middle.walls.push_back(MakeWall(1, {{{{2, 1}, EndpointType::kIndefinite}, {{2, -3}, EndpointType::kDihedral}}}));
+  EXPECT_TRUE(openings(middle).empty());
+  // From an indefinite end (the wall may simply go on): none.
+  Psm loose;
+  loose.walls.push_back(MakeWall(0, {{{{-6, 0}, EndpointType::kDihedral}, {{-2, 0}, EndpointType::kIndefinite}}}));
+  loose.walls.push_back(MakeWall(1, {{{{2, 0}, EndpointType::kIndefinite}, {{2, -3}, EndpointType::kDihedral}}}));
+  EXPECT_TRUE(openings(loose).empty());
+}
+
 }  // namespace
 }  // namespace hallway

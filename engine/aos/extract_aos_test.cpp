@@ -685,5 +685,85 @@ TEST(AosExtract, NoRayAcrossAJunctionWhoseMouthsAreSeen) {
   EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kObserved, OT::kObserved, OT::kObserved}));
 }
 
+// Issue 11, the cut arm (AosRareProperty.CuttingAnArmMakesItsOpportunityPotential):
+// a junction of the rare worlds (its arms' angles, opposite arms exactly pi
+// apart so that their walls are one wall as in the generated world, and half
+// widths), its arm
+// `arm` cut beyond its mouth (CutArmBeyond: the walls past the farther
+// corner, which become indefinite). At the junction's centre the complete
+// star's opportunity along that arm is observed, and the cut star's is
+// potential, within 20 deg of it (as in the property).
+struct CutArmCase {
+  const char* where;
+  std::vector<double> angles, half_widths;
+  int arm;
+};
+
+// The opportunity nearest psi; of a tie within kAosTieAngle the navigable one.
+const Opportunity* NearestOpportunity(const Aos& aos, double psi) {
+  const Opportunity* best = nullptr;
+  double best_d = 0;
+  for (const Opportunity& o : aos.opportunities) {
+    const double d = std::abs(std::remainder(o.gateway.psi - psi, 2 * kPi));
+    const bool tie = best && std::abs(d - best_d) <= kAosTieAngle;
+    if (!best || (!tie && d < best_d) || (tie && !IsNavigable(best->type) && IsNavigable(o.type))) {
+      best = &o;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+void ExpectCutArmPotential(const Psm& complete, const Vec2& at_p, double psi, double half_width, double mouth) {
+  const Pose2 at{at_p.x(), at_p.y(), 0};
+  const Aos full = Extract(complete, at);
+  const Opportunity* before = NearestOpportunity(full, psi);
+  ASSERT_NE(before, nullptr);
+  ASSERT_EQ(before->type, OT::kObserved);
+  const Psm cut = CutArmBeyond(complete, UnitVector(psi), half_width, mouth);
+  const Aos aos = Extract(cut, at);
+  const Opportunity* after = NearestOpportunity(aos, before->gateway.psi);
+  ASSERT_NE(after, nullptr);
+  EXPECT_EQ(after->type, OT::kPotential) << DumpJson(ToJson(aos));
+  EXPECT_LT(std::abs(std::remainder(after->gateway.psi - before->gateway.psi, 2 * kPi)), 20 * kPi / 180);
+}
+void ExpectCutArmPotential(const CutArmCase& c) {
+  SCOPED_TRACE(c.where);
+  ExpectCutArmPotential(Junction(c.angles, c.half_widths), JunctionCentre(c.angles, c.half_widths), c.angles[c.arm],
+                        c.half_widths[c.arm], JunctionMouth(c.angles, c.half_widths, c.arm));
+}
+// A T's stem cut (MakeSkewTee: Junction cannot make a T).
+void ExpectCutStemPotential(const char* where, double through, double H, double stem, double w) {
+  SCOPED_TRACE(where);
+  const SkewTee t = MakeSkewTee(through, H, stem, w);
+  ExpectCutArmPotential(t.psm, t.centre, stem, w, t.mouth);
+}
+
+// Step 6: at a crossing of unequal widths the crossing corridor's wall line
+// runs on through the wide corridor from its end of full knowledge D to the
+// cut arm's farther corner B, now indefinite, and a cross-section of the
+// wide corridor that crosses it cuts through the junction. B is an endpoint
+// of the wide corridor's wall (the narrow arm cut: rare network seed 0, node
+// 4) or of the crossing wall's own next segment (the wide arm cut: rare plus
+// seed 4); before, the opening needed both its ends of full knowledge, the
+// wide corridor's cross-section from the nearer corner was kept, observed,
+// and the cut arm's frontier beyond it was dropped. And a gateway that ends
+// at an opening's end does not cross it, however nearly it runs along it:
+// with the wide arm cut at rare network seed 4 (the plus at node 1) or a
+// stem 0.25 deg off perpendicular at rare T seed 19, the nearer wall keeps a
+// stub of 5 cm or 1 cm, and the frontier from its end to B, 1e-6 m from B
+// and 0.25 - 1 deg off the opening, was found to cross it 2e-4 m short of B.
+TEST(AosExtract, ACutArmOfASkewCrossingKeepsTheJunctionsBoundary) {
+  const std::vector<CutArmCase> cases = {
+      {"rare plus seed 4, the wide arm", {-1.652383, -0.598745, -1.652383 + kPi, -0.598745 + kPi}, {2.139658, 0.479161, 2.139658, 0.479161}, 0},
+      {"rare plus seed 4, a narrow arm", {-1.652383, -0.598745, -1.652383 + kPi, -0.598745 + kPi}, {2.139658, 0.479161, 2.139658, 0.479161}, 1},
+      {"rare network seed 0 node 4, a narrow arm", {-2.292458, -1.425439, -2.292458 + kPi, -1.425439 + kPi}, {0.654957, 2.253857, 0.654957, 2.253857}, 0},
+      {"rare network seed 0 node 4, the wide arm", {-2.292458, -1.425439, -2.292458 + kPi, -1.425439 + kPi}, {0.654957, 2.253857, 0.654957, 2.253857}, 1},
+      {"rare network seed 4 node 1", {-1.652383, -0.071926, -1.652383 + kPi, -0.071926 + kPi}, {2.469243, 1.351551, 2.469243, 1.351551}, 0},
+  };
+  for (const CutArmCase& c : cases) ExpectCutArmPotential(c);
+  ExpectCutStemPotential("rare T seed 19, the stem", 1.644918, 2.369718, -3.071654, 1.238474);
+}
+
 }  // namespace
 }  // namespace hallway

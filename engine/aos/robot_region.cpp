@@ -26,13 +26,23 @@ void RemoveCrossingGateways(const AosScene& scene, std::vector<AosGateway>& gate
   // A gateway through a wall's opening cuts through a crossing: the wall's
   // corridor runs on through the opening, so the junction's boundary is
   // never inside it.
+  // A gateway that ends at one of the opening's ends does not cross it,
+  // however nearly it runs along it: straight segments that share an end
+  // meet only there (a cut arm's frontier from a stub 1 cm long to the far
+  // corner lies 0.25 deg off the opening and ends 1e-6 m from its end, where
+  // CrossProperly found a crossing 2e-4 m short of it; rare T seed 19).
   const std::vector<Segment2> openings = scene.WallOpenings();
-  for (std::size_t i = 0; i < gateways.size(); ++i)
-    for (const Segment2& w : openings)
-      if (CrossProperly({gateways[i].p1, gateways[i].FarEnd(nominal)}, w, o.corner_tolerance)) {
+  auto near = [&](const Vec2& x, const Vec2& y) { return (x - y).squaredNorm() <= o.corner_tolerance * o.corner_tolerance; };
+  for (std::size_t i = 0; i < gateways.size(); ++i) {
+    const Segment2 c{gateways[i].p1, gateways[i].FarEnd(nominal)};
+    for (const Segment2& w : openings) {
+      if (near(c.a, w.a) || near(c.a, w.b) || near(c.b, w.a) || near(c.b, w.b)) continue;
+      if (CrossProperly(c, w, o.corner_tolerance)) {
         dead[i] = 1;
         break;
       }
+    }
+  }
   std::vector<int> order(gateways.size());
   for (std::size_t i = 0; i < gateways.size(); ++i) order[i] = static_cast<int>(i);
   auto key = [&](int i) { return gateways[i].has_p2 ? gateways[i].length : std::numeric_limits<double>::infinity(); };

@@ -26,6 +26,34 @@ Psm Junction(const std::vector<double>& angles);
 // corridors crossing, {0, a, pi, pi + a} with widths {W, w, W, w}).
 Psm Junction(const std::vector<double>& angles, const std::vector<double>& half_widths);
 
+// Of Junction(angles, half_widths): the corner between arm i and arm i + 1
+// (arm i's left wall meets arm i + 1's right wall), the distance of arm i's
+// mouth from the origin along it (its farther corner, docs/worlds.md), and a
+// point well inside the junction (the area centroid of the polygon of the
+// arms' mouth corners and the corners between them).
+Vec2 JunctionCorner(const std::vector<double>& angles, const std::vector<double>& half_widths, int i);
+double JunctionMouth(const std::vector<double>& angles, const std::vector<double>& half_widths, int i);
+Vec2 JunctionCentre(const std::vector<double>& angles, const std::vector<double>& half_widths);
+
+// The model with the walls of an arm beyond its mouth removed: every part of
+// a segment in the half strip s >= s0, |v| <= h (s along the unit u from the
+// origin, v across it, 1e-6 m of slack) goes, a leftover under a millimetre
+// with it, and every endpoint the removal creates or exposes becomes
+// indefinite (the property tests' CutArm, tests/property/aos_psm_edit.h).
+Psm CutArmBeyond(const Psm& psm, const Vec2& u, double h, double s0);
+
+// A T of a straight corridor along `through` (half width H) and a stem
+// along `stem` (half width w, at any angle to it): the model, the stem's
+// mouth distance from the origin (its farther corner) and a point inside
+// the junction (the mean of the stem's corners and their feet on the far
+// wall). Junction() cannot make it: its through arms are pi apart.
+struct SkewTee {
+  Psm psm;
+  double mouth = 0;
+  Vec2 centre = Vec2::Zero();
+};
+SkewTee MakeSkewTee(double through, double H, double stem, double w);
+
 // Gives every endpoint at p (within 1e-9 m) the type t.
 void SetTypeAt(Psm& psm, const Vec2& p, EndpointType t);
 
