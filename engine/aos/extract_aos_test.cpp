@@ -765,5 +765,33 @@ TEST(AosExtract, ACutArmOfASkewCrossingKeepsTheJunctionsBoundary) {
   ExpectCutStemPotential("rare T seed 19, the stem", 1.644918, 2.369718, -3.071654, 1.238474);
 }
 
+// Step 5: a cut arm's frontier and the mouth of full knowledge beside it
+// are one gap or two by where their ends lie, whatever their knowledge.
+// - Sharing one end, their other ends on one wall segment: one passage cut
+//   twice, at any angle below 90 deg (an acute stem 38.6 deg off the
+//   corridor, rare T seed 1490624410909543: the stem's opening along the
+//   corridor wall from the obtuse corner to the tip, now indefinite, and the
+//   stem's frontier across it from the tip travel 51.4 deg apart, just over
+//   similar_gateway_angle, and the opening bounded the region).
+// - Sharing no end, one wall between them (WallBetween, or a wall segment
+//   that holds an end of each with their other ends on either side of it,
+//   OnEitherSideOfAWall): two gaps (a stub's mouth ending on the stub's
+//   wall 1.9 cm from that wall's end, now indefinite, where the cut wide
+//   arm's frontier begins, rare Y seed 443551874225765017; a stub's mouth
+//   ending on the tip's wall 0.15 m from the tip, the cut arm's frontier
+//   ending at the tip's stub, rare Y seed 2196632). Merged, the shorter
+//   mouth won and the cut arm had no opportunity.
+TEST(AosExtract, ACutArmsFrontierAndTheMouthBesideItAreOneGapOrTwoByTheirEnds) {
+  const std::vector<CutArmCase> cases = {
+      {"rare Y seed 443551874225765017", {-1.698766, -0.983712, 1.841929}, {2.380869, 0.48053, 1.763049}, 0},
+      {"rare Y seed 2196632", {-2.140713, -1.324959, 1.442328}, {0.948444, 1.074666, 1.931895}, 1},
+      {"rare Y seed 71425234043789445", {-2.851254, -0.162101, 2.653461}, {0.870125, 2.13484, 1.423607}, 2},
+      {"rare Y seed 344305", {-2.320267, 0.5426, 1.106497}, {2.00406, 1.69705, 0.781454}, 1},
+      {"rare Y seed 11989493", {-0.611329, 0.035108, 2.820571}, {1.064985, 0.929764, 1.981749}, 0},
+  };
+  for (const CutArmCase& c : cases) ExpectCutArmPotential(c);
+  ExpectCutStemPotential("rare T seed 1490624410909543, the stem", 0.63643, 1.57277, 1.309557, 0.892547);
+}
+
 }  // namespace
 }  // namespace hallway

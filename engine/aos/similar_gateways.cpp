@@ -38,6 +38,29 @@ bool WallBetween(const AosScene& scene, const AosGateway& a, const AosGateway& b
   return false;
 }
 
+// True when one wall segment holds an end of each of two determined
+// gateways (within corner_tolerance) and their other ends lie on either
+// side of its line (each more than corner_tolerance off it): the one behind
+// the wall's line hangs on its end, and the wall stands between the two
+// (rare Y seed 443551874225765017 with its wide arm cut at the mouth: the
+// dead-end stub's cross-section ends on the stub's wall 1.9 cm from that
+// wall's end, now indefinite, where the cut arm's frontier begins, 41 deg
+// apart; merged, the shorter mouth won and the cut arm had no opportunity).
+bool OnEitherSideOfAWall(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
+  const double tol = scene.options().corner_tolerance;
+  const Vec2 ea[2] = {a.p1, a.p2}, eb[2] = {b.p1, b.p2};
+  for (const AosSegment& s : scene.segments())
+    for (int i = 0; i < 2; ++i) {
+      if (DistanceToSegment(ea[i], {s.a, s.b}) >= tol) continue;
+      for (int j = 0; j < 2; ++j) {
+        if (DistanceToSegment(eb[j], {s.a, s.b}) >= tol) continue;
+        const double side_a = (ea[1 - i] - s.a).dot(s.n), side_b = (eb[1 - j] - s.a).dot(s.n);
+        if ((side_a > tol && side_b < -tol) || (side_a < -tol && side_b > tol)) return true;
+      }
+    }
+  return false;
+}
+
 // True when both ends of one of two determined gateways lie within
 // similar_gateway_offset of the other: one runs along the other, the same
 // passage cut twice however their near ends lie (a slot's cross-sections
@@ -71,13 +94,24 @@ bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b) {
     if (!OneAlongTheOther(scene, a, b) && WallBetween(scene, a, b)) return false;
   } else if (a.has_p2 && b.has_p2) {
     // Of incomplete knowledge, the same: two determined gateways that
-    // share one end are one passage cut twice only when their other ends
-    // lie on one wall segment (the opening and cross-section of a skew
-    // branch, below); otherwise they are two gaps meeting at that end (a
-    // cut arm's mouth line and the next arm's cross-section at the tip
-    // between them, 49.7 deg apart at rare network seed 0).
-    if (const auto others = OtherEnds(scene, a, b))
-      if ((others->first - others->second).norm() >= o.corner_tolerance && !scene.OnOneSegment(others->first, others->second)) return false;
+    // share one end are one passage cut twice when their other ends lie on
+    // one wall segment, at any angle below 90 deg (an acute stem cut at its
+    // mouth: its opening along the corridor wall to the tip, now
+    // indefinite, and its frontier from the tip travel 51.4 deg apart,
+    // rare T seed 1490624410909543), and otherwise two gaps meeting at that
+    // end (a cut arm's mouth line and the next arm's cross-section at the
+    // tip between them, 49.7 deg apart at rare network seed 0). Two that
+    // share no end are two gaps with a wall between them (WallBetween, or
+    // OnEitherSideOfAWall) unless one runs along the other: a cut arm's
+    // frontier beside a stub's mouth (rare Y seeds 443551874225765017 and
+    // 2196632). Between gateways of full knowledge OnEitherSideOfAWall is
+    // not asked: it kept a spurious exit beside a T's stem mouth, the
+    // stem's wall between them, in the main job's T-3 frames 100 - 102.
+    if (const auto others = OtherEnds(scene, a, b)) {
+      if ((others->first - others->second).norm() >= o.corner_tolerance) return scene.OnOneSegment(others->first, others->second);
+    } else if (!OneAlongTheOther(scene, a, b) && (WallBetween(scene, a, b) || OnEitherSideOfAWall(scene, a, b))) {
+      return false;
+    }
   }
   if (cos_ab < scene.cos_similar()) return false;
   return SegmentDistance({a.p1, a.FarEnd(nominal)}, {b.p1, b.FarEnd(nominal)}) <= o.similar_gateway_offset;

@@ -21,7 +21,9 @@ namespace hallway {
 // Two determined gateways of incomplete knowledge that share one end are
 // likewise two gaps when their other ends lie on no one wall segment (a cut
 // arm's mouth line and the next arm's cross-section at the tip between
-// them).
+// them) and one passage at any angle below 90 deg when they do (a cut acute
+// stem's opening and frontier); two that share no end are two gaps when a
+// wall stands between them (a cut arm's frontier beside a stub's mouth).
 bool SameGap(const AosScene& scene, const AosGateway& a, const AosGateway& b);
 
 // True when one of a and b is undetermined, anchored at an end of a wall
