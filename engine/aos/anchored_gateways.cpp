@@ -38,12 +38,13 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene) {
   const AosOptions& o = scene.options();
   struct End {
     Vec2 p, e;  // the endpoint, and the direction along its segment away from it
+    Vec2 n;     // its segment's normal into free space
     int wall;
   };
   std::vector<End> ends;
   for (const AosSegment& s : scene.segments()) {
-    if (s.ta == EndpointType::kIndefinite) ends.push_back({s.a, s.u, s.wall});
-    if (s.tb == EndpointType::kIndefinite) ends.push_back({s.b, -s.u, s.wall});
+    if (s.ta == EndpointType::kIndefinite) ends.push_back({s.a, s.u, s.n, s.wall});
+    if (s.tb == EndpointType::kIndefinite) ends.push_back({s.b, -s.u, s.n, s.wall});
   }
   std::vector<AosGateway> out;
   for (std::size_t i = 0; i < ends.size(); ++i) {
@@ -60,10 +61,27 @@ std::vector<AosGateway> FrontierGateways(const AosScene& scene) {
       // Both walls on one side, at least one clearly (the other may run
       // on along the frontier's line: an arm perpendicular to the cut one
       // has its wall along the cut arm's mouth): that side is observed.
+      // Or, when the walls leave on either side of it, both walls' free
+      // sides face one side of it, clearly: the mouth of an unseen arm in
+      // a wall line that bends outwards at the arm (a Y whose two other
+      // arms are 20 deg off straight: the cut arm's two corners, now
+      // indefinite, lie on the two walls, and the farther wall runs on
+      // 7.6 deg off the frontier's line, beyond it; rare Y seeds 214884570
+      // and 215613). At the end of the wall beyond the line the frontier
+      // then leaves behind that wall's line, past its end: where the wall
+      // was not seen, not behind it, so only the other end must leave into
+      // a free sector.
       const double side_a = Cross(d, a.e), side_b = Cross(d, b.e);
-      const double side = std::abs(side_a) > std::abs(side_b) ? side_a : side_b;
-      if (side_a * side_b < 0 || std::abs(side) < o.frontier_min_side) continue;
-      if (!scene.FreeDirection(a.p, d) || !scene.FreeDirection(b.p, -d)) continue;
+      double side = std::abs(side_a) > std::abs(side_b) ? side_a : side_b;
+      bool a_free = scene.FreeDirection(a.p, d), b_free = scene.FreeDirection(b.p, -d);
+      if (side_a * side_b < 0) {
+        const double face_a = a.n.dot(Perp(d)), face_b = b.n.dot(Perp(d));
+        if (face_a * face_b <= 0 || std::min(std::abs(face_a), std::abs(face_b)) < o.frontier_min_side) continue;
+        side = face_a;
+        (side_a * side < 0 ? a_free : b_free) = true;  // the wall beyond the line
+      }
+      if (std::abs(side) < o.frontier_min_side) continue;
+      if (!a_free || !b_free) continue;
       // Nothing in between: the first wall the ray meets is b's end.
       const GatewayRayHit hit = scene.CastGatewayRay(a.p, d);
       if (hit.kind != GatewayRayHit::Kind::kValid || std::abs(hit.t - len) > o.corner_tolerance) continue;

@@ -793,5 +793,18 @@ TEST(AosExtract, ACutArmsFrontierAndTheMouthBesideItAreOneGapOrTwoByTheirEnds) {
   ExpectCutStemPotential("rare T seed 1490624410909543, the stem", 0.63643, 1.57277, 1.309557, 0.892547);
 }
 
+// Step 2: the frontier across a cut arm whose two corners lie on walls that
+// leave on either side of its line, both facing one side: a wall line that
+// bends outwards at the arm (the Y's other two arms 20 deg off straight;
+// the farther wall runs on 7.6 deg off the frontier's line, beyond it).
+// Before, no frontier was drawn, since the walls were not on one side.
+TEST(AosExtract, ACutArmInAWallLineThatBendsAtItHasAFrontier) {
+  const std::vector<CutArmCase> cases = {
+      {"rare Y seed 214884570", {-2.5634, -0.518565, 0.919596}, {2.135343, 1.534696, 1.394673}, 1},
+      {"rare Y seed 215613", {-1.099761, 0.347625, 2.697434}, {1.543684, 1.548741, 2.331988}, 1},
+  };
+  for (const CutArmCase& c : cases) ExpectCutArmPotential(c);
+}
+
 }  // namespace
 }  // namespace hallway
