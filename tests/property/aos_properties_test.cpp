@@ -218,12 +218,23 @@ RC_GTEST_PROP(AosProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
   ForEachWorld(CheckInvariantsInFreeSpace);
 }
 
-// The opportunity whose travel direction is nearest psi (by angle).
+// The opportunity whose travel direction is nearest psi (by angle); of a
+// tie (within kAosTieAngle) the navigable one. At a plus of two corridors
+// too acute for eq. 6 to pair them (rare plus seed 146464958653829846, 4
+// paths) each arm's observed opportunity has the unnavigable opposite of
+// the facing arm's path pointing its way, a rounding (4e-16 rad) apart, and
+// that unnavigable one is not the arm's.
 const Opportunity* NearestByPsi(const Aos& aos, double psi) {
   const Opportunity* best = nullptr;
-  for (const Opportunity& op : aos.opportunities)
-    if (!best || std::abs(std::remainder(op.gateway.psi - psi, 2 * kPi)) < std::abs(std::remainder(best->gateway.psi - psi, 2 * kPi)))
+  double best_d = 0;
+  for (const Opportunity& op : aos.opportunities) {
+    const double d = std::abs(std::remainder(op.gateway.psi - psi, 2 * kPi));
+    const bool tie = best && std::abs(d - best_d) <= kAosTieAngle;
+    if (!best || (!tie && d < best_d) || (tie && !IsNavigable(best->type) && IsNavigable(op.type))) {
       best = &op;
+      best_d = d;
+    }
+  }
   return best;
 }
 
@@ -291,21 +302,17 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
 }
 
 // The same properties over the rare ranges (kRareRanges: acute and mixed-width
-// junctions, exact right angles at any rotation, jogs, connected turns). The
-// ones that hold there run by default; the DISABLED_ one still fails on rare
-// layouts and is kept to be run by hand (issue 11, docs/aos.md "Known
-// failures"). Its skew-T case is fixed (2026-12-22: a cut arm's mouth line
-// and the stem's cross-section sharing the tip are two gaps, step 5); what
-// still fails, at every RC seed tried, is the skew crossing of two corridors
-// of unequal widths (rare network seed 0 node 4, rare plus seeds 1 and 4):
-// the complete star bounds the junction at an arm's farther corner because
-// a crossing corridor's wall line runs on through the wide corridor as an
-// opening (step 6); the cut removes or makes indefinite an end of that
-// opening, the nearer cross-section of the wide corridor then bounds the
-// region, and the cut arm's frontier lies beyond it:
-//   RC_PARAMS=seed=20261213 build/tests/hallway_property_tests
-//     --gtest_also_run_disabled_tests --gtest_filter='AosRareProperty.*'
-// (one command line).
+// junctions, exact right angles at any rotation, jogs, connected turns), all
+// run by default (issue 11, docs/aos.md "Known failures"). The cut arm was
+// the last one enabled (2026-12-22, helper aos7): at a skew crossing of
+// unequal widths the crossing corridor's wall line runs on through the wide
+// corridor to the cut arm's farther corner, now indefinite (step 6's
+// openings; rare network seed 0 node 4, rare plus seed 4); under incomplete
+// knowledge a cut arm's frontier and the mouth beside it are one gap or two
+// by where their ends lie (step 5; rare T seed 1490624410909543, rare Y
+// seeds 443551874225765017 and 2196632); a frontier in a wall line that
+// bends at the cut arm (step 2; rare Y seeds 214884570 and 215613); and
+// NearestByPsi takes the navigable one of a tie (above).
 RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
   ForEachWorld(CheckInvariantsInFreeSpace, kRareRanges);
 }
@@ -318,7 +325,7 @@ RC_GTEST_PROP(AosRareProperty, RigidMotionRotatesTheStarAndMirrorReversesIt, ())
 RC_GTEST_PROP(AosRareProperty, SameStarWithinAJunctionRegionAndADifferentOneAcrossItsBoundary, ()) {
   ForEachWorld(CheckRegions, kRareRanges);
 }
-RC_GTEST_PROP(AosRareProperty, DISABLED_CuttingAnArmMakesItsOpportunityPotential, ()) {
+RC_GTEST_PROP(AosRareProperty, CuttingAnArmMakesItsOpportunityPotential, ()) {
   ForEachWorld(CheckCutArms, kRareRanges);
 }
 RC_GTEST_PROP(AosRareProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
