@@ -685,5 +685,126 @@ TEST(AosExtract, NoRayAcrossAJunctionWhoseMouthsAreSeen) {
   EXPECT_EQ(Types(aos), (std::vector<OT>{OT::kObserved, OT::kObserved, OT::kObserved, OT::kObserved}));
 }
 
+// Issue 11, the cut arm (AosRareProperty.CuttingAnArmMakesItsOpportunityPotential):
+// a junction of the rare worlds (its arms' angles, opposite arms exactly pi
+// apart so that their walls are one wall as in the generated world, and half
+// widths), its arm
+// `arm` cut beyond its mouth (CutArmBeyond: the walls past the farther
+// corner, which become indefinite). At the junction's centre the complete
+// star's opportunity along that arm is observed, and the cut star's is
+// potential, within 20 deg of it (as in the property).
+struct CutArmCase {
+  const char* where;
+  std::vector<double> angles, half_widths;
+  int arm;
+};
+
+// The opportunity nearest psi; of a tie within kAosTieAngle the navigable one.
+const Opportunity* NearestOpportunity(const Aos& aos, double psi) {
+  const Opportunity* best = nullptr;
+  double best_d = 0;
+  for (const Opportunity& o : aos.opportunities) {
+    const double d = std::abs(std::remainder(o.gateway.psi - psi, 2 * kPi));
+    const bool tie = best && std::abs(d - best_d) <= kAosTieAngle;
+    if (!best || (!tie && d < best_d) || (tie && !IsNavigable(best->type) && IsNavigable(o.type))) {
+      best = &o;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+void ExpectCutArmPotential(const Psm& complete, const Vec2& at_p, double psi, double half_width, double mouth) {
+  const Pose2 at{at_p.x(), at_p.y(), 0};
+  const Aos full = Extract(complete, at);
+  const Opportunity* before = NearestOpportunity(full, psi);
+  ASSERT_NE(before, nullptr);
+  ASSERT_EQ(before->type, OT::kObserved);
+  const Psm cut = CutArmBeyond(complete, UnitVector(psi), half_width, mouth);
+  const Aos aos = Extract(cut, at);
+  const Opportunity* after = NearestOpportunity(aos, before->gateway.psi);
+  ASSERT_NE(after, nullptr);
+  EXPECT_EQ(after->type, OT::kPotential) << DumpJson(ToJson(aos));
+  EXPECT_LT(std::abs(std::remainder(after->gateway.psi - before->gateway.psi, 2 * kPi)), 20 * kPi / 180);
+}
+void ExpectCutArmPotential(const CutArmCase& c) {
+  SCOPED_TRACE(c.where);
+  ExpectCutArmPotential(Junction(c.angles, c.half_widths), JunctionCentre(c.angles, c.half_widths), c.angles[c.arm],
+                        c.half_widths[c.arm], JunctionMouth(c.angles, c.half_widths, c.arm));
+}
+// A T's stem cut (MakeSkewTee: Junction cannot make a T).
+void ExpectCutStemPotential(const char* where, double through, double H, double stem, double w) {
+  SCOPED_TRACE(where);
+  const SkewTee t = MakeSkewTee(through, H, stem, w);
+  ExpectCutArmPotential(t.psm, t.centre, stem, w, t.mouth);
+}
+
+// Step 6: at a crossing of unequal widths the crossing corridor's wall line
+// runs on through the wide corridor from its end of full knowledge D to the
+// cut arm's farther corner B, now indefinite, and a cross-section of the
+// wide corridor that crosses it cuts through the junction. B is an endpoint
+// of the wide corridor's wall (the narrow arm cut: rare network seed 0, node
+// 4) or of the crossing wall's own next segment (the wide arm cut: rare plus
+// seed 4); before, the opening needed both its ends of full knowledge, the
+// wide corridor's cross-section from the nearer corner was kept, observed,
+// and the cut arm's frontier beyond it was dropped. And a gateway that ends
+// at an opening's end does not cross it, however nearly it runs along it:
+// with the wide arm cut at rare network seed 4 (the plus at node 1) or a
+// stem 0.25 deg off perpendicular at rare T seed 19, the nearer wall keeps a
+// stub of 5 cm or 1 cm, and the frontier from its end to B, 1e-6 m from B
+// and 0.25 - 1 deg off the opening, was found to cross it 2e-4 m short of B.
+TEST(AosExtract, ACutArmOfASkewCrossingKeepsTheJunctionsBoundary) {
+  const std::vector<CutArmCase> cases = {
+      {"rare plus seed 4, the wide arm", {-1.652383, -0.598745, -1.652383 + kPi, -0.598745 + kPi}, {2.139658, 0.479161, 2.139658, 0.479161}, 0},
+      {"rare plus seed 4, a narrow arm", {-1.652383, -0.598745, -1.652383 + kPi, -0.598745 + kPi}, {2.139658, 0.479161, 2.139658, 0.479161}, 1},
+      {"rare network seed 0 node 4, a narrow arm", {-2.292458, -1.425439, -2.292458 + kPi, -1.425439 + kPi}, {0.654957, 2.253857, 0.654957, 2.253857}, 0},
+      {"rare network seed 0 node 4, the wide arm", {-2.292458, -1.425439, -2.292458 + kPi, -1.425439 + kPi}, {0.654957, 2.253857, 0.654957, 2.253857}, 1},
+      {"rare network seed 4 node 1", {-1.652383, -0.071926, -1.652383 + kPi, -0.071926 + kPi}, {2.469243, 1.351551, 2.469243, 1.351551}, 0},
+  };
+  for (const CutArmCase& c : cases) ExpectCutArmPotential(c);
+  ExpectCutStemPotential("rare T seed 19, the stem", 1.644918, 2.369718, -3.071654, 1.238474);
+}
+
+// Step 5: a cut arm's frontier and the mouth of full knowledge beside it
+// are one gap or two by where their ends lie, whatever their knowledge.
+// - Sharing one end, their other ends on one wall segment: one passage cut
+//   twice, at any angle below 90 deg (an acute stem 38.6 deg off the
+//   corridor, rare T seed 1490624410909543: the stem's opening along the
+//   corridor wall from the obtuse corner to the tip, now indefinite, and the
+//   stem's frontier across it from the tip travel 51.4 deg apart, just over
+//   similar_gateway_angle, and the opening bounded the region).
+// - Sharing no end, one wall between them (WallBetween, or a wall segment
+//   that holds an end of each with their other ends on either side of it,
+//   OnEitherSideOfAWall): two gaps (a stub's mouth ending on the stub's
+//   wall 1.9 cm from that wall's end, now indefinite, where the cut wide
+//   arm's frontier begins, rare Y seed 443551874225765017; a stub's mouth
+//   ending on the tip's wall 0.15 m from the tip, the cut arm's frontier
+//   ending at the tip's stub, rare Y seed 2196632). Merged, the shorter
+//   mouth won and the cut arm had no opportunity.
+TEST(AosExtract, ACutArmsFrontierAndTheMouthBesideItAreOneGapOrTwoByTheirEnds) {
+  const std::vector<CutArmCase> cases = {
+      {"rare Y seed 443551874225765017", {-1.698766, -0.983712, 1.841929}, {2.380869, 0.48053, 1.763049}, 0},
+      {"rare Y seed 2196632", {-2.140713, -1.324959, 1.442328}, {0.948444, 1.074666, 1.931895}, 1},
+      {"rare Y seed 71425234043789445", {-2.851254, -0.162101, 2.653461}, {0.870125, 2.13484, 1.423607}, 2},
+      {"rare Y seed 344305", {-2.320267, 0.5426, 1.106497}, {2.00406, 1.69705, 0.781454}, 1},
+      {"rare Y seed 11989493", {-0.611329, 0.035108, 2.820571}, {1.064985, 0.929764, 1.981749}, 0},
+  };
+  for (const CutArmCase& c : cases) ExpectCutArmPotential(c);
+  ExpectCutStemPotential("rare T seed 1490624410909543, the stem", 0.63643, 1.57277, 1.309557, 0.892547);
+}
+
+// Step 2: the frontier across a cut arm whose two corners lie on walls that
+// leave on either side of its line, both facing one side: a wall line that
+// bends outwards at the arm (the Y's other two arms 20 deg off straight;
+// the farther wall runs on 7.6 deg off the frontier's line, beyond it).
+// Before, no frontier was drawn, since the walls were not on one side.
+TEST(AosExtract, ACutArmInAWallLineThatBendsAtItHasAFrontier) {
+  const std::vector<CutArmCase> cases = {
+      {"rare Y seed 214884570", {-2.5634, -0.518565, 0.919596}, {2.135343, 1.534696, 1.394673}, 1},
+      {"rare Y seed 215613", {-1.099761, 0.347625, 2.697434}, {1.543684, 1.548741, 2.331988}, 1},
+  };
+  for (const CutArmCase& c : cases) ExpectCutArmPotential(c);
+}
+
 }  // namespace
 }  // namespace hallway
