@@ -65,6 +65,36 @@ TEST(EngineHypothesisFilter, ASideWallSeenPastALineAcrossTheCorridorIsNotHiddenB
   EXPECT_TRUE(wall.picked);
 }
 
+// Drives a camera 0.55 m up the y axis in 12 frames. Every frame sees the
+// boundaries `seen` (ranged from the camera); from the 5th frame on, the
+// tracks are the `points` in view at both frames, moved exactly as the
+// camera moved over the last 4.
+void DriveUpTheYAxis(BoundaryMap& map, HypothesisFilter& filter, std::vector<BoundaryCandidate> seen, const std::vector<Vec3>& points) {
+  const PinholeIntrinsics K;
+  const CameraMount mount;
+  auto pose = [&](int i) { return CameraPoseOnRobot({0, 0.05 * i, std::numbers::pi / 2}, mount); };
+  for (int i = 0; i < 12; ++i) {
+    FrameBoundaries f;
+    f.camera = pose(i).translation().head<2>();
+    for (BoundaryCandidate& c : seen) c.range = c.map.a.y() - f.camera.y();
+    f.candidates = seen;
+    const auto merges = map.Add(i, f);
+    TrackPairs pairs;
+    if (i >= 4) {
+      pairs.frame_before = i - 4;
+      pairs.T_world_before = pose(i - 4);
+      pairs.T_world_now = pose(i);
+      int id = 0;
+      for (const Vec3& p : points) {
+        const auto before = K.Project(pairs.T_world_before.inverse() * p), now = K.Project(pairs.T_world_now.inverse() * p);
+        if (before && now && before->x() > 0 && before->x() < K.width && before->y() > 0 && before->y() < K.height)
+          pairs.pairs.push_back({*before, *now, id++});
+      }
+    }
+    filter.Step(map, merges, K, pairs, f.camera);
+  }
+}
+
 // A wall's foot along y = 2 with an opening at |x| < 0.5 that a floor joint
 // crosses on the same line, so every frame sees one boundary from x = -3
 // to 3; a far wall along y = 4 seen through the opening. The camera drives
@@ -75,39 +105,17 @@ TEST(EngineHypothesisFilter, ASideWallSeenPastALineAcrossTheCorridorIsNotHiddenB
 // opening open. Rejecting the whole line at any 2 crossing sightings (the
 // rule before, seen_through_fraction 0) loses the wall.
 TEST(EngineHypothesisFilter, AFloorJointAcrossAnOpeningIsCutOutOfTheWallItContinues) {
-  const PinholeIntrinsics K;
-  const CameraMount mount;
+  std::vector<Vec3> points;
+  for (double z = 0.1; z < 1.9; z += 0.3) {
+    for (double x = -2.8; x <= 2.8; x += 0.35)
+      if (std::abs(x) > 0.6) points.push_back({x, 2.0, z});  // the near wall, either side of the opening
+    for (double x = -0.9; x <= 0.9; x += 0.15) points.push_back({x, 4.0, z});  // the far wall
+  }
+  for (double y = 0.8; y < 3.9; y += 0.3)
+    for (double x = -0.4; x <= 0.4; x += 0.2) points.push_back({x, y, 0.0});  // the floor, through the opening
   BoundaryMap map;
   HypothesisFilter filter;
-  auto pose = [&](int i) { return CameraPoseOnRobot({0, 0.05 * i, std::numbers::pi / 2}, mount); };
-  for (int i = 0; i < 12; ++i) {
-    FrameBoundaries f;
-    f.camera = pose(i).translation().head<2>();
-    BoundaryCandidate near = Candidate(2.0, -6.0, 6.0), far = Candidate(4.0, -1.0, 1.0);
-    near.range = 2.0 - f.camera.y(), far.range = 4.0 - f.camera.y();
-    f.candidates = {near, far};
-    const auto merges = map.Add(i, f);
-    TrackPairs pairs;
-    if (i >= 4) {
-      pairs.frame_before = i - 4;
-      pairs.T_world_before = pose(i - 4);
-      pairs.T_world_now = pose(i);
-      int id = 0;
-      auto track = [&](const Vec3& p) {
-        const auto before = K.Project(pairs.T_world_before.inverse() * p), now = K.Project(pairs.T_world_now.inverse() * p);
-        if (before && now && before->x() > 0 && before->x() < K.width && before->y() > 0 && before->y() < K.height)
-          pairs.pairs.push_back({*before, *now, id++});
-      };
-      for (double z = 0.1; z < 1.9; z += 0.3) {
-        for (double x = -2.8; x <= 2.8; x += 0.35)
-          if (std::abs(x) > 0.6) track({x, 2.0, z});  // the near wall, either side of the opening
-        for (double x = -0.9; x <= 0.9; x += 0.15) track({x, 4.0, z});  // the far wall
-      }
-      for (double y = 0.8; y < 3.9; y += 0.3)
-        for (double x = -0.4; x <= 0.4; x += 0.2) track({x, y, 0.0});  // the floor, through the opening
-    }
-    filter.Step(map, merges, K, pairs, f.camera);
-  }
+  DriveUpTheYAxis(map, filter, {Candidate(2.0, -6.0, 6.0), Candidate(4.0, -1.0, 1.0)}, points);
   const LineCluster* near = nullptr;
   for (const LineCluster& c : map.clusters())
     if (std::abs(std::abs(c.offset) - 2.0) < 0.05) near = &c;
@@ -132,40 +140,18 @@ TEST(EngineHypothesisFilter, AFloorJointAcrossAnOpeningIsCutOutOfTheWallItContin
 // the floor, moved exactly as the camera moves: the floor beyond F refutes
 // it, and B explains points that A, the slot's pick, cannot.
 std::vector<double> WallsAtTwoDepthsChainedByAFloorJoint(const FilterOptions& options) {
-  const PinholeIntrinsics K;
-  const CameraMount mount;
+  std::vector<Vec3> points;
+  for (double z = 0.1; z < 1.9; z += 0.3) {
+    for (double x = -1.1; x <= 0.7; x += 0.15) points.push_back({x, 4.0, z});
+    for (double x = 1.05; x <= 2.15; x += 0.1) points.push_back({x, 2.6, z});
+  }
+  for (double y = 0.8; y < 3.95; y += 0.15)
+    for (double x = -1.1; x <= 0.7; x += 0.2) points.push_back({x, y, 0.0});
+  for (double y = 0.8; y < 2.55; y += 0.15)
+    for (double x = 1.05; x <= 2.15; x += 0.2) points.push_back({x, y, 0.0});
   BoundaryMap map;
   HypothesisFilter filter(options);
-  auto pose = [&](int i) { return CameraPoseOnRobot({0, 0.05 * i, std::numbers::pi / 2}, mount); };
-  for (int i = 0; i < 12; ++i) {
-    FrameBoundaries f;
-    f.camera = pose(i).translation().head<2>();
-    BoundaryCandidate a = Candidate(4.0, -1.2, 0.8), b = Candidate(2.6, 1.0, 2.2), joint = Candidate(3.25, -1.2, 2.2);
-    for (BoundaryCandidate* c : {&a, &b, &joint}) c->range = c->map.a.y() - f.camera.y();
-    f.candidates = {a, b, joint};
-    const auto merges = map.Add(i, f);
-    TrackPairs pairs;
-    if (i >= 4) {
-      pairs.frame_before = i - 4;
-      pairs.T_world_before = pose(i - 4);
-      pairs.T_world_now = pose(i);
-      int id = 0;
-      auto track = [&](const Vec3& p) {
-        const auto before = K.Project(pairs.T_world_before.inverse() * p), now = K.Project(pairs.T_world_now.inverse() * p);
-        if (before && now && before->x() > 0 && before->x() < K.width && before->y() > 0 && before->y() < K.height)
-          pairs.pairs.push_back({*before, *now, id++});
-      };
-      for (double z = 0.1; z < 1.9; z += 0.3) {
-        for (double x = -1.1; x <= 0.7; x += 0.15) track({x, 4.0, z});
-        for (double x = 1.05; x <= 2.15; x += 0.1) track({x, 2.6, z});
-      }
-      for (double y = 0.8; y < 3.95; y += 0.15)
-        for (double x = -1.1; x <= 0.7; x += 0.2) track({x, y, 0.0});
-      for (double y = 0.8; y < 2.55; y += 0.15)
-        for (double x = 1.05; x <= 2.15; x += 0.2) track({x, y, 0.0});
-    }
-    filter.Step(map, merges, K, pairs, f.camera);
-  }
+  DriveUpTheYAxis(map, filter, {Candidate(4.0, -1.2, 0.8), Candidate(2.6, 1.0, 2.2), Candidate(3.25, -1.2, 2.2)}, points);
   std::vector<double> depths;
   for (const Wall& w : filter.BestPsm().walls) depths.push_back(std::abs(map.Find(w.id)->offset));
   std::sort(depths.begin(), depths.end());
