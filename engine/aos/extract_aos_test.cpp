@@ -699,30 +699,15 @@ struct CutArmCase {
   int arm;
 };
 
-// The opportunity nearest psi; of a tie within kAosTieAngle the navigable one.
-const Opportunity* NearestOpportunity(const Aos& aos, double psi) {
-  const Opportunity* best = nullptr;
-  double best_d = 0;
-  for (const Opportunity& o : aos.opportunities) {
-    const double d = std::abs(std::remainder(o.gateway.psi - psi, 2 * kPi));
-    const bool tie = best && std::abs(d - best_d) <= kAosTieAngle;
-    if (!best || (!tie && d < best_d) || (tie && !IsNavigable(best->type) && IsNavigable(o.type))) {
-      best = &o;
-      best_d = d;
-    }
-  }
-  return best;
-}
-
 void ExpectCutArmPotential(const Psm& complete, const Vec2& at_p, double psi, double half_width, double mouth) {
   const Pose2 at{at_p.x(), at_p.y(), 0};
   const Aos full = Extract(complete, at);
-  const Opportunity* before = NearestOpportunity(full, psi);
+  const Opportunity* before = testing::NearestByPsi(full, psi);
   ASSERT_NE(before, nullptr);
   ASSERT_EQ(before->type, OT::kObserved);
   const Psm cut = CutArmBeyond(complete, UnitVector(psi), half_width, mouth);
   const Aos aos = Extract(cut, at);
-  const Opportunity* after = NearestOpportunity(aos, before->gateway.psi);
+  const Opportunity* after = testing::NearestByPsi(aos, before->gateway.psi);
   ASSERT_NE(after, nullptr);
   EXPECT_EQ(after->type, OT::kPotential) << DumpJson(ToJson(aos));
   EXPECT_LT(std::abs(std::remainder(after->gateway.psi - before->gateway.psi, 2 * kPi)), 20 * kPi / 180);

@@ -40,11 +40,6 @@ HypothesisFilter::HypothesisFilter(const FilterOptions& filter, const PsmBuilder
   hypotheses_.push_back(Hypothesis{});
 }
 
-double HypothesisFilter::Evidence(int cluster) const {
-  const auto it = evidence_.find(cluster);
-  return it == evidence_.end() ? 0.0 : it->second;
-}
-
 int HypothesisFilter::alternatives() const {
   int n = 0;
   for (const Slot& s : slots_) n += static_cast<int>(s.members.size()) + 1;
@@ -52,6 +47,12 @@ int HypothesisFilter::alternatives() const {
 }
 
 namespace {
+
+// A cluster's entry in a table of nats, 0 when it has none yet.
+double NatsOf(const std::map<int, double>& table, int cluster) {
+  const auto it = table.find(cluster);
+  return it == table.end() ? 0.0 : it->second;
+}
 
 bool SameSlot(const LineCluster& a, const LineCluster& b, const FilterOptions& o, double cos_slot_angle) {
   if (a.support.empty() || b.support.empty()) return false;
@@ -193,10 +194,8 @@ std::vector<int> HypothesisFilter::NearPicks() const {
   return picks;
 }
 
-double HypothesisFilter::Beside(int cluster) const {
-  const auto it = beside_.find(cluster);
-  return it == beside_.end() ? 0.0 : it->second;
-}
+double HypothesisFilter::Evidence(int cluster) const { return NatsOf(evidence_, cluster); }
+double HypothesisFilter::Beside(int cluster) const { return NatsOf(beside_, cluster); }
 
 std::vector<std::vector<int>> HypothesisFilter::Extras(const std::vector<int>& picks) const {
   std::vector<std::vector<int>> extras(slots_.size());

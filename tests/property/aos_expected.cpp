@@ -1,5 +1,7 @@
 #include "tests/property/aos_expected.h"
 
+#include "tests/testing/aos_checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -109,19 +111,6 @@ bool IsSimple(const std::vector<Vec2>& poly) {
   return true;
 }
 
-Vec2 Centroid(const std::vector<Vec2>& poly) {
-  double area = 0;
-  Vec2 c = Vec2::Zero();
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& a = poly[i];
-    const Vec2& b = poly[(i + 1) % poly.size()];
-    const double w = Cross(a, b);
-    area += w;
-    c += w * (a + b);
-  }
-  return std::abs(area) > 1e-12 ? Vec2(c / (3 * area)) : poly.front();
-}
-
 bool Inside(const std::vector<Vec2>& poly, const Vec2& p) {
   bool in = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
@@ -148,7 +137,7 @@ std::optional<ExpectedStar> ExpectedJunctionStar(const LayoutGraph& graph, int n
   // polygon over itself; its centroid can then lie in the wall (rare
   // ranges: two narrow arms far apart off a wide one). No region to check.
   if (!IsSimple(polygon)) return std::nullopt;
-  s.at = Centroid(polygon);
+  s.at = testing::PolygonCentroid(polygon);
   // The centroid of a polygon that is not convex can lie outside it (rare
   // networks: a stub's junction beside a block, the centroid in the block's
   // corner). No point well inside to check at.

@@ -46,11 +46,10 @@ struct Arm {
 std::vector<Arm> Arms(const LayoutGraph& graph, int node_index);
 
 // The junction region of nodes[node_index] (docs/worlds.md: for each arm its
-// two mouth corners, then the corner of the gap to the next arm), and a
-// point well inside it: its area centroid, where the junction's star is
-// evaluated (the node itself can lie on a mouth line).
+// two mouth corners, then the corner of the gap to the next arm). Its area
+// centroid (testing::PolygonCentroid) is a point well inside it, where the
+// junction's star is evaluated (the node itself can lie on a mouth line).
 std::vector<Vec2> JunctionPolygon(const LayoutGraph& graph, int node_index);
-Vec2 Centroid(const std::vector<Vec2>& polygon);
 // False when two edges that are not neighbours cross properly.
 bool IsSimple(const std::vector<Vec2>& polygon);
 // True when p lies inside the polygon (even-odd rule).

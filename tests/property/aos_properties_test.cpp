@@ -218,26 +218,6 @@ RC_GTEST_PROP(AosProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
   ForEachWorld(CheckInvariantsInFreeSpace);
 }
 
-// The opportunity whose travel direction is nearest psi (by angle); of a
-// tie (within kAosTieAngle) the navigable one. At a plus of two corridors
-// too acute for eq. 6 to pair them (rare plus seed 146464958653829846, 4
-// paths) each arm's observed opportunity has the unnavigable opposite of
-// the facing arm's path pointing its way, a rounding (4e-16 rad) apart, and
-// that unnavigable one is not the arm's.
-const Opportunity* NearestByPsi(const Aos& aos, double psi) {
-  const Opportunity* best = nullptr;
-  double best_d = 0;
-  for (const Opportunity& op : aos.opportunities) {
-    const double d = std::abs(std::remainder(op.gateway.psi - psi, 2 * kPi));
-    const bool tie = best && std::abs(d - best_d) <= kAosTieAngle;
-    if (!best || (!tie && d < best_d) || (tie && !IsNavigable(best->type) && IsNavigable(op.type))) {
-      best = &op;
-      best_d = d;
-    }
-  }
-  return best;
-}
-
 // Cutting one arm's walls away at a junction (the corners at its mouth
 // become indefinite) turns that arm's opportunity into a potential one: the
 // opportunity of the cut star nearest (in psi) to the arm's observed one in
@@ -256,14 +236,14 @@ void CheckCutArms(const Case& c) {
     const auto& arm = arms[k];
     const Pose2 at{expected->at.x(), expected->at.y(), 0};
     const Aos complete = ExtractAos(c.world.truth, at, o);
-    const Opportunity* before = NearestByPsi(complete, std::atan2(arm.u.y(), arm.u.x()));
+    const Opportunity* before = testing::NearestByPsi(complete, std::atan2(arm.u.y(), arm.u.x()));
     RC_LOG() << "arm " << k << " at psi " << std::atan2(arm.u.y(), arm.u.x()) << "; complete star " << Signature(complete) << "\n";
     RC_ASSERT(before != nullptr);
     RC_ASSERT(before->type == OpportunityType::kObserved);
     const Psm cut = aos_testing::CutArm(c.world.truth, g.nodes[i].p, arm.u, arm.h, arm.mouth, arm.mouth + 2 * o.field_radius);
     RC_LOG() << "cut arm " << k << " of node " << g.nodes[i].id << "; the cut psm.json:\n" << DumpJson(ToJson(cut)) << "\n";
     const Aos aos = ExtractAos(cut, at, o);
-    const Opportunity* after = NearestByPsi(aos, before->gateway.psi);
+    const Opportunity* after = testing::NearestByPsi(aos, before->gateway.psi);
     const bool ok = after && after->type == OpportunityType::kPotential &&
                     std::abs(std::remainder(after->gateway.psi - before->gateway.psi, 2 * kPi)) < 20 * kPi / 180;
     if (!ok) RC_FAIL("after cutting the arm at psi " + std::to_string(before->gateway.psi) + ": " + Signature(aos) + "\n" + Replay(at));
@@ -312,7 +292,7 @@ RC_GTEST_PROP(AosProperty, RobotBehindTheObservedRegionSeesABeginning, ()) {
 // by where their ends lie (step 5; rare T seed 1490624410909543, rare Y
 // seeds 443551874225765017 and 2196632); a frontier in a wall line that
 // bends at the cut arm (step 2; rare Y seeds 214884570 and 215613); and
-// NearestByPsi takes the navigable one of a tie (above).
+// NearestByPsi (tests/testing/aos_checks.h) takes the navigable one of a tie.
 RC_GTEST_PROP(AosRareProperty, InvariantsHoldAnywhereInFreeSpace, ()) {
   ForEachWorld(CheckInvariantsInFreeSpace, kRareRanges);
 }

@@ -53,4 +53,31 @@ Psm PsmFromPolygon(const std::vector<Vec2>& outer_ccw, int first_id) {
   return psm;
 }
 
+Vec2 PolygonCentroid(const std::vector<Vec2>& polygon) {
+  double area = 0;
+  Vec2 c = Vec2::Zero();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % polygon.size()];
+    const double w = Cross(a, b);
+    area += w;
+    c += w * (a + b);
+  }
+  return std::abs(area) > 1e-12 ? Vec2(c / (3 * area)) : polygon.front();
+}
+
+const Opportunity* NearestByPsi(const Aos& aos, double psi) {
+  const Opportunity* best = nullptr;
+  double best_d = 0;
+  for (const Opportunity& op : aos.opportunities) {
+    const double d = std::abs(std::remainder(op.gateway.psi - psi, 2 * std::numbers::pi));
+    const bool tie = best && std::abs(d - best_d) <= kAosTieAngle;
+    if (!best || (!tie && d < best_d) || (tie && !IsNavigable(best->type) && IsNavigable(op.type))) {
+      best = &op;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
 }  // namespace hallway::testing

@@ -37,6 +37,18 @@ namespace hallway::testing {
 //    perpendicular to it.
 bool ExpectAosInvariants(const Psm& psm, const Pose2& robot, const Aos& aos, const AosOptions& options = {});
 
+// The area centroid of a simple polygon (either orientation); its first
+// vertex when the area is (nearly) zero.
+Vec2 PolygonCentroid(const std::vector<Vec2>& polygon);
+
+// The opportunity whose travel direction is nearest psi (by angle), or
+// none in an empty star; of a tie (within kAosTieAngle) the navigable one.
+// At a plus of two corridors too acute for eq. 6 to pair them (rare plus
+// seed 146464958653829846, 4 paths) each arm's observed opportunity has the
+// unnavigable opposite of the facing arm's path pointing its way, a
+// rounding (4e-16 rad) apart, and that unnavigable one is not the arm's.
+const Opportunity* NearestByPsi(const Aos& aos, double psi);
+
 // The complete-knowledge Psm of a simple polygon of free space given
 // counter-clockwise: one wall per line (collinear edges with free space on
 // the same side share it); convex corners dihedral, reflex ones occluding,

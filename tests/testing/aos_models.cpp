@@ -44,16 +44,7 @@ Vec2 JunctionCentre(const std::vector<double>& angles, const std::vector<double>
     poly.push_back(s * u + half_widths[i] * Perp(u));
     poly.push_back(JunctionCorner(angles, half_widths, i));
   }
-  double area = 0;
-  Vec2 c = Vec2::Zero();
-  for (std::size_t k = 0; k < poly.size(); ++k) {
-    const Vec2& a = poly[k];
-    const Vec2& b = poly[(k + 1) % poly.size()];
-    const double w = Cross(a, b);
-    area += w;
-    c += w * (a + b);
-  }
-  return c / (3 * area);
+  return PolygonCentroid(poly);
 }
 
 Psm CutArmBeyond(const Psm& psm, const Vec2& u, double h, double s0) {
