@@ -41,6 +41,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("boundary", "max_range", o.boundary.max_range);
   v("boundary", "min_map_length", o.boundary.min_map_length);
   v("boundary", "border_margin_px", o.boundary.border_margin_px);
+  v("boundary", "extend_to_lower_edge", o.boundary.extend_to_lower_edge);
   v("boundary_map", "association_angle", o.boundary_map.association_angle);
   v("boundary_map", "association_offset", o.boundary_map.association_offset);
   v("boundary_map", "association_px", o.boundary_map.association_px);

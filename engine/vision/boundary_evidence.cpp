@@ -1,6 +1,7 @@
 #include "engine/vision/boundary_evidence.h"
 
 #include <cmath>
+#include <optional>
 
 #include "engine/geometry/back_projection.h"
 
@@ -23,6 +24,17 @@ namespace {
 
 bool NearBorder(const Vec2& uv, const PinholeIntrinsics& K, double margin) {
   return uv.x() < margin || uv.y() < margin || uv.x() > K.width - margin || uv.y() > K.height - margin;
+}
+
+// Where the ray from `from` along the unit `dir` leaves the image through its
+// lower edge, when that is at most `reach` pixels away.
+std::optional<Vec2> LowerEdgeAlong(const Vec2& from, const Vec2& dir, const PinholeIntrinsics& K, double reach) {
+  if (dir.y() <= 1e-9) return std::nullopt;
+  const double t = (K.height - from.y()) / dir.y();
+  if (!(t >= 0 && t <= reach)) return std::nullopt;
+  const Vec2 edge = from + t * dir;
+  if (edge.x() < 0 || edge.x() > K.width) return std::nullopt;  // it leaves through a side first
+  return edge;
 }
 
 }  // namespace
@@ -59,6 +71,17 @@ FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, con
     cand.image = s;
     cand.end_inside[0] = !NearBorder(s.a, K, border);
     cand.end_inside[1] = !NearBorder(s.b, K, border);
+    if (o.extend_to_lower_edge) {
+      // Carry an end cut by the lower edge on to it (the image segment keeps what LSD saw).
+      const Vec2* ends[2] = {&s.a, &s.b};
+      Vec2* map_ends[2] = {&cand.map.a, &cand.map.b};
+      for (int k = 0; k < 2; ++k) {
+        if (cand.end_inside[k]) continue;
+        const Vec2 out_dir = k == 0 ? -dir : dir;
+        if (auto edge = LowerEdgeAlong(*ends[k], out_dir, K, border))
+          if (auto g = BackProjectToGround(K, T_world_camera, *edge, min_slope)) *map_ends[k] = *g;
+      }
+    }
     // Cut at max_range (a point beyond it is not evidence; the cut end was not seen ending).
     const Vec2 e = cand.map.b - cand.map.a;
     const double ra = (cand.map.a - out.camera).norm(), rb = (cand.map.b - out.camera).norm();

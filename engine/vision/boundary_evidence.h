@@ -48,6 +48,14 @@ struct BoundaryOptions {
   // (6,472 frames), 8 / 20 / 40 / 80: PSM 21.2 / 23.7 / 24.8 / 23.9%, AOS
   // 65.3 / 72.9 / 76.5 / 73.1%.
   double border_margin_px = 40.0;
+  // An end whose line meets the image's lower edge within border_margin_px
+  // is carried on along its line to that edge: LSD stopped short of it, and
+  // the foot was seen from the lower edge on (as the sim's observer sees it,
+  // docs/sim.md). A side wall's near end otherwise starts about 0.5 m late
+  // at 3 m and stays wrong until it leaves the scoring region. The sides
+  // are not extended: a corner's end within the margin of a side border
+  // would be carried past the corner (measured, docs/engine.md).
+  bool extend_to_lower_edge = true;
   bool IsValid(std::string* why) const;
 };
 

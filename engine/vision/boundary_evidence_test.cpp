@@ -1,0 +1,79 @@
+#include "engine/vision/boundary_evidence.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/geometry/pose2.h"
+
+namespace hallway {
+namespace {
+
+// A level camera 1 m up at the origin, looking along +x (965 x 400, 82 deg).
+struct View {
+  PinholeIntrinsics K = PinholeIntrinsics::Default();
+  Isometry3 T_world_camera = CameraPoseOnRobot(Pose2{0.0, 0.0, 0.0}, CameraMount{});
+  Vec2 Pixel(const Vec2& ground) const { return *K.Project(T_world_camera.inverse() * Vec3(ground.x(), ground.y(), 0.0)); }
+  // Where the ground is seen at the lower edge's row, straight ahead: fy h / (height - cy).
+  double LowerEdgeRange() const { return K.fy * 1.0 / (K.height - K.cy); }
+};
+
+BoundaryCandidate Only(const FrameBoundaries& b) {
+  EXPECT_EQ(b.candidates.size(), 1u);
+  return b.candidates.front();
+}
+
+// The near end of a side wall's foot, which LSD stopped 10 px above the lower
+// edge, is carried on along the foot to the lower edge: the wall is seen
+// from there, 0.5 m nearer than where LSD stopped.
+TEST(EngineBoundaryEvidence, AFootStoppedShortOfTheLowerEdgeIsCarriedOnToIt) {
+  const View v;
+  const double wall_y = -1.35;  // a wall 1.35 m to the right
+  // The foot's pixel 10 rows above the lower edge, and one 8 m ahead.
+  const double x_near = v.K.fy * 1.0 / (v.K.height - 10.0 - v.K.cy);
+  const ImageSegment foot{v.Pixel({8.0, wall_y}), v.Pixel({x_near, wall_y})};
+  ASSERT_NEAR(foot.b.y(), v.K.height - 10.0, 1e-9);
+
+  const BoundaryCandidate c = Only(ExtractBoundaries({foot}, v.K, v.T_world_camera));
+  const Vec2 near = (c.map.a.x() < c.map.b.x()) ? c.map.a : c.map.b;
+  EXPECT_NEAR(near.y(), wall_y, 1e-9);  // still on the wall's line
+  EXPECT_NEAR(near.x(), v.LowerEdgeRange(), 1e-9);
+  EXPECT_GT(x_near - near.x(), 0.1);
+
+  BoundaryOptions off;
+  off.extend_to_lower_edge = false;
+  const BoundaryCandidate kept = Only(ExtractBoundaries({foot}, v.K, v.T_world_camera, off));
+  EXPECT_NEAR(std::min(kept.map.a.x(), kept.map.b.x()), x_near, 1e-9);
+}
+
+// Only an end the lower edge cut is carried on: not one seen inside the
+// image, and not one whose line leaves through a side border (an end there
+// may be a corner just inside the margin, and the line would run past it).
+TEST(EngineBoundaryEvidence, EndsSeenInsideOrCutByASideBorderStayWhereLsdEndedThem) {
+  const View v;
+  const double wall_y = -1.35;
+  const double x_inside = v.K.fy * 1.0 / (v.K.height - 60.0 - v.K.cy);  // 60 rows up: beyond the 40 px margin
+  const BoundaryCandidate inside = Only(ExtractBoundaries({{v.Pixel({8.0, wall_y}), v.Pixel({x_inside, wall_y})}}, v.K, v.T_world_camera));
+  EXPECT_NEAR(std::min(inside.map.a.x(), inside.map.b.x()), x_inside, 1e-9);
+  EXPECT_TRUE(inside.end_inside[0] && inside.end_inside[1]);
+
+  // A far wall's foot across the view, 6 m ahead, ending 20 px from the left
+  // border and 30 px from the lower edge's corner: level in the image, it
+  // meets the left border, never the lower edge.
+  const double row = v.K.cy + v.K.fy * 1.0 / 6.0;
+  const ImageSegment across{{20.0, row}, {600.0, row}};
+  const BoundaryCandidate far = Only(ExtractBoundaries({across}, v.K, v.T_world_camera));
+  const Vec2 left_end = far.map.a.y() > far.map.b.y() ? far.map.a : far.map.b;
+  const Vec2 expected = v.Pixel(left_end);
+  EXPECT_NEAR(expected.x(), 20.0, 1e-6);
+
+  // Falling to the lower left, 10 rows above the lower edge and 10 columns
+  // from the left border: carried on, it would leave through the side 22 px
+  // before it met the lower edge, so the end stays.
+  const ImageSegment corner{{10.0, v.K.height - 10.0}, {300.0, v.K.height - 100.0}};
+  const BoundaryCandidate side = Only(ExtractBoundaries({corner}, v.K, v.T_world_camera));
+  const Vec2 low_end = v.Pixel(side.map.a.norm() < side.map.b.norm() ? side.map.a : side.map.b);
+  EXPECT_NEAR(low_end.x(), 10.0, 1e-6);
+  EXPECT_NEAR(low_end.y(), v.K.height - 10.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace hallway
