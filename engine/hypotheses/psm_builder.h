@@ -55,8 +55,13 @@ struct PsmBuilderOptions {
   // the union of a line's sightings keeps its farthest overshoot; where a
   // nearer wall hides the line, the sightings move with the camera and do
   // not agree (seen from bearings end_parallax apart, an occlusion 2 m in
-  // front of the line moves 0.14 m along it).
-  double end_reach = 0.6;
+  // front of the line moves 0.14 m along it). A far sighting's union can
+  // overshoot a wall's end by more than 0.6 m (3 rows of depth at 7.5 m, 482
+  // wide), leaving the sightings of the real end out of reach: end_reach
+  // 0.6 / 0.8 / 1.0 / 1.3 over the 9,141 frames at 482 (the defaults, 28
+  // development and 14 rare worlds): PSM 22.3 / 22.2 / 23.8 / 23.5%, AOS
+  // 74.6 / 76.0 / 76.2 / 75.0% (docs/engine.md).
+  double end_reach = 1.0;
   double end_agreement = 0.15;
   double end_parallax = 0.07;
   // A sighting of evidence ending within this (m) of a segment's end is a sighting of that end.

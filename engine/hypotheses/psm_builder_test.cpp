@@ -43,6 +43,15 @@ TEST(EnginePsmBuilder, AWallEndsWhereItsVerticalEdgeWasSeenFromSeveralBearings) 
   EXPECT_NEAR(x, 2.6, 0.02);
 }
 
+TEST(EnginePsmBuilder, AFarSightingsOvershootOfMoreThanHalfAMetreStillGivesWayToTheSightedEnd) {
+  // One far frame ran the line on 0.8 m past the end (3 rows of depth at
+  // 7.5 m, 482 wide); the end sightings 0.8 m short of the union's end are
+  // still within end_reach of it.
+  const std::vector<FrameBoundaries> frames = {Sighting(3.4, {0, 0}, false), Sighting(2.6, {0, 0}, true), Sighting(2.6, {1.5, -1}, true),
+                                               Sighting(2.6, {2.5, -0.5}, true)};
+  EXPECT_NEAR(FarEnd(frames), 2.6, 0.02);
+}
+
 TEST(EnginePsmBuilder, SightingsFromOneBearingOrDisagreeingLeaveTheEndWhereTheEvidenceEnds) {
   // From one place the end of an occluded line and a wall's end look alike.
   EXPECT_NEAR(FarEnd({Sighting(3.0, {0, 0}, false), Sighting(2.6, {0, 0}, true), Sighting(2.6, {0, 0}, true), Sighting(2.6, {0, 0}, true)}),
