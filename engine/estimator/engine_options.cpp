@@ -58,6 +58,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("builder", "end_reach", o.builder.end_reach);
   v("builder", "end_agreement", o.builder.end_agreement);
   v("builder", "end_parallax", o.builder.end_parallax);
+  v("builder", "end_grazing_floor", o.builder.end_grazing_floor);
+  v("builder", "end_grazing_reach", o.builder.end_grazing_reach);
   v("builder", "behind_probe", o.builder.behind_probe);
   v("builder", "behind_margin", o.builder.behind_margin);
   v("likelihood", "sigma_px", o.likelihood.sigma_px);

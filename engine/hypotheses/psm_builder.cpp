@@ -14,10 +14,11 @@ bool PsmBuilderOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_sighting_tolerance, behind_probe, behind_margin})
+  for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_grazing_reach, end_sighting_tolerance, behind_probe, behind_margin})
     if (!(v >= 0 && std::isfinite(v))) return fail("psm_builder: lengths must be finite and >= 0");
   if (!(min_segment > 0)) return fail("psm_builder.min_segment must be > 0");
   if (!(end_parallax >= 0 && end_parallax <= std::numbers::pi)) return fail("psm_builder.end_parallax must be in [0, pi] rad");
+  if (!(end_grazing_floor > 0 && end_grazing_floor <= 1)) return fail("psm_builder.end_grazing_floor must be in (0, 1]");
   if (!(min_corner_angle > 0 && min_corner_angle < 1.5)) return fail("psm_builder.min_corner_angle must be in (0, 1.5) rad");
   return true;
 }
@@ -69,7 +70,14 @@ double SightedEnd(const LineCluster& c, double s, bool second, const PsmBuilderO
     lo = std::min(lo, a);
     hi = std::max(hi, a);
   }
-  return agree >= 2 && 2 * agree >= near.size() && hi - lo >= o.end_parallax ? median : s;
+  // Seen at a grazing angle, a nearer wall's edge moves the end it hides
+  // farther along the line for the same change of bearing, so less parallax
+  // tells a wall's end from an occlusion: the parallax needed scales with
+  // the sine of the angle between the line and the sight line (at least
+  // end_grazing_floor of it), for an end moved at most end_grazing_reach.
+  const double sine = agree > 0 ? std::abs(Cross(c.direction(), first.normalized())) : 1.0;
+  const double need = std::abs(median - s) <= o.end_grazing_reach ? o.end_parallax * std::clamp(sine, o.end_grazing_floor, 1.0) : o.end_parallax;
+  return agree >= 2 && 2 * agree >= near.size() && hi - lo >= need ? median : s;
 }
 
 std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o, const Refutations& refuted) {

@@ -64,6 +64,18 @@ struct PsmBuilderOptions {
   double end_reach = 1.0;
   double end_agreement = 0.15;
   double end_parallax = 0.07;
+  // Seen at a grazing angle (the camera walking towards a wall's end), an
+  // occlusion moves along the line by the parallax over the sine of the
+  // angle between the line and the sight line, so end_parallax is scaled by
+  // that sine (at least end_grazing_floor) for an end moved at most
+  // end_grazing_reach (m): a far sighting's overshoot of a few rows is
+  // trimmed, an end is not moved by a metre on scant parallax. Measured on
+  // the 9,141 frames at 482 (PSM / AOS): unscaled 23.8 / 76.2%; floor 0.1
+  // 25.5 / 76.5% but a sampled world at 965 fell 61.0% -> 0.0% PSM (an end
+  // moved 0.96 m in to a door frame); floor 0.1 within 0.6 m 25.0 / 76.0%,
+  // within 0.4 m 24.5 / 76.0% (docs/engine.md).
+  double end_grazing_floor = 0.1;
+  double end_grazing_reach = 0.6;
   // A sighting of evidence ending within this (m) of a segment's end is a sighting of that end.
   double end_sighting_tolerance = 0.3;
   // How far past an end (m) the "what lies behind" ray aims, and how much

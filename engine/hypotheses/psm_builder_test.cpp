@@ -52,6 +52,21 @@ TEST(EnginePsmBuilder, AFarSightingsOvershootOfMoreThanHalfAMetreStillGivesWayTo
   EXPECT_NEAR(FarEnd(frames), 2.6, 0.02);
 }
 
+// A camera walking towards a wall's end sees it at a grazing angle: the
+// bearings from the end to three cameras 1 m apart on its way differ by
+// 0.023 rad, under end_parallax, but at that angle (sine 0.066) an
+// occlusion would have moved along the line far more than the sightings do.
+TEST(EnginePsmBuilder, AnEndSeenAtAGrazingAngleNeedsLessParallaxToTrimAnOvershoot) {
+  const Vec2 cameras[3] = {{-5.0, 0.5}, {-4.0, 0.5}, {-3.0, 0.5}};
+  auto frames = [&](double union_end) {
+    return std::vector<FrameBoundaries>{Sighting(union_end, cameras[0], false), Sighting(2.6, cameras[0], true), Sighting(2.6, cameras[1], true),
+                                        Sighting(2.6, cameras[2], true)};
+  };
+  EXPECT_NEAR(FarEnd(frames(3.05)), 2.6, 0.02);
+  // An end 0.8 m in from the evidence's needs the full parallax.
+  EXPECT_NEAR(FarEnd(frames(3.4)), 3.4, 0.02);
+}
+
 TEST(EnginePsmBuilder, SightingsFromOneBearingOrDisagreeingLeaveTheEndWhereTheEvidenceEnds) {
   // From one place the end of an occluded line and a wall's end look alike.
   EXPECT_NEAR(FarEnd({Sighting(3.0, {0, 0}, false), Sighting(2.6, {0, 0}, true), Sighting(2.6, {0, 0}, true), Sighting(2.6, {0, 0}, true)}),
