@@ -67,6 +67,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("likelihood", "frame_gap", o.likelihood.frame_gap);
   v("likelihood", "tempering", o.likelihood.tempering);
   v("likelihood", "min_depression", o.likelihood.min_depression);
+  v("likelihood", "unmodeled_min_range", o.likelihood.unmodeled_min_range);
   v("filter", "min_cluster_frames", o.filter.min_cluster_frames);
   v("filter", "min_evidence_frames", o.filter.min_evidence_frames);
   v("filter", "min_cluster_length", o.filter.min_cluster_length);

@@ -18,6 +18,7 @@ bool LikelihoodOptions::IsValid(std::string* why) const {
   if (!(tempering > 0 && tempering <= 1)) return fail("likelihood.tempering must be in (0, 1]");
   if (!(min_depression >= -std::numbers::pi / 2 && min_depression < std::numbers::pi / 2))
     return fail("likelihood.min_depression must be in [-pi/2, pi/2) rad");
+  if (!(unmodeled_min_range >= 0 && std::isfinite(unmodeled_min_range))) return fail("likelihood.unmodeled_min_range must be >= 0 m");
   return true;
 }
 
@@ -43,14 +44,39 @@ TrackPairs PairTracks(const std::vector<Track>& tracks, const std::deque<std::pa
 TrackScorer::TrackScorer(const PinholeIntrinsics& K, const TrackPairs& pairs, const LikelihoodOptions& o)
     : K_(K), T_world_before_(pairs.T_world_before), T_now_world_(pairs.T_world_now.inverse()) {
   sigma_ = o.sigma_px * K.width / 965.0;
+  unmodeled_min_range_ = o.unmodeled_min_range;
+  inlier_weight_ = o.inlier_weight;
   outlier_ = (1.0 - o.inlier_weight) / (static_cast<double>(K.width) * K.height);
   norm_ = o.inlier_weight / (2.0 * std::numbers::pi * sigma_ * sigma_);
   log_outlier_ = std::log(outlier_);
 }
 
+double TrackScorer::UnmodeledLogLikelihood(const TrackPair& p) const {
+  if (!(unmodeled_min_range_ > 0)) return log_outlier_;
+  // The ray through the earlier pixel, reprojected now: from its point at
+  // the range to its point at infinity (the image of its direction).
+  const Vec3 ray = (T_world_before_.linear() * K_.Ray(p.uv_before.x(), p.uv_before.y())).normalized();
+  const auto a = ProjectWorld(K_, T_now_world_, T_world_before_.translation() + unmodeled_min_range_ * ray);
+  const Vec3 d = T_now_world_.linear() * ray;
+  if (!a || !(d.z() > PinholeIntrinsics::kMinDepth)) return log_outlier_;
+  const Vec2 b = K_.Project(d).value();
+  const Vec2 ab = b - *a;
+  const double length = ab.norm();
+  const Vec2 q = p.uv_now - *a;
+  // A Gaussian across the reprojected ray, times a uniform along it
+  // convolved with the Gaussian (a Gaussian at a when the ray is a point).
+  const Vec2 along = length > 1e-9 ? Vec2(ab / length) : Vec2(1, 0);
+  const double t = q.dot(along), across = Cross(along, q);
+  const double gauss_across = std::exp(-0.5 * across * across / (sigma_ * sigma_)) / (std::sqrt(2 * std::numbers::pi) * sigma_);
+  const auto Phi = [&](double x) { return 0.5 * std::erfc(-x / (sigma_ * std::numbers::sqrt2)); };
+  const double density_along = length > 1e-6 * sigma_ ? (Phi(t) - Phi(t - length)) / length
+                                                       : std::exp(-0.5 * t * t / (sigma_ * sigma_)) / (std::sqrt(2 * std::numbers::pi) * sigma_);
+  return std::log(inlier_weight_ * gauss_across * density_along + outlier_);
+}
+
 double TrackScorer::LogLikelihood(const PsmRayCaster& caster, const TrackPair& p) const {
   const PixelSurface s = caster.SurfaceAt(K_, T_world_before_, p.uv_before);
-  if (s.kind == PixelSurface::Kind::kNothing) return log_outlier_;
+  if (s.kind == PixelSurface::Kind::kNothing) return UnmodeledLogLikelihood(p);
   const auto predicted = ProjectWorld(K_, T_now_world_, s.p_world);
   if (!predicted) return log_outlier_;
   const double e2 = (*predicted - p.uv_now).squaredNorm();

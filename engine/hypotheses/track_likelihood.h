@@ -7,8 +7,12 @@
 // error to where the track is now is scored by a robust mixture
 //     p(e) = w N(e; 0, sigma^2 I) + (1 - w) / (image area).
 // A pixel that sees nothing the PSM models (above the horizon where no wall
-// is, the ceiling, beyond the range) scores the outlier term alone, the same
-// as a badly predicted point, so no hypothesis wins by explaining less.
+// is, the ceiling, beyond the range) may see a surface beyond the range of
+// the boundary evidence: it scores the inlier term marginalised over every
+// depth from that range on (a uniform along the reprojected ray) plus the
+// outlier term, so no hypothesis wins by explaining less, nor by putting a
+// wall in front of what lies beyond where the motion cannot tell depths
+// apart (near the focus of expansion).
 
 #include <deque>
 #include <string>
@@ -45,6 +49,22 @@ struct LikelihoodOptions {
   // 24.8%, AOS 51.9% vs 52.8%; development set PSM 4.8% vs 5.5%, AOS 42.6%
   // vs 49.6%).
   double min_depression = -1.5707963267948966;
+  // A pixel that sees nothing the PSM models may see a surface beyond the
+  // boundary evidence's range (a corridor's end wall past 10 m): when > 0,
+  // such a pixel scores the mixture's inlier term marginalised over every
+  // depth from this range (m, along the ray) to infinity, uniformly along
+  // the reprojected ray, instead of the outlier term alone. A wall put in
+  // front of what lies beyond then wins only where the tracks' motion tells
+  // its depth from "farther than the range" (away from the focus of
+  // expansion), not wherever its Gaussian beats the outlier term. 0: the
+  // outlier term alone. 10 m, the boundary evidence's range
+  // (boundary.max_range), where the map stops knowing what is there.
+  // Measured, 0 / 6 / 10 / 15 m (the 9,141 frames at 482; 965 defaults; 14
+  // sampled and 28 held-out worlds at 965; PSM / AOS): 25.0 / 76.0, 40.2 /
+  // 87.3, 45.8 / 83.8, 33.6 / 78.9; 27.1 / 82.8, 37.0 / 85.8, 44.3 / 86.8,
+  // 31.1 / 81.5; 29.0 / 80.8, 41.5 / 86.7, 47.7 / 86.6, 35.2 / 81.3; 28.5
+  // / 80.1, 43.0 / 88.7, 47.4 / 86.1, 35.0 / 81.5 (docs/engine.md).
+  double unmodeled_min_range = 10.0;
   bool IsValid(std::string* why) const;
 };
 
@@ -82,7 +102,11 @@ class TrackScorer {
   PinholeIntrinsics K_;
   Isometry3 T_world_before_;
   Isometry3 T_now_world_;
+  double UnmodeledLogLikelihood(const TrackPair& pair) const;
+
   double sigma_ = 1.0;
+  double unmodeled_min_range_ = 0.0;
+  double inlier_weight_ = 0.6;
   double norm_ = 1.0;
   double outlier_ = 0.0;
   double log_outlier_ = 0.0;
