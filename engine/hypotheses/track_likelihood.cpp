@@ -63,15 +63,15 @@ double TrackScorer::UnmodeledLogLikelihood(const TrackPair& p) const {
   const Vec2 ab = b - *a;
   const double length = ab.norm();
   const Vec2 q = p.uv_now - *a;
+  const auto gauss = [&](double x) { return std::exp(-0.5 * x * x / (sigma_ * sigma_)) / (std::sqrt(2 * std::numbers::pi) * sigma_); };
+  // A ray that reprojects to a point (pure rotation): a Gaussian at it.
+  if (length <= 1e-6 * sigma_) return std::log(inlier_weight_ * gauss(q.x()) * gauss(q.y()) + outlier_);
   // A Gaussian across the reprojected ray, times a uniform along it
-  // convolved with the Gaussian (a Gaussian at a when the ray is a point).
-  const Vec2 along = length > 1e-9 ? Vec2(ab / length) : Vec2(1, 0);
+  // convolved with the Gaussian.
+  const Vec2 along = ab / length;
   const double t = q.dot(along), across = Cross(along, q);
-  const double gauss_across = std::exp(-0.5 * across * across / (sigma_ * sigma_)) / (std::sqrt(2 * std::numbers::pi) * sigma_);
   const auto Phi = [&](double x) { return 0.5 * std::erfc(-x / (sigma_ * std::numbers::sqrt2)); };
-  const double density_along = length > 1e-6 * sigma_ ? (Phi(t) - Phi(t - length)) / length
-                                                       : std::exp(-0.5 * t * t / (sigma_ * sigma_)) / (std::sqrt(2 * std::numbers::pi) * sigma_);
-  return std::log(inlier_weight_ * gauss_across * density_along + outlier_);
+  return std::log(inlier_weight_ * gauss(across) * ((Phi(t) - Phi(t - length)) / length) + outlier_);
 }
 
 double TrackScorer::LogLikelihood(const PsmRayCaster& caster, const TrackPair& p) const {
