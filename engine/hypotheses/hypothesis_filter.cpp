@@ -307,13 +307,13 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
         const double with = cache.LogLikelihood(WallsWith(alt, extras, static_cast<int>(i)), relevant[j]);
         evidence_[slot.members[members[j]]->id] += likelihood_.tempering * (with - cache.LogLikelihood(none, relevant[j]));
       }
-      // Beside the MAP: each member that competes directly with no pick of
-      // the slot, weighed with the MAP's walls in place.
+      // Beside the MAP: the pick, and each member that does not compete
+      // directly with it, weighed with the MAP's other walls in place.
       if (!options_.extra_walls || picks[i] < 0) continue;
       const LineCluster& pick = *slot.members[static_cast<std::size_t>(picks[i])];
       for (std::size_t j = 0; j < members.size(); ++j) {
         const LineCluster& m = *slot.members[members[j]];
-        if (static_cast<int>(members[j]) == picks[i] || Competes(pick, m, options_)) continue;
+        if (static_cast<int>(members[j]) != picks[i] && Competes(pick, m, options_)) continue;
         std::vector<int> with = full, without = full;
         const auto at = std::lower_bound(full.begin(), full.end(), m.id);
         if (at != full.end() && *at == m.id)
@@ -380,25 +380,36 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
         hidden_.push_back(m->id);
         continue;
       }
-      // A sighting is hidden when all that was seen lay behind walls of the
-      // context (at 10%, 30%, ..., 90% of its length): a texture line of a
-      // nearer wall, back-projected beyond it. A line seen partly in front
-      // of the wall is no texture of it (a side wall seen past a floor line
-      // across the corridor, whose far half lies beyond the line).
+      // A sighting is hidden when nothing of what was seen lay in front of
+      // the walls of the context and some of it behind them (at 10%, 30%,
+      // ..., 90% of its length; on a wall means within occlusion_margin of
+      // it): a texture line of a nearer wall, back-projected beyond it, or
+      // one rising from the wall's foot (a door's edge), which starts on
+      // the wall. A line seen partly in front of the wall is no texture of
+      // it (a side wall seen past a floor line across the corridor, whose
+      // far half lies beyond the line).
+      enum class At { kFront, kOn, kBehind };
       int hidden = 0;
       for (const Sighting& s : m->sightings) {
-        auto behind = [&](double t) {
+        auto where = [&](double t) {
           const Vec2 ray = s.seen.a + t * (s.seen.b - s.seen.a) - s.camera;
           const double dist = ray.norm();
-          if (dist < 1e-6) return false;
+          if (dist < 1e-6) return At::kFront;
           const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
           // Only a wall the tracks support at least as well can hide it: a
           // weak wall in front must not hide a strong one.
-          return hit && hit->t < dist - options_.occlusion_margin &&
-                 Evidence(context.walls[static_cast<std::size_t>(hit->wall)].id) >= Evidence(m->id);
+          if (!hit || hit->t > dist + options_.occlusion_margin ||
+              Evidence(context.walls[static_cast<std::size_t>(hit->wall)].id) < Evidence(m->id))
+            return At::kFront;
+          return hit->t < dist - options_.occlusion_margin ? At::kBehind : At::kOn;
         };
-        const std::array<double, 5> along = {0.5, 0.1, 0.9, 0.3, 0.7};
-        if (std::all_of(along.begin(), along.end(), behind)) ++hidden;
+        bool front = false, behind = false;
+        for (double t : {0.5, 0.1, 0.9, 0.3, 0.7}) {
+          const At at = where(t);
+          front = front || at == At::kFront;
+          behind = behind || at == At::kBehind;
+        }
+        if (!front && behind) ++hidden;
       }
       if (hidden > options_.hidden_fraction * static_cast<double>(m->sightings.size())) hidden_.push_back(m->id);
     }

@@ -30,9 +30,9 @@
 // visible. A member whose sightings mostly lie behind another wall of the
 // MAP with at least its evidence, as seen from the cameras that made them
 // (an edge of the nearer wall's own texture below the horizon,
-// back-projected onto the ground beyond it), is no wall: no track could
-// ever refute a wall that stays hidden. A weaker wall in front hides
-// nothing (it is the one in doubt).
+// back-projected onto the ground beyond it, which may start on the wall's
+// foot), is no wall: no track could ever refute a wall that stays hidden.
+// A weaker wall in front hides nothing (it is the one in doubt).
 //
 // The prior of a member: wall_log_prior (boundary evidence is evidence of a
 // wall) plus foot_log_prior for the member the geometry prefers (the farther
@@ -121,9 +121,12 @@ struct FilterOptions {
   // pick nor another extra is a wall too when the tracks weigh it beside
   // the MAP (the pick, the extras and the other slots' walls in place) at
   // more than extra_min_evidence nats: what it explains that the MAP does
-  // not. A line behind the pick explains nothing beside it; one in front
-  // hides what the pick explained. Measured on 2026-12-22 (docs/engine.md):
-  // 20 / 200 / 300 / 500 / 1000 / 2000 nats.
+  // not, summed over the frames it was weighed in, including those in
+  // which it was the pick itself (a wall overtaken as the pick by a
+  // stronger one it does not compete with keeps what it explained). A line
+  // behind the pick explains nothing beside it; one in front hides what
+  // the pick explained. Measured on 2026-12-22 (docs/engine.md): 20 / 200
+  // / 300 / 500 / 1000 / 2000 nats.
   bool extra_walls = true;
   double extra_min_evidence = 500.0;
   // Joint hypotheses reported (the MAP and its nearest rivals).

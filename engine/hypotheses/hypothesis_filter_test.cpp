@@ -50,6 +50,38 @@ TEST(EngineHypothesisFilter, ALineSeenPastTheEndOfANearerWallStaysAWall) {
   EXPECT_TRUE(far.picked);
 }
 
+TEST(EngineHypothesisFilter, ALineRisingFromAWallsFootBehindItIsNoWall) {
+  // A wall along y = 1, and a line leaving its foot at x = 0.5 at 15 degrees
+  // and running behind it: a texture line of the wall (a door's edge)
+  // rising from the foot, back-projected onto the ground beyond. Its near
+  // end lies on the wall, within occlusion_margin, the rest behind it, so
+  // nothing of it was seen in front of the wall: it is hidden.
+  BoundaryCandidate skew;
+  skew.map = {{0.5, 1.0}, {0.5 + std::cos(0.26), 1.0 + std::sin(0.26)}};
+  skew.range = 1.1;
+  skew.metres_per_pixel = 0.01;
+  BoundaryMap map;
+  HypothesisFilter filter;
+  for (int i = 0; i < 8; ++i) {
+    FrameBoundaries f;
+    f.candidates = {Candidate(1.0, -3, 3), skew};
+    filter.Step(map, map.Add(i, f), PinholeIntrinsics{}, TrackPairs{}, f.camera);
+  }
+  int skews = 0;
+  for (const ClusterVerdict& v : filter.Explain()) {
+    const LineCluster& c = *map.Find(v.id);
+    if (std::abs(c.free_normal.x()) < 0.05) {
+      EXPECT_TRUE(v.picked) << "the wall stays";
+      continue;
+    }
+    ++skews;
+    EXPECT_TRUE(v.eligible);
+    EXPECT_TRUE(v.hidden) << "the line seen on and behind the wall is hidden";
+    EXPECT_FALSE(v.picked);
+  }
+  EXPECT_EQ(skews, 1);
+}
+
 TEST(EngineHypothesisFilter, ASideWallSeenPastALineAcrossTheCorridorIsNotHiddenByIt) {
   // A side wall along x = 1 from y = 0.5 to 6 (free space towards the
   // camera), and a line across the corridor at y = 3. The far half of the
@@ -69,18 +101,20 @@ TEST(EngineHypothesisFilter, ASideWallSeenPastALineAcrossTheCorridorIsNotHiddenB
 // boundaries `seen` (ranged from the camera); from the 5th frame on, the
 // tracks are the `points` in view at both frames, moved exactly as the
 // camera moved over the last 4.
-void DriveUpTheYAxis(BoundaryMap& map, HypothesisFilter& filter, std::vector<BoundaryCandidate> seen, const std::vector<Vec3>& points) {
+// Frames first .. first + 11 of the drive, which goes on at the same pace.
+void DriveUpTheYAxis(BoundaryMap& map, HypothesisFilter& filter, std::vector<BoundaryCandidate> seen, const std::vector<Vec3>& points,
+                     int first = 0) {
   const PinholeIntrinsics K;
   const CameraMount mount;
   auto pose = [&](int i) { return CameraPoseOnRobot({0, 0.05 * i, std::numbers::pi / 2}, mount); };
-  for (int i = 0; i < 12; ++i) {
+  for (int i = first; i < first + 12; ++i) {
     FrameBoundaries f;
     f.camera = pose(i).translation().head<2>();
     for (BoundaryCandidate& c : seen) c.range = c.map.a.y() - f.camera.y();
     f.candidates = seen;
     const auto merges = map.Add(i, f);
     TrackPairs pairs;
-    if (i >= 4) {
+    if (i >= first + 4) {
       pairs.frame_before = i - 4;
       pairs.T_world_before = pose(i - 4);
       pairs.T_world_now = pose(i);
@@ -166,6 +200,42 @@ TEST(EngineHypothesisFilter, TwoWallsThatDoNotCompeteAreBothPickedFromTheSlotAFl
   FilterOptions one_pick;
   one_pick.extra_walls = false;
   EXPECT_EQ(WallsAtTwoDepthsChainedByAFloorJoint(one_pick).size(), 1u) << "one pick a slot loses a wall";
+}
+
+// B is the slot's pick while the camera sees it (the floor joint F chains
+// it to A's slot, A not yet seen); then B leaves the view, A comes into it
+// and overtakes B as the pick. What B explained while it was the pick,
+// with the rest of the MAP in place, is its evidence beside the MAP, so it
+// stays a wall beside A, which it does not compete with. Counting B's
+// evidence beside the MAP only from when it stopped being the pick left it
+// out: a crossing corridor's near wall lost to the far end wall its floor
+// joints chain it to.
+TEST(EngineHypothesisFilter, AWallThatWasTheSlotsPickStaysAWallBesideTheWallThatOvertakesIt) {
+  std::vector<Vec3> on_b, on_a;
+  for (double z = 0.1; z < 1.9; z += 0.3) {
+    for (double x = 1.05; x <= 2.15; x += 0.1) on_b.push_back({x, 2.6, z});
+    for (double x = -1.1; x <= 0.7; x += 0.15) on_a.push_back({x, 4.0, z});
+  }
+  for (double y = 0.8; y < 2.55; y += 0.15)
+    for (double x = 1.05; x <= 2.15; x += 0.2) on_b.push_back({x, y, 0.0});
+  for (double y = 0.8; y < 3.95; y += 0.15)
+    for (double x = -1.1; x <= 0.7; x += 0.2) on_a.push_back({x, y, 0.0});
+  BoundaryMap map;
+  HypothesisFilter filter;
+  auto depths = [&] {
+    std::vector<double> out;
+    for (const Wall& w : filter.BestPsm().walls) out.push_back(std::abs(map.Find(w.id)->offset));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  DriveUpTheYAxis(map, filter, {Candidate(2.6, 1.0, 2.2), Candidate(3.25, -1.2, 2.2)}, on_b);
+  ASSERT_EQ(depths().size(), 1u);
+  EXPECT_NEAR(depths()[0], 2.6, 0.05) << "B, the slot's pick";
+  for (int first : {12, 24}) DriveUpTheYAxis(map, filter, {Candidate(4.0, -1.2, 0.8), Candidate(3.25, -1.2, 2.2)}, on_a, first);
+  const std::vector<double> walls = depths();
+  ASSERT_EQ(walls.size(), 2u) << "A and B, not the joint";
+  EXPECT_NEAR(walls[0], 2.6, 0.05);
+  EXPECT_NEAR(walls[1], 4.0, 0.05);
 }
 
 }  // namespace
