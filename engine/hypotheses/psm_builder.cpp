@@ -175,9 +175,18 @@ void Tidy(WallDraft* d, const PsmBuilderOptions& o) {
 // other's back side is shorter pokes through (an overshoot of its evidence,
 // or a floor line running on under a wall): that part is cut off at the
 // crossing, where seeing it stopped (indefinite). Two walls' parts on each
-// other's back sides cannot both have been seen from free space.
+// other's back sides cannot both have been seen from free space, unless
+// they are the two faces of an outside corner: there each wall's body lies
+// on the other's back side, and the parts in front of the other are the
+// overshoots. So when both parts in front are shorter than both parts
+// behind, and the walls are more than kOutsideCornerMinAngle apart (closer,
+// two crossing walls are more likely two estimates of one wall), the parts
+// in front are cut instead: the walls meet in a reflex corner, each end
+// occluding, as SnapCorners would have made it (each wall was seen up to
+// the corner and past it).
 void CutCrossings(std::vector<WallDraft>* drafts) {
   constexpr double kCrossing = 0.01;
+  constexpr double kOutsideCornerMinAngle = 0.25;
   for (std::size_t i = 0; i < drafts->size(); ++i) {
     for (std::size_t j = i + 1; j < drafts->size(); ++j) {
       WallDraft& a = (*drafts)[i];
@@ -185,6 +194,7 @@ void CutCrossings(std::vector<WallDraft>* drafts) {
       const auto x = Intersect(a.cluster->line(), b.cluster->line());
       if (!x) continue;
       const double sa = a.cluster->Coordinate(*x), sb = b.cluster->Coordinate(*x);
+      const bool outside_corner_angle = std::abs(Cross(a.cluster->direction(), b.cluster->direction())) > std::sin(kOutsideCornerMinAngle);
       for (Piece& pa : a.pieces) {
         for (Piece& pb : b.pieces) {
           if (!(sa > pa.lo.s + kCrossing && sa < pa.hi.s - kCrossing && sb > pb.lo.s + kCrossing && sb < pb.hi.s - kCrossing)) continue;
@@ -193,7 +203,11 @@ void CutCrossings(std::vector<WallDraft>* drafts) {
           const bool b_lo_behind = a.cluster->Distance(b.cluster->PointAt(pb.lo.s)) < 0;
           const double over_a = a_lo_behind ? sa - pa.lo.s : pa.hi.s - sa;
           const double over_b = b_lo_behind ? sb - pb.lo.s : pb.hi.s - sb;
-          if (over_a <= over_b)
+          const double front_a = pa.hi.s - pa.lo.s - over_a, front_b = pb.hi.s - pb.lo.s - over_b;
+          if (outside_corner_angle && std::max(front_a, front_b) < std::min(over_a, over_b)) {
+            (a_lo_behind ? pa.hi : pa.lo) = {sa, EndpointType::kOccluding, true};
+            (b_lo_behind ? pb.hi : pb.lo) = {sb, EndpointType::kOccluding, true};
+          } else if (over_a <= over_b)
             (a_lo_behind ? pa.lo : pa.hi) = {sa, EndpointType::kIndefinite, false};
           else
             (b_lo_behind ? pb.lo : pb.hi) = {sb, EndpointType::kIndefinite, false};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 namespace hallway {
 namespace {
@@ -140,6 +141,51 @@ TEST(EnginePsmBuilder, AWallPokingThroughAnotherIsCutWhereTheyCross) {
   EXPECT_NEAR(psm.walls[1].segments[0].first.p.y(), 1.0, 1e-6);
   EXPECT_EQ(psm.walls[1].segments[0].first.type, EndpointType::kIndefinite);
   EXPECT_NEAR(psm.walls[1].segments[0].second.p.y(), -1.0, 1e-6);
+}
+
+TEST(EnginePsmBuilder, TwoWallsOvershootingAnOutsideCornerAreCutBackToIt) {
+  // The outside corner of a block at x < 2, y < 1: wall A along y = 1
+  // (free space above), seen from x = 2.2 to 0, and wall B along x = 2
+  // (free space on the right), seen from y = -1 to 1.5; each runs on past
+  // the corner into the free space (0.2 and 0.5 m). Each wall's body lies
+  // on the other's back side, so the parts on the back sides are not what
+  // poked through: the two overshoots are cut, and both walls end at the
+  // corner. Cutting the shorter part on a back side, as for a wall poking
+  // through another, took A's body and left its 0.2 m overshoot.
+  BoundaryMap map;
+  map.Add(0, Seen({2.2, 1}, {0, 1}, {3, 3}, false, false));
+  map.Add(1, Seen({2, -1}, {2, 1.5}, {3, 3}, false, false));
+  ASSERT_EQ(map.clusters().size(), 2u);
+  const Psm psm = BuildPsm(map, {map.clusters()[0].id, map.clusters()[1].id});
+  ASSERT_EQ(psm.walls.size(), 2u);
+  ASSERT_EQ(psm.walls[0].segments.size(), 1u);
+  ASSERT_EQ(psm.walls[1].segments.size(), 1u);
+  const WallSegment& a = psm.walls[0].segments[0];
+  const WallSegment& b = psm.walls[1].segments[0];
+  EXPECT_NEAR(a.first.p.x(), 2.0, 1e-6);
+  EXPECT_NEAR(a.second.p.x(), 0.0, 1e-6);
+  EXPECT_NEAR(b.first.p.y(), -1.0, 1e-6);
+  EXPECT_NEAR(b.second.p.y(), 1.0, 1e-6);
+  EXPECT_EQ(a.first.type, EndpointType::kOccluding) << "a reflex corner: each end occluding";
+  EXPECT_EQ(b.second.type, EndpointType::kOccluding);
+}
+
+TEST(EnginePsmBuilder, TwoEstimatesOfOneWallCrossingAtAShallowAngleAreNoCorner) {
+  // A along y = 1 from x = 0 to 3, and B, 8 degrees off it, crossing it at
+  // x = 2.5 (another estimate of the same wall). Both parts of B in front
+  // of A are shorter than both behind, as at an outside corner, but walls
+  // this close in angle make no corner: B's shorter part behind A is cut,
+  // as for a wall poking through another, and A stays whole.
+  const double t = std::tan(8 * std::numbers::pi / 180);
+  BoundaryMap map;
+  map.Add(0, Seen({0, 1}, {3, 1}, {1, 0}, false, false));
+  map.Add(1, Seen({2.3, 1 - 0.2 * t}, {4.5, 1 + 2 * t}, {1, 0}, false, false));
+  ASSERT_EQ(map.clusters().size(), 2u);
+  const Psm psm = BuildPsm(map, {map.clusters()[0].id, map.clusters()[1].id});
+  ASSERT_FALSE(psm.walls.empty());
+  ASSERT_EQ(psm.walls[0].segments.size(), 1u);
+  EXPECT_NEAR(psm.walls[0].segments[0].first.p.x(), 0.0, 1e-6);
+  EXPECT_NEAR(psm.walls[0].segments[0].second.p.x(), 3.0, 1e-6);
 }
 
 TEST(EnginePsmBuilder, EvidenceSeenThroughIsCutOutOfTheWallEvenWhereAGapWouldBeBridged) {
