@@ -77,6 +77,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "baseboard_gap", o.filter.baseboard_gap);
   v("filter", "wall_log_prior", o.filter.wall_log_prior);
   v("filter", "foot_log_prior", o.filter.foot_log_prior);
+  v("filter", "short_length", o.filter.short_length);
+  v("filter", "short_log_prior", o.filter.short_log_prior);
   v("filter", "hidden_fraction", o.filter.hidden_fraction);
   v("filter", "occlusion_margin", o.filter.occlusion_margin);
   v("filter", "seen_through_sightings", o.filter.seen_through_sightings);

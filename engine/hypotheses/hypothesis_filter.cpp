@@ -22,7 +22,9 @@ bool FilterOptions::IsValid(std::string* why) const {
   for (double v : {min_cluster_length, slot_offset, slot_overlap, baseboard_gap})
     if (!(v >= 0 && std::isfinite(v))) return fail("filter: lengths must be finite and >= 0");
   if (!(slot_angle > 0 && slot_angle < 1)) return fail("filter.slot_angle must be in (0, 1) rad");
-  if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior)) return fail("filter: log priors must be finite");
+  if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior) || !std::isfinite(short_log_prior))
+    return fail("filter: log priors must be finite");
+  if (!(short_length >= 0 && std::isfinite(short_length))) return fail("filter.short_length must be >= 0");
   if (!(hidden_fraction >= 0 && hidden_fraction <= 1)) return fail("filter.hidden_fraction must be in [0, 1]");
   if (!(occlusion_margin >= 0 && std::isfinite(occlusion_margin))) return fail("filter.occlusion_margin must be >= 0");
   if (!(context_radius > 0)) return fail("filter.context_radius must be > 0");
@@ -161,7 +163,9 @@ void HypothesisFilter::Regroup(const BoundaryMap& map, const Vec2& camera) {
 }
 
 double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
-  return options_.wall_log_prior + (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0);
+  const bool is_short = slot.members[member]->supported_length() < options_.short_length;
+  return options_.wall_log_prior + (is_short ? options_.short_log_prior : 0.0) +
+         (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0);
 }
 
 bool HypothesisFilter::Eligible(const LineCluster& m) const {

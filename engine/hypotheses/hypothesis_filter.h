@@ -35,7 +35,8 @@
 // A weaker wall in front hides nothing (it is the one in doubt).
 //
 // The prior of a member: wall_log_prior (boundary evidence is evidence of a
-// wall) plus foot_log_prior for the member the geometry prefers (the farther
+// wall), plus short_log_prior when its evidence is short, plus
+// foot_log_prior for the member the geometry prefers (the farther
 // line, which bounds the free space, unless the two are closer than
 // baseboard_gap, where the nearer is the foot and the farther the top of
 // the baseboard). "No wall" has prior 0.
@@ -79,6 +80,14 @@ struct FilterOptions {
   // Log priors of a member being the slot's wall, against "no wall".
   double wall_log_prior = 2.0;
   double foot_log_prior = 1.0;
+  // A member whose evidence is shorter than short_length (m) has
+  // short_log_prior added to its prior: a short line that no track refutes
+  // is mostly texture (a floor joint seen end on, a door's edge, a line
+  // rising from a wall's foot), which the tracks can hardly weigh, and a
+  // wall that short is rare. So it needs that much evidence of the tracks
+  // to be picked. Measured on 2026-12-24 (docs/engine.md).
+  double short_length = 2.0;
+  double short_log_prior = -5.0;
   // A member is hidden when more than this fraction of its sightings lie
   // behind another MAP wall by more than occlusion_margin (m).
   double hidden_fraction = 0.5;

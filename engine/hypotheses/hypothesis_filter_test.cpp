@@ -43,6 +43,18 @@ TEST(EngineHypothesisFilter, ALineSeenOnlyThroughAnotherWallIsNoWall) {
   EXPECT_FALSE(front.hidden);
 }
 
+TEST(EngineHypothesisFilter, AShortLineNeedsTheTracksToBeAWallALongOneDoesNot) {
+  // No tracks, so each line's evidence is its prior alone: under
+  // short_length (2 m) the prior is below "no wall".
+  const ClusterVerdict line = VerdictOn(1.0, {Candidate(1.0, 0, 1.5)}, 8);
+  EXPECT_TRUE(line.eligible);
+  EXPECT_LT(line.prior, 0.0);
+  EXPECT_FALSE(line.picked) << "1.5 m of boundary evidence, unweighed by any track";
+  const ClusterVerdict wall = VerdictOn(1.0, {Candidate(1.0, 0, 3.0)}, 8);
+  EXPECT_GT(wall.prior, 0.0);
+  EXPECT_TRUE(wall.picked);
+}
+
 TEST(EngineHypothesisFilter, ALineSeenPastTheEndOfANearerWallStaysAWall) {
   // The nearer wall covers only x in [2, 3]: the rays to the far line pass it.
   const ClusterVerdict far = VerdictOn(3.0, {Candidate(1.0, 2, 3), Candidate(3.0, -1, 1)}, 8);
