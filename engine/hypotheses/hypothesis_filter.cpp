@@ -1,7 +1,6 @@
 #include "engine/hypotheses/hypothesis_filter.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numeric>
 #include <optional>

@@ -172,10 +172,11 @@ TEST(EnginePsmBuilder, TwoWallsOvershootingAnOutsideCornerAreCutBackToIt) {
 
 TEST(EnginePsmBuilder, TwoEstimatesOfOneWallCrossingAtAShallowAngleAreNoCorner) {
   // A along y = 1 from x = 0 to 3, and B, 8 degrees off it, crossing it at
-  // x = 2.5 (another estimate of the same wall). Both parts of B in front
-  // of A are shorter than both behind, as at an outside corner, but walls
-  // this close in angle make no corner: B's shorter part behind A is cut,
-  // as for a wall poking through another, and A stays whole.
+  // x = 2.5 (another estimate of the same wall). Each wall's part in front
+  // of the other is shorter than both parts behind, as at an outside
+  // corner, but walls this close in angle make no corner: B's part behind
+  // A, the shorter of the two behind, is cut, as for a wall poking through
+  // another, and A stays whole.
   const double t = std::tan(8 * std::numbers::pi / 180);
   BoundaryMap map;
   map.Add(0, Seen({0, 1}, {3, 1}, {1, 0}, false, false));
