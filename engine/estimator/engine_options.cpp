@@ -46,6 +46,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("boundary_map", "association_offset", o.boundary_map.association_offset);
   v("boundary_map", "association_px", o.boundary_map.association_px);
   v("boundary_map", "vertical_join_px", o.boundary_map.vertical_join_px);
+  v("boundary_map", "jump_join_px", o.boundary_map.jump_join_px);
+  v("boundary_map", "jump_ratio", o.boundary_map.jump_ratio);
   v("boundary_map", "join_gap", o.boundary_map.join_gap);
   v("boundary_map", "merge_angle", o.boundary_map.merge_angle);
   v("boundary_map", "merge_offset", o.boundary_map.merge_offset);

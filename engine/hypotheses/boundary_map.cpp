@@ -15,6 +15,8 @@ bool BoundaryMapOptions::IsValid(std::string* why) const {
   if (!(association_offset > 0 && std::isfinite(association_offset))) return fail("boundary_map.association_offset must be > 0");
   if (!(association_px >= 0 && std::isfinite(association_px))) return fail("boundary_map.association_px must be >= 0");
   if (!(vertical_join_px >= 0 && std::isfinite(vertical_join_px))) return fail("boundary_map.vertical_join_px must be >= 0");
+  if (!(jump_join_px >= 0 && std::isfinite(jump_join_px))) return fail("boundary_map.jump_join_px must be >= 0");
+  if (!(jump_ratio > 0 && std::isfinite(jump_ratio))) return fail("boundary_map.jump_ratio must be > 0");
   if (!(join_gap >= 0 && std::isfinite(join_gap))) return fail("boundary_map.join_gap must be >= 0");
   if (!(merge_angle > 0 && merge_angle < 0.5)) return fail("boundary_map.merge_angle must be in (0, 0.5) rad");
   if (!(merge_offset > 0 && std::isfinite(merge_offset))) return fail("boundary_map.merge_offset must be > 0");
@@ -96,10 +98,27 @@ bool VerticalRisesAt(const FrameBoundaries& f, const Vec2& uv, double join) {
   return false;
 }
 
+// Whether a farther boundary comes out from behind the vertical edge that
+// would rise from image point uv, the end of `self` at map point end: an
+// end of another candidate of the frame in about the same image column
+// (within join pixels), above uv, and farther from the camera on the map by
+// more than ratio of the end's range. A nearer wall's end seen against a
+// farther one.
+bool FartherBoundaryBehind(const FrameBoundaries& f, const BoundaryCandidate& self, const Vec2& uv, const Vec2& end, double join, double ratio) {
+  if (!(join > 0)) return false;
+  const double beyond = (end - f.camera).norm() * (1 + ratio);
+  auto behind = [&](const Vec2& other_uv, const Vec2& other_end) {
+    return std::abs(other_uv.x() - uv.x()) <= join && other_uv.y() < uv.y() && (other_end - f.camera).norm() > beyond;
+  };
+  for (const BoundaryCandidate& other : f.candidates)
+    if (&other != &self && (behind(other.image.a, other.map.a) || behind(other.image.b, other.map.b))) return true;
+  return false;
+}
+
 }  // namespace
 
 void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const FrameBoundaries& frame_evidence, int frame, double weight,
-                               double vertical_join) {
+                               double vertical_join, double jump_join) {
   const Vec2& camera = frame_evidence.camera;
   // Points along the candidate: ends and middle, each carrying a third.
   const Vec2 pts[3] = {cand.map.a, cand.map.midpoint(), cand.map.b};
@@ -118,8 +137,12 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   AddInterval(&c.support, {std::min(sa, sb), std::max(sa, sb)}, options_.join_gap);
   // Ends seen inside the image. The candidate runs a -> b along direction()
   // (both have free space on the right), so a is its first end.
-  if (cand.end_inside[0]) AddEnd(&c.ends, {sa, false, VerticalRisesAt(frame_evidence, cand.image.a, vertical_join), camera, frame});
-  if (cand.end_inside[1]) AddEnd(&c.ends, {sb, true, VerticalRisesAt(frame_evidence, cand.image.b, vertical_join), camera, frame});
+  auto at_edge = [&](const Vec2& uv, const Vec2& end) {
+    return VerticalRisesAt(frame_evidence, uv, vertical_join) ||
+           FartherBoundaryBehind(frame_evidence, cand, uv, end, jump_join, options_.jump_ratio);
+  };
+  if (cand.end_inside[0]) AddEnd(&c.ends, {sa, false, at_edge(cand.image.a, cand.map.a), camera, frame});
+  if (cand.end_inside[1]) AddEnd(&c.ends, {sb, true, at_edge(cand.image.b, cand.map.b), camera, frame});
   c.sightings.push_back({camera, cand.map});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
@@ -204,7 +227,7 @@ std::vector<std::pair<int, int>> BoundaryMap::Add(int frame, const FrameBoundari
       changed.push_back(false);
     }
     if (!changed[best]) changed[best] = true, changed_list.push_back(best);
-    AddToCluster(clusters_[best], cand, boundaries, frame, w, options_.vertical_join_px * image_scale);
+    AddToCluster(clusters_[best], cand, boundaries, frame, w, options_.vertical_join_px * image_scale, options_.jump_join_px * image_scale);
     dirty_.push_back(clusters_[best].id);
   }
   std::sort(dirty_.begin(), dirty_.end());

@@ -41,6 +41,19 @@ struct BoundaryMapOptions {
   // 63.8 / 66.3 / 65.6%, PSM 16.6 / 16.6 / 16.5 / 16.5 / 15.6%; 45 is best
   // on AOS in both sets without the PSM loss of 60 on the defaults.
   double vertical_join_px = 45.0;
+  // Where two faces of a corner look alike LSD sees no vertical edge at a
+  // nearer wall's end, but a farther wall's boundary comes out from behind
+  // the edge: an end also counts as at a vertical edge when another
+  // candidate of the frame has an end within jump_join_px (at 965 wide) of
+  // its image column, above it, and farther from the camera on the map by
+  // more than jump_ratio of the end's range (a baseboard's top edge lands
+  // about 0.1-0.2 of the range behind its wall's foot; a passage beyond an
+  // opening's edge lies farther). 0 turns the cue off. Over the 9,141
+  // frames at 482 (the defaults, 28 development and 14 rare worlds), PSM /
+  // AOS: off 34.5 / 82.8%; join 12 px 36.3 / 85.1%, 24 px 36.3 / 86.1%, 40
+  // px 36.1 / 86.0%; at 24 px, ratio 0.15 36.1 / 86.0%, 0.6 36.2 / 85.4%.
+  double jump_join_px = 24.0;
+  double jump_ratio = 0.3;
   // Evidence intervals of a cluster closer than this (m) along the line join.
   double join_gap = 0.3;
   // Two clusters whose lines are this close (rad, m) and whose evidence
@@ -66,7 +79,7 @@ struct Interval {
 struct EndSighting {
   double s = 0.0;  // coordinate along the cluster
   bool is_second = false;  // the evidence ended going along direction() (its second end), else its first
-  bool at_vertical = true;  // a vertical edge rose there
+  bool at_vertical = true;  // a vertical edge rose there, or a farther boundary came out from behind it (jump_join_px)
   Vec2 camera = Vec2::Zero();
   int frame = 0;
 };
@@ -121,7 +134,7 @@ class BoundaryMap {
 
  private:
   void AddToCluster(LineCluster& c, const BoundaryCandidate& cand, const FrameBoundaries& frame_evidence, int frame, double weight,
-                    double vertical_join);
+                    double vertical_join, double jump_join);
   void Refit(LineCluster& c) const;
   // Merges the pairs of clusters that have become one line. Only pairs with
   // a dirty member can have become one since the last pass: a pair of

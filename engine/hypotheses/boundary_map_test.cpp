@@ -87,6 +87,44 @@ TEST(EngineBoundaryMap, EndsSeenInsideTheImageAreKeptAndMarkedWhereAVerticalEdge
   EXPECT_TRUE(map.clusters().back().ends.empty());
 }
 
+// Where a corner's two faces look alike LSD finds no vertical edge at a
+// nearer wall's end, but the floor line of the wall beyond comes out from
+// behind it, higher in the same image column: that end is a wall's end too.
+// A baseboard's top edge, just above the foot and a little behind it on the
+// map, and a boundary below the end (nearer) are not.
+TEST(EngineBoundaryMap, AnEndWithAFartherBoundaryComingOutAboveItIsAtAVerticalEdge) {
+  auto ends_at_vertical = [](const BoundaryCandidate& other) {
+    BoundaryCandidate near = Candidate({0, 1}, {2, 1});  // camera at the origin: its end b 2.24 m away
+    near.end_inside[1] = true;
+    near.image = {{100, 300}, {400, 320}};
+    BoundaryMap map;
+    map.Add(0, Frame({near, other}));
+    const LineCluster* c = map.Find(0);
+    return c && c->ends.size() == 1 && c->ends.front().at_vertical;
+  };
+  BoundaryCandidate beyond = Candidate({2, 4}, {5, 4});  // 4.5 m away where it comes out
+  beyond.image = {{410, 250}, {700, 250}};
+  EXPECT_TRUE(ends_at_vertical(beyond));
+  BoundaryCandidate elsewhere = beyond;
+  elsewhere.image = {{450, 250}, {700, 250}};  // 50 pixels to the side: no edge of the near wall
+  EXPECT_FALSE(ends_at_vertical(elsewhere));
+  BoundaryCandidate below = beyond;
+  below.image = {{410, 350}, {700, 350}};  // lower in the image than the end
+  EXPECT_FALSE(ends_at_vertical(below));
+  BoundaryCandidate baseboard_top = Candidate({0, 1.2}, {2.05, 1.2});  // 2.37 m away: less than 0.3 of the range behind
+  baseboard_top.image = {{100, 292}, {401, 312}};
+  EXPECT_FALSE(ends_at_vertical(baseboard_top));
+  BoundaryMapOptions off;
+  off.jump_join_px = 0;
+  BoundaryCandidate near = Candidate({0, 1}, {2, 1});
+  near.end_inside[1] = true;
+  near.image = {{100, 300}, {400, 320}};
+  BoundaryMap map(off);
+  map.Add(0, Frame({near, beyond}));
+  ASSERT_EQ(map.Find(0)->ends.size(), 1u);
+  EXPECT_FALSE(map.Find(0)->ends.front().at_vertical) << "the cue turned off";
+}
+
 TEST(EngineBoundaryMap, EndSightingsStaySortedAlongTheLineAndAreFoundByPlace) {
   // The evidence of one line ends under a vertical edge at x = 3, 1 and 2,
   // in that order of frames.
