@@ -52,6 +52,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("boundary_map", "merge_angle", o.boundary_map.merge_angle);
   v("boundary_map", "merge_offset", o.boundary_map.merge_offset);
   v("builder", "opening_gap", o.builder.opening_gap);
+  v("builder", "behind_free", o.builder.behind_free);
   v("builder", "min_segment", o.builder.min_segment);
   v("builder", "corner_snap", o.builder.corner_snap);
   v("builder", "min_corner_angle", o.builder.min_corner_angle);

@@ -56,8 +56,23 @@ class Stopwatch {
 
 }  // namespace
 
+namespace {
+
+// The builder's options, with the range walls are seen within (its "what
+// lies behind" test) taken from the boundary stage.
+PsmBuilderOptions BuilderOptions(const EngineOptions& options) {
+  PsmBuilderOptions builder = options.builder;
+  builder.range = options.boundary.max_range;
+  return builder;
+}
+
+}  // namespace
+
 PsmEstimator::PsmEstimator(const EngineOptions& options)
-    : options_(Checked(options)), tracker_(options.tracker), map_(options.boundary_map), filter_(options.filter, options.builder, options.likelihood) {}
+    : options_(Checked(options)),
+      tracker_(options.tracker),
+      map_(options.boundary_map),
+      filter_(options.filter, BuilderOptions(options), options.likelihood) {}
 
 Estimate PsmEstimator::Step(const EngineFrame& frame) {
   Estimate e;

@@ -14,7 +14,8 @@ bool PsmBuilderOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_grazing_reach, end_sighting_tolerance, behind_probe, behind_margin})
+  for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_grazing_reach, end_sighting_tolerance, behind_probe, behind_margin,
+                   behind_free, range})
     if (!(v >= 0 && std::isfinite(v))) return fail("psm_builder: lengths must be finite and >= 0");
   if (!(min_segment > 0)) return fail("psm_builder.min_segment must be > 0");
   if (!(end_parallax >= 0 && end_parallax <= std::numbers::pi)) return fail("psm_builder.end_parallax must be in [0, pi] rad");
@@ -252,7 +253,8 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
           const double dist = ray.norm();
           if (dist < 1e-6) continue;
           const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
-          if (!hit || hit->t > (x - s.camera).norm() + o.behind_margin) {
+          const double to_end = (x - s.camera).norm();
+          if (hit ? hit->t > to_end + o.behind_margin : to_end + o.behind_free <= o.range) {
             behind = true;
             break;
           }

@@ -13,8 +13,8 @@
 //    ended inside the image at the foot of a
 //    vertical edge (the wall's own vertical end) and, seen from the camera
 //    that saw it end, the ray just past the end goes on behind it (meets a
-//    wall farther away, or none): the wall's end seen against what lies
-//    behind it;
+//    wall farther away, or none well inside the range walls are seen
+//    within): the wall's end seen against what lies behind it;
 //  - INDEFINITE otherwise: seeing stopped there (the image border or lower
 //    edge, the range, a nearer wall in front).
 // Gaps in a wall's evidence narrower than opening_gap are bridged (a door's
@@ -82,6 +82,17 @@ struct PsmBuilderOptions {
   // farther (m) than the end a hit must be to lie behind it.
   double behind_probe = 0.1;
   double behind_margin = 0.25;
+  // A ray that meets no wall says the space behind an end is open only as
+  // far as walls are seen (range, m: the boundary stage's max_range, which
+  // the estimator sets here): the end must lie at least behind_free (m)
+  // inside the range from the camera that saw it end. Nearer the range's
+  // edge, a wall going on past the range (a long corridor's side wall, its
+  // evidence ending at a door frame 9.7 m away) is not seen to end. Over the
+  // 9,141 frames at 482, PSM / AOS: no bound 36.3 / 86.1%; 0 (within the
+  // range) 37.2 / 86.1%; 0.5 38.1 / 86.1%; 1 37.8 / 86.1%; 1.5 37.3 /
+  // 86.0%; 2 36.8 / 86.0%.
+  double behind_free = 0.5;
+  double range = 10.0;
   bool IsValid(std::string* why) const;
 };
 

@@ -109,6 +109,27 @@ std::pair<EndpointType, EndpointType> CornerTypes(bool b_seen_ending) {
   return {psm.walls[0].segments[0].second.type, psm.walls[1].segments[0].first.type};
 }
 
+// A wall seen ending at a vertical edge with no wall behind it ends
+// occluding, but only where walls would be seen behind it: near the edge of
+// the range nothing behind is seen either way (the wall may go on past it).
+TEST(EnginePsmBuilder, AnEndWithNothingBehindIsOccludingOnlyWellInsideTheRange) {
+  auto far_end_type = [](double x_end, const PsmBuilderOptions& o) {
+    BoundaryMap map;
+    map.Add(0, Sighting(x_end, {0, 0}, true));
+    const Psm psm = BuildPsm(map, {map.clusters().front().id}, o);
+    EXPECT_EQ(psm.walls.size(), 1u);
+    const WallSegment& s = psm.walls.front().segments.front();
+    return s.first.p.x() > s.second.p.x() ? s.first.type : s.second.type;
+  };
+  const PsmBuilderOptions o;  // range 10 m, behind_free 0.5 m
+  EXPECT_EQ(far_end_type(3.0, o), EndpointType::kOccluding);
+  EXPECT_EQ(far_end_type(9.3, o), EndpointType::kOccluding) << "9.35 m away: 0.65 m of the range behind it";
+  EXPECT_EQ(far_end_type(9.6, o), EndpointType::kIndefinite) << "9.65 m away: walls behind it would lie beyond the range";
+  PsmBuilderOptions wider = o;
+  wider.range = 12.0;
+  EXPECT_EQ(far_end_type(9.6, wider), EndpointType::kOccluding);
+}
+
 TEST(EnginePsmBuilder, TwoWallsSeenEndingNearTheirIntersectionMeetInADihedralCorner) {
   const auto [a, b] = CornerTypes(true);
   EXPECT_EQ(a, EndpointType::kDihedral);
