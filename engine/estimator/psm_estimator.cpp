@@ -54,10 +54,6 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace
-
-namespace {
-
 // The builder's options, with the range walls are seen within (its "what
 // lies behind" test) taken from the boundary stage.
 PsmBuilderOptions BuilderOptions(const EngineOptions& options) {

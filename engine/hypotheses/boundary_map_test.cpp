@@ -93,11 +93,11 @@ TEST(EngineBoundaryMap, EndsSeenInsideTheImageAreKeptAndMarkedWhereAVerticalEdge
 // A baseboard's top edge, just above the foot and a little behind it on the
 // map, and a boundary below the end (nearer) are not.
 TEST(EngineBoundaryMap, AnEndWithAFartherBoundaryComingOutAboveItIsAtAVerticalEdge) {
-  auto ends_at_vertical = [](const BoundaryCandidate& other) {
-    BoundaryCandidate near = Candidate({0, 1}, {2, 1});  // camera at the origin: its end b 2.24 m away
-    near.end_inside[1] = true;
-    near.image = {{100, 300}, {400, 320}};
-    BoundaryMap map;
+  BoundaryCandidate near = Candidate({0, 1}, {2, 1});  // camera at the origin: its end b 2.24 m away
+  near.end_inside[1] = true;
+  near.image = {{100, 300}, {400, 320}};
+  auto ends_at_vertical = [&](const BoundaryCandidate& other, const BoundaryMapOptions& options = {}) {
+    BoundaryMap map(options);
     map.Add(0, Frame({near, other}));
     const LineCluster* c = map.Find(0);
     return c && c->ends.size() == 1 && c->ends.front().at_vertical;
@@ -116,13 +116,7 @@ TEST(EngineBoundaryMap, AnEndWithAFartherBoundaryComingOutAboveItIsAtAVerticalEd
   EXPECT_FALSE(ends_at_vertical(baseboard_top));
   BoundaryMapOptions off;
   off.jump_join_px = 0;
-  BoundaryCandidate near = Candidate({0, 1}, {2, 1});
-  near.end_inside[1] = true;
-  near.image = {{100, 300}, {400, 320}};
-  BoundaryMap map(off);
-  map.Add(0, Frame({near, beyond}));
-  ASSERT_EQ(map.Find(0)->ends.size(), 1u);
-  EXPECT_FALSE(map.Find(0)->ends.front().at_vertical) << "the cue turned off";
+  EXPECT_FALSE(ends_at_vertical(beyond, off)) << "the cue turned off";
 }
 
 TEST(EngineBoundaryMap, EndSightingsStaySortedAlongTheLineAndAreFoundByPlace) {
