@@ -52,7 +52,6 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("boundary_map", "merge_angle", o.boundary_map.merge_angle);
   v("boundary_map", "merge_offset", o.boundary_map.merge_offset);
   v("builder", "opening_gap", o.builder.opening_gap);
-  v("builder", "behind_free", o.builder.behind_free);
   v("builder", "min_segment", o.builder.min_segment);
   v("builder", "corner_snap", o.builder.corner_snap);
   v("builder", "min_corner_angle", o.builder.min_corner_angle);
@@ -65,6 +64,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("builder", "end_grazing_reach", o.builder.end_grazing_reach);
   v("builder", "behind_probe", o.builder.behind_probe);
   v("builder", "behind_margin", o.builder.behind_margin);
+  v("builder", "behind_free", o.builder.behind_free);
   v("likelihood", "sigma_px", o.likelihood.sigma_px);
   v("likelihood", "inlier_weight", o.likelihood.inlier_weight);
   v("likelihood", "frame_gap", o.likelihood.frame_gap);
