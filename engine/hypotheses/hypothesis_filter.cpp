@@ -31,6 +31,8 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!(seen_through_margin >= 0 && std::isfinite(seen_through_margin))) return fail("filter.seen_through_margin must be >= 0");
   if (!(seen_through_width > 0 && std::isfinite(seen_through_width))) return fail("filter.seen_through_width must be > 0");
   if (!(seen_through_fraction >= 0 && seen_through_fraction <= 1)) return fail("filter.seen_through_fraction must be in [0, 1]");
+  if (!std::isfinite(floor_line_evidence)) return fail("filter.floor_line_evidence must be finite");
+  if (!(floor_line_margin >= 0 && std::isfinite(floor_line_margin))) return fail("filter.floor_line_margin must be >= 0");
   if (!(extra_min_evidence >= 0 && std::isfinite(extra_min_evidence))) return fail("filter.extra_min_evidence must be finite and >= 0");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
@@ -48,6 +50,21 @@ int HypothesisFilter::alternatives() const {
 }
 
 namespace {
+
+// Whether s lies in one of the intervals, at least margin inside its ends.
+bool InsideBy(const std::vector<Interval>& intervals, double s, double margin) {
+  for (const Interval& in : intervals)
+    if (s >= in.lo + margin && s <= in.hi - margin) return true;
+  return false;
+}
+
+// A cluster's evidence on the map, less margin at each end of each interval.
+std::vector<Segment2> EvidencePieces(const LineCluster& c, double margin) {
+  std::vector<Segment2> pieces;
+  for (const Interval& in : c.support)
+    if (in.length() > 2 * margin) pieces.push_back({c.PointAt(in.lo + margin), c.PointAt(in.hi - margin)});
+  return pieces;
+}
 
 // A cluster's entry in a table of nats, 0 when it has none yet.
 double NatsOf(const std::map<int, double>& table, int cluster) {
@@ -354,14 +371,33 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
     others[i] = -1;
     context_walls[i] = WallsWith(others, extras, static_cast<int>(i));
   }
+  // The floor lines near the camera: members seen through as last tested
+  // that the tracks refute as walls.
+  std::vector<std::pair<std::size_t, int>> floor_lines;  // (slot, cluster id)
+  if (options_.floor_lines)
+    for (std::size_t i = 0; i < slots_.size(); ++i)
+      for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
+        const LineCluster& c = *slots_[i].members[k];
+        if (slots_[i].member_near[k] && Eligible(c) && std::binary_search(floor_lines_.begin(), floor_lines_.end(), c.id) &&
+            Evidence(c.id) < -options_.floor_line_evidence)
+          floor_lines.emplace_back(i, c.id);
+      }
+  std::vector<int> kept_floor;
+  for (const Slot& slot : slots_)
+    for (std::size_t k = 0; k < slot.members.size(); ++k)
+      if (!slot.member_near[k] && std::binary_search(floor_lines_.begin(), floor_lines_.end(), slot.members[k]->id))
+        kept_floor.push_back(slot.members[k]->id);
   // 1. What was seen through, before any PSM is built (they leave it out).
   std::vector<int> seen_through;
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     if (!slots_[i].near) continue;
+    std::vector<int> floor_of_others;
+    for (const auto& [slot, id] : floor_lines)
+      if (slot != i) floor_of_others.push_back(id);
     for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
       const LineCluster* m = slots_[i].members[k];
       if (!slots_[i].member_near[k] || m->sightings.empty()) continue;
-      std::vector<Interval> cut = SeenThrough(map, *m, context_walls[i]);
+      std::vector<Interval> cut = SeenThrough(map, *m, context_walls[i], floor_of_others);
       if (cut.empty()) continue;
       double left = 0;
       for (const Interval& in : Subtract(m->support, cut)) left += in.length();
@@ -371,6 +407,9 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
         refuted_.emplace(m->id, std::move(cut));
     }
   }
+  floor_lines_ = std::move(kept_floor);
+  floor_lines_.insert(floor_lines_.end(), seen_through.begin(), seen_through.end());
+  std::sort(floor_lines_.begin(), floor_lines_.end());
   // 2. What the near MAP of the others hides.
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     if (!slots_[i].near) continue;
@@ -420,27 +459,49 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
   std::sort(hidden_.begin(), hidden_.end());
 }
 
-std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m, const std::vector<int>& walls) const {
+std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, const LineCluster& m, const std::vector<int>& walls,
+                                                    const std::vector<int>& floor_lines) const {
   if (options_.seen_through_sightings <= 0) return {};
   // m's evidence, less a margin at each end (a far wall seen past m's end).
-  std::vector<Segment2> pieces;
-  for (const Interval& in : m.support)
-    if (in.length() > 2 * options_.seen_through_margin)
-      pieces.push_back({m.PointAt(in.lo + options_.seen_through_margin), m.PointAt(in.hi - options_.seen_through_margin)});
+  const std::vector<Segment2> pieces = EvidencePieces(m, options_.seen_through_margin);
   if (pieces.empty()) return {};
   // The box of the pieces: a sighting whose sight lines' box misses it crosses none.
   Vec2 lo = pieces.front().a, hi = pieces.front().a;
   for (const Segment2& piece : pieces) lo = lo.cwiseMin(piece.a).cwiseMin(piece.b), hi = hi.cwiseMax(piece.a).cwiseMax(piece.b);
   const double evidence = Evidence(m.id);
-  // Where sight lines crossed m's evidence (along m), and by which sighting.
-  std::vector<std::pair<double, int>> crossings;
-  int sighting = 0;
+  // The other walls' evidence: a floor line seen only behind it is no floor
+  // seen (a nearer wall's texture, back-projected past it).
+  std::vector<Segment2> others;
+  for (int id : walls)
+    if (const LineCluster* w = map.Find(id); w && w->id != m.id)
+      for (const Segment2& piece : EvidencePieces(*w, 0.0)) others.push_back(piece);
+  auto behind_others = [&](const Vec2& camera, const Vec2& dir, double dist) {
+    for (const Segment2& piece : others)
+      if (const auto t = RaySegmentHit(camera, dir, piece); t && *t < dist - options_.occlusion_margin) return true;
+    return false;
+  };
+  // The lines whose sightings are sight lines through free space.
+  struct Seen {
+    const LineCluster* line;
+    bool floor;
+  };
+  std::vector<Seen> seen;
   for (int id : walls) {
     const LineCluster* w = map.Find(id);
     // Strictly more: between a wall and a line behind it that the tracks
     // weigh alike, the nearer stays (the hidden test's tie goes to it).
-    if (!w || w->id == m.id || !(Evidence(id) > evidence)) continue;
-    for (const Sighting& s : w->sightings) {
+    if (w && w->id != m.id && Evidence(id) > evidence) seen.push_back({w, false});
+  }
+  // A floor line parallel to m may be m's own texture, back-projected behind it.
+  const double cos_corner = std::cos(builder_.min_corner_angle);
+  for (int id : floor_lines)
+    if (const LineCluster* f = map.Find(id); f && f->id != m.id && std::abs(f->direction().dot(m.direction())) < cos_corner)
+      seen.push_back({f, true});
+  // Where sight lines crossed m's evidence (along m), and by which sighting.
+  std::vector<std::pair<double, int>> crossings;
+  int sighting = 0;
+  for (const auto& [line, floor] : seen)
+    for (const Sighting& s : line->sightings) {
       ++sighting;
       const Vec2 s_lo = s.camera.cwiseMin(s.seen.a).cwiseMin(s.seen.b), s_hi = s.camera.cwiseMax(s.seen.a).cwiseMax(s.seen.b);
       if ((s_lo.array() > hi.array()).any() || (lo.array() > s_hi.array()).any()) continue;
@@ -449,12 +510,22 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
         const Vec2 ray = target - s.camera;
         const double dist = ray.norm();
         if (dist < 1e-6) continue;
-        for (const Segment2& piece : pieces)
-          if (const auto t = RaySegmentHit(s.camera, ray / dist, piece); t && *t < dist - options_.occlusion_margin)
-            crossings.emplace_back(m.Coordinate(s.camera + *t * ray / dist), sighting);
+        // A floor line must have been seen behind m's line by the margin
+        // (across it, not along the sight line: a floor joint's end at a
+        // wall's foot, seen at a grazing angle, lies farther along it),
+        // and well inside m's evidence (a joint continuing a wall's foot
+        // past its end grazes the end of the wall across).
+        if (floor && !(m.Distance(target) < -options_.occlusion_margin)) continue;
+        const double reach = floor ? dist : dist - options_.occlusion_margin;
+        for (const Segment2& piece : pieces) {
+          const auto t = RaySegmentHit(s.camera, ray / dist, piece);
+          if (!t || !(*t < reach)) continue;
+          const double at = m.Coordinate(s.camera + *t * ray / dist);
+          if (floor && (!InsideBy(m.support, at, options_.floor_line_margin) || behind_others(s.camera, ray / dist, dist))) continue;
+          crossings.emplace_back(at, sighting);
+        }
       }
     }
-  }
   std::sort(crossings.begin(), crossings.end());
   // Stretches of crossings, each kept when enough sightings crossed it.
   const double w = options_.seen_through_width;

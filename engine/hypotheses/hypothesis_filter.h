@@ -110,6 +110,29 @@ struct FilterOptions {
   // AOS 77.0 / 77.7 / 76.8 / 75.3%; with the 1 m left alone 23.1% / 73.6%
   // (patchy crossings left floor lines standing). 0 sightings turn the
   // test off.
+  // Floor lines are seen past too. A member found seen through whole (as
+  // last tested) that the tracks refute as a wall (evidence below
+  // -floor_line_evidence nats) is ground texture, a joint running along
+  // the corridor, and the sight lines to it crossed free space as those to
+  // a wall did: a line across the corridor far ahead that the tracks cannot
+  // weigh (a floor joint 7 m ahead taken for a wall with two occluding
+  // ends) is seen through where the joint was seen beyond it. Such a sight
+  // line counts only where what it saw lies behind the member's line by
+  // occlusion_margin (across it: a joint's end at a wall's foot, seen at a
+  // grazing angle, lies farther than the wall along the sight line), where
+  // it crosses the member's evidence at least floor_line_margin (m) inside
+  // its ends (a joint continuing a wall's foot past its end grazes the end
+  // of the wall across), where it crossed no other wall of the MAP first,
+  // and only for a floor line at least min_corner_angle from the member's
+  // direction (a wall's own texture, back-projected behind it, runs
+  // parallel to it, and the walk along the wall can make it a line the
+  // tracks refute). Measured on 2026-12-25 (docs/engine.md): the 9,141
+  // frames at 482, PSM / AOS, 38.1 / 86.1% without, 38.2 / 86.4% with;
+  // the 8,111 at 965 45.3 / 86.6% -> 45.8 / 87.5%; margin 0.1 / 0.5
+  // 37.2 / 84.8%, 38.1 / 86.7% at 482.
+  bool floor_lines = true;
+  double floor_line_evidence = 0.0;
+  double floor_line_margin = 0.3;
   int seen_through_sightings = 2;
   double seen_through_margin = 0.1;
   double seen_through_width = 0.4;
@@ -218,8 +241,10 @@ class HypothesisFilter {
   // Marks the members of near slots hidden behind other near walls of the
   // MAP, or seen through: crossed by the sight lines to them.
   void FindHidden(const BoundaryMap& map, AlternativeCache& cache);
-  // The stretches of the member's evidence seen through past `walls` (sorted, disjoint).
-  std::vector<Interval> SeenThrough(const BoundaryMap& map, const LineCluster& member, const std::vector<int>& walls) const;
+  // The stretches of the member's evidence seen through past `walls` (those
+  // with more evidence than it) or `floor_lines` (sorted, disjoint).
+  std::vector<Interval> SeenThrough(const BoundaryMap& map, const LineCluster& member, const std::vector<int>& walls,
+                                    const std::vector<int>& floor_lines) const;
   // The MAP and its rivals, and the MAP's PSM.
   void Report(AlternativeCache& cache);
 
@@ -231,6 +256,7 @@ class HypothesisFilter {
   std::vector<std::vector<int>> extras_;  // the MAP's extra walls per slot (member indices)
   std::vector<Slot> slots_;
   std::vector<int> hidden_;  // cluster ids hidden (as last tested), sorted
+  std::vector<int> floor_lines_;  // cluster ids seen through whole (as last tested), sorted
   Refutations refuted_;      // evidence seen through (as last tested), by cluster id
   std::vector<Hypothesis> hypotheses_;
   Psm best_psm_;

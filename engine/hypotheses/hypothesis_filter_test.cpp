@@ -177,6 +177,46 @@ TEST(EngineHypothesisFilter, AFloorJointAcrossAnOpeningIsCutOutOfTheWallItContin
   EXPECT_EQ(psm.walls.size(), 2u) << "and the far wall is one";
 }
 
+// A hall along y between side walls at x = -2.4 and 2.4 (to y = 6.5), a
+// floor joint along it at x = 0.6 (to y = 7; 1.8 m from the right wall,
+// so it competes with neither wall), and a short line across it at y = 6
+// (x in [-0.6, 1]) that no wall's sight line crosses: those to the side
+// walls pass its ends. The camera drives up the hall's axis; the tracks
+// are points on the side walls and the floor. The sight lines to the right
+// wall cross the joint, so it is seen through, and the tracks refute it as
+// a wall: it is a floor line. The sight lines to its far part cross the
+// line across the hall, which is then seen through too.
+ClusterVerdict LineAcrossAHallWithAFloorJointBeyondIt(bool floor_lines) {
+  std::vector<Vec3> points;
+  for (double y = 0.8; y < 6.5; y += 0.35)
+    for (double z = 0.1; z < 1.9; z += 0.3) points.push_back({-2.4, y, z}), points.push_back({2.4, y, z});
+  for (double y = 0.8; y < 9.0; y += 0.3)
+    for (double x = -2.2; x <= 2.2; x += 0.2) points.push_back({x, y, 0.0});
+  auto along = [](double x, double y0, double y1) {
+    BoundaryCandidate c;
+    c.map = {{x, y0}, {x, y1}};
+    c.metres_per_pixel = 0.01;
+    return c;
+  };
+  FilterOptions options;
+  options.floor_lines = floor_lines;
+  BoundaryMap map;
+  HypothesisFilter filter(options);
+  DriveUpTheYAxis(map, filter, {along(-2.4, 0.5, 6.5), along(2.4, 6.5, 0.5), along(0.6, 7.0, 0.5), Candidate(6.0, -0.6, 1.0)}, points);
+  for (const ClusterVerdict& v : filter.Explain())
+    if (std::abs(std::abs(map.Find(v.id)->offset) - 6.0) < 0.05) return v;
+  ADD_FAILURE() << "no cluster across the hall";
+  return {};
+}
+
+TEST(EngineHypothesisFilter, ALineAcrossTheHallIsSeenThroughWhereAFloorJointWasSeenBeyondIt) {
+  const ClusterVerdict across = LineAcrossAHallWithAFloorJointBeyondIt(true);
+  EXPECT_TRUE(across.eligible);
+  EXPECT_TRUE(across.hidden) << "the joint was seen beyond it";
+  EXPECT_FALSE(across.picked);
+  EXPECT_FALSE(LineAcrossAHallWithAFloorJointBeyondIt(false).hidden) << "without the floor lines, nothing was seen past it";
+}
+
 // The walls of the MAP after a camera drives 0.55 m up the y axis past a
 // far wall A (y = 4, x in [-1.2, 0.8]) and a nearer wall B on the right
 // (y = 2.6, x in [1, 2.2]), both facing the camera, with a floor joint F
