@@ -91,6 +91,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "floor_lines", o.filter.floor_lines);
   v("filter", "floor_line_evidence", o.filter.floor_line_evidence);
   v("filter", "floor_line_margin", o.filter.floor_line_margin);
+  v("filter", "floor_line_width", o.filter.floor_line_width);
   v("filter", "context_radius", o.filter.context_radius);
   v("filter", "extra_walls", o.filter.extra_walls);
   v("filter", "extra_min_evidence", o.filter.extra_min_evidence);

@@ -33,6 +33,7 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!(seen_through_fraction >= 0 && seen_through_fraction <= 1)) return fail("filter.seen_through_fraction must be in [0, 1]");
   if (!std::isfinite(floor_line_evidence)) return fail("filter.floor_line_evidence must be finite");
   if (!(floor_line_margin >= 0 && std::isfinite(floor_line_margin))) return fail("filter.floor_line_margin must be >= 0");
+  if (!(floor_line_width >= 0 && std::isfinite(floor_line_width))) return fail("filter.floor_line_width must be >= 0");
   if (!(extra_min_evidence >= 0 && std::isfinite(extra_min_evidence))) return fail("filter.extra_min_evidence must be finite and >= 0");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
@@ -498,7 +499,13 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
     if (const LineCluster* f = map.Find(id); f && f->id != m.id && std::abs(f->direction().dot(m.direction())) < cos_corner)
       seen.push_back({f, true});
   // Where sight lines crossed m's evidence (along m), and by which sighting.
-  std::vector<std::pair<double, int>> crossings;
+  struct Crossing {
+    double at;  // along m
+    int sighting;
+    double reach;  // how far past it the stretch reaches
+    bool operator<(const Crossing& o) const { return at < o.at; }
+  };
+  std::vector<Crossing> crossings;
   int sighting = 0;
   for (const auto& [line, floor] : seen)
     for (const Sighting& s : line->sightings) {
@@ -522,7 +529,7 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
           if (!t || !(*t < reach)) continue;
           const double at = m.Coordinate(s.camera + *t * ray / dist);
           if (floor && (!InsideBy(m.support, at, options_.floor_line_margin) || behind_others(s.camera, ray / dist, dist))) continue;
-          crossings.emplace_back(at, sighting);
+          crossings.push_back({at, sighting, floor ? options_.floor_line_width : options_.seen_through_width});
         }
       }
     }
@@ -532,12 +539,16 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
   std::vector<Interval> out;
   for (std::size_t a = 0; a < crossings.size();) {
     std::size_t b = a + 1;
-    while (b < crossings.size() && crossings[b].first - crossings[b - 1].first <= 2 * w) ++b;
+    while (b < crossings.size() && crossings[b].at - crossings[b - 1].at <= 2 * w) ++b;
     std::vector<int> by;
-    for (std::size_t k = a; k < b; ++k) by.push_back(crossings[k].second);
+    Interval stretch{crossings[a].at, crossings[a].at};
+    for (std::size_t k = a; k < b; ++k) {
+      by.push_back(crossings[k].sighting);
+      stretch.lo = std::min(stretch.lo, crossings[k].at - crossings[k].reach);
+      stretch.hi = std::max(stretch.hi, crossings[k].at + crossings[k].reach);
+    }
     std::sort(by.begin(), by.end());
-    if (std::unique(by.begin(), by.end()) - by.begin() >= options_.seen_through_sightings)
-      out.push_back({crossings[a].first - w, crossings[b - 1].first + w});
+    if (std::unique(by.begin(), by.end()) - by.begin() >= options_.seen_through_sightings) out.push_back(stretch);
     a = b;
   }
   return out;

@@ -126,13 +126,18 @@ struct FilterOptions {
   // and only for a floor line at least min_corner_angle from the member's
   // direction (a wall's own texture, back-projected behind it, runs
   // parallel to it, and the walk along the wall can make it a line the
-  // tracks refute). Measured on 2026-12-25 (docs/engine.md): the 9,141
-  // frames at 482, PSM / AOS, 38.1 / 86.1% without, 38.2 / 86.4% with;
-  // the 8,111 at 965 45.3 / 86.6% -> 45.8 / 87.5%; margin 0.1 / 0.5
-  // 37.2 / 84.8%, 38.1 / 86.7% at 482.
+  // tracks refute). A stretch reaches floor_line_width (m) past a floor
+  // line's outer crossings, seen_through_width past a wall's: a floor
+  // line's cut moved an opening's occluding end 0.35 m into its wall at 0.4.
+  // Measured on 2026-12-25 (docs/engine.md): the 9,141 frames at 482, PSM
+  // / AOS, 38.1 / 86.1% without, 38.2 / 86.7% with; the 8,111 at 965 45.3
+  // / 86.6% -> 46.0 / 87.7%; width 0.1 / 0.4, 38.2 / 86.6% and 38.2 /
+  // 86.4% at 482, 45.7 / 87.3% and 45.8 / 87.5% at 965; at width 0.4,
+  // margin 0.1 / 0.5, 37.2 / 84.8% and 38.1 / 86.7% at 482.
   bool floor_lines = true;
   double floor_line_evidence = 0.0;
   double floor_line_margin = 0.3;
+  double floor_line_width = 0.2;
   int seen_through_sightings = 2;
   double seen_through_margin = 0.1;
   double seen_through_width = 0.4;
