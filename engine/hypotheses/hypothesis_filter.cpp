@@ -190,6 +190,7 @@ bool HypothesisFilter::Eligible(const LineCluster& m) const {
 }
 
 bool HypothesisFilter::Hidden(const LineCluster& m) const { return std::binary_search(hidden_.begin(), hidden_.end(), m.id); }
+bool HypothesisFilter::IsFloorLine(int cluster) const { return std::binary_search(floor_lines_.begin(), floor_lines_.end(), cluster); }
 
 bool HypothesisFilter::Pickable(const LineCluster& m) const { return Eligible(m) && !Hidden(m); }
 
@@ -350,13 +351,14 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
 
 void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cache) {
   // Near members are tested again; the others keep their last verdict.
-  std::vector<int> kept;
+  std::vector<int> kept, kept_floor;
   Refutations kept_refuted;
   for (const Slot& slot : slots_)
     for (std::size_t k = 0; k < slot.members.size(); ++k) {
       if (slot.member_near[k]) continue;
       const int id = slot.members[k]->id;
       if (Hidden(*slot.members[k])) kept.push_back(id);
+      if (IsFloorLine(id)) kept_floor.push_back(id);
       if (const auto it = refuted_.find(id); it != refuted_.end()) kept_refuted.emplace(id, it->second);
     }
   std::sort(kept.begin(), kept.end());
@@ -379,15 +381,9 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
     for (std::size_t i = 0; i < slots_.size(); ++i)
       for (std::size_t k = 0; k < slots_[i].members.size(); ++k) {
         const LineCluster& c = *slots_[i].members[k];
-        if (slots_[i].member_near[k] && Eligible(c) && std::binary_search(floor_lines_.begin(), floor_lines_.end(), c.id) &&
-            Evidence(c.id) < -options_.floor_line_evidence)
+        if (slots_[i].member_near[k] && Eligible(c) && IsFloorLine(c.id) && Evidence(c.id) < -options_.floor_line_evidence)
           floor_lines.emplace_back(i, c.id);
       }
-  std::vector<int> kept_floor;
-  for (const Slot& slot : slots_)
-    for (std::size_t k = 0; k < slot.members.size(); ++k)
-      if (!slot.member_near[k] && std::binary_search(floor_lines_.begin(), floor_lines_.end(), slot.members[k]->id))
-        kept_floor.push_back(slot.members[k]->id);
   // 1. What was seen through, before any PSM is built (they leave it out).
   std::vector<int> seen_through;
   for (std::size_t i = 0; i < slots_.size(); ++i) {
@@ -470,17 +466,6 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
   Vec2 lo = pieces.front().a, hi = pieces.front().a;
   for (const Segment2& piece : pieces) lo = lo.cwiseMin(piece.a).cwiseMin(piece.b), hi = hi.cwiseMax(piece.a).cwiseMax(piece.b);
   const double evidence = Evidence(m.id);
-  // The other walls' evidence: a floor line seen only behind it is no floor
-  // seen (a nearer wall's texture, back-projected past it).
-  std::vector<Segment2> others;
-  for (int id : walls)
-    if (const LineCluster* w = map.Find(id); w && w->id != m.id)
-      for (const Segment2& piece : EvidencePieces(*w, 0.0)) others.push_back(piece);
-  auto behind_others = [&](const Vec2& camera, const Vec2& dir, double dist) {
-    for (const Segment2& piece : others)
-      if (const auto t = RaySegmentHit(camera, dir, piece); t && *t < dist - options_.occlusion_margin) return true;
-    return false;
-  };
   // The lines whose sightings are sight lines through free space.
   struct Seen {
     const LineCluster* line;
@@ -493,11 +478,25 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
     // weigh alike, the nearer stays (the hidden test's tie goes to it).
     if (w && w->id != m.id && Evidence(id) > evidence) seen.push_back({w, false});
   }
+  const std::size_t walls_seen = seen.size();
   // A floor line parallel to m may be m's own texture, back-projected behind it.
   const double cos_corner = std::cos(builder_.min_corner_angle);
   for (int id : floor_lines)
     if (const LineCluster* f = map.Find(id); f && f->id != m.id && std::abs(f->direction().dot(m.direction())) < cos_corner)
       seen.push_back({f, true});
+  // The other walls' evidence, when a floor line is weighed: a floor line
+  // seen only behind it is no floor seen (a nearer wall's texture,
+  // back-projected past it).
+  std::vector<Segment2> others;
+  if (seen.size() > walls_seen)
+    for (int id : walls)
+      if (const LineCluster* w = map.Find(id); w && w->id != m.id)
+        for (const Segment2& piece : EvidencePieces(*w, 0.0)) others.push_back(piece);
+  auto behind_others = [&](const Vec2& camera, const Vec2& dir, double dist) {
+    for (const Segment2& piece : others)
+      if (const auto t = RaySegmentHit(camera, dir, piece); t && *t < dist - options_.occlusion_margin) return true;
+    return false;
+  };
   // Where sight lines crossed m's evidence (along m), and by which sighting.
   struct Crossing {
     double at;  // along m
@@ -523,10 +522,10 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
         // and well inside m's evidence (a joint continuing a wall's foot
         // past its end grazes the end of the wall across).
         if (floor && !(m.Distance(target) < -options_.occlusion_margin)) continue;
-        const double reach = floor ? dist : dist - options_.occlusion_margin;
+        const double before = floor ? dist : dist - options_.occlusion_margin;
         for (const Segment2& piece : pieces) {
           const auto t = RaySegmentHit(s.camera, ray / dist, piece);
-          if (!t || !(*t < reach)) continue;
+          if (!t || !(*t < before)) continue;
           const double at = m.Coordinate(s.camera + *t * ray / dist);
           if (floor && (!InsideBy(m.support, at, options_.floor_line_margin) || behind_others(s.camera, ray / dist, dist))) continue;
           crossings.push_back({at, sighting, floor ? options_.floor_line_width : options_.seen_through_width});

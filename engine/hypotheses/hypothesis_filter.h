@@ -233,6 +233,9 @@ class HypothesisFilter {
   bool Eligible(const LineCluster& member) const;
   bool Hidden(const LineCluster& member) const;
   bool Pickable(const LineCluster& member) const;
+  // Whether a cluster was seen through whole when last tested (a floor line
+  // when the tracks refute it too).
+  bool IsFloorLine(int cluster) const;
   // The MAP pick of each slot (-1: no wall); NearPicks: of the slots near
   // the camera only.
   std::vector<int> Picks() const;
