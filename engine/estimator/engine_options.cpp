@@ -88,6 +88,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "seen_through_margin", o.filter.seen_through_margin);
   v("filter", "seen_through_width", o.filter.seen_through_width);
   v("filter", "seen_through_fraction", o.filter.seen_through_fraction);
+  v("filter", "seen_through_keep_evidence", o.filter.seen_through_keep_evidence);
   v("filter", "floor_lines", o.filter.floor_lines);
   v("filter", "floor_line_evidence", o.filter.floor_line_evidence);
   v("filter", "floor_line_margin", o.filter.floor_line_margin);

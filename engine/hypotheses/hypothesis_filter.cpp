@@ -31,6 +31,7 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!(seen_through_margin >= 0 && std::isfinite(seen_through_margin))) return fail("filter.seen_through_margin must be >= 0");
   if (!(seen_through_width > 0 && std::isfinite(seen_through_width))) return fail("filter.seen_through_width must be > 0");
   if (!(seen_through_fraction >= 0 && seen_through_fraction <= 1)) return fail("filter.seen_through_fraction must be in [0, 1]");
+  if (!(seen_through_keep_evidence >= 0 && std::isfinite(seen_through_keep_evidence))) return fail("filter.seen_through_keep_evidence must be finite and >= 0");
   if (!std::isfinite(floor_line_evidence)) return fail("filter.floor_line_evidence must be finite");
   if (!(floor_line_margin >= 0 && std::isfinite(floor_line_margin))) return fail("filter.floor_line_margin must be >= 0");
   if (!(floor_line_width >= 0 && std::isfinite(floor_line_width))) return fail("filter.floor_line_width must be >= 0");
@@ -398,7 +399,8 @@ void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cach
       if (cut.empty()) continue;
       double left = 0;
       for (const Interval& in : Subtract(m->support, cut)) left += in.length();
-      if (left < options_.min_cluster_length || left < (1.0 - options_.seen_through_fraction) * m->supported_length())
+      const bool much_seen_through = left < (1.0 - options_.seen_through_fraction) * m->supported_length();
+      if (left < options_.min_cluster_length || (much_seen_through && !(Evidence(m->id) > options_.seen_through_keep_evidence)))
         seen_through.push_back(m->id);
       else
         refuted_.emplace(m->id, std::move(cut));

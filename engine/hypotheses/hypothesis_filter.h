@@ -100,8 +100,9 @@ struct FilterOptions {
   // other form one stretch, which reaches seen_through_width past its
   // outer crossings; a stretch that at least seen_through_sightings
   // sightings crossed is no wall. A member with at least
-  // seen_through_fraction of its evidence seen through, or less than
-  // min_cluster_length left, is no wall at all (a floor line); otherwise
+  // seen_through_fraction of its evidence seen through (unless the tracks
+  // support it, below), or less than min_cluster_length left, is no wall
+  // at all (a floor line); otherwise
   // its walls are built without those stretches (a floor joint across an
   // opening that continues a wall's foot leaves the opening open). Over
   // the defaults and the development sweep (6,472 frames), against
@@ -109,7 +110,16 @@ struct FilterOptions {
   // fraction 0.1 / 0.2 / 0.3 / 0.5 gave PSM 24.8 / 24.8 / 24.3 / 23.5%,
   // AOS 77.0 / 77.7 / 76.8 / 75.3%; with the 1 m left alone 23.1% / 73.6%
   // (patchy crossings left floor lines standing). 0 sightings turn the
-  // test off.
+  // test off. A member the tracks support by more than
+  // seen_through_keep_evidence nats is a wall whatever share of it was seen
+  // through, and is only cut: a side wall whose foot a floor joint
+  // continues across a wide opening (a cross corridor's far wall, cut by
+  // the corridor that goes on) had more than a fifth of its line crossed
+  // and was lost whole, and a line behind it took its place. Measured on
+  // 2026-12-25 (docs/engine.md): the 9,141 frames at 482, PSM / AOS, 38.2
+  // / 86.7% without, 38.3 / 86.8% at 100, 300 and 1000 nats (AOS 86.7 at
+  // 100); the 8,111 at 965 46.0 / 87.7% -> 46.4 / 87.4%, 46.4 / 87.7%,
+  // 46.3 / 87.7%.
   // Floor lines are seen past too. A member found seen through whole (as
   // last tested) that the tracks refute as a wall (evidence below
   // -floor_line_evidence nats) is ground texture, a joint running along
@@ -142,6 +152,7 @@ struct FilterOptions {
   double seen_through_margin = 0.1;
   double seen_through_width = 0.4;
   double seen_through_fraction = 0.2;
+  double seen_through_keep_evidence = 300.0;
   // Only clusters with evidence within context_radius (m) of the camera are
   // weighed and tested for being hidden, against the MAP walls of the
   // slots near it; a cluster farther away keeps its evidence and its hidden

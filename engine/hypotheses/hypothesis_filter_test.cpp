@@ -177,6 +177,52 @@ TEST(EngineHypothesisFilter, AFloorJointAcrossAnOpeningIsCutOutOfTheWallItContin
   EXPECT_EQ(psm.walls.size(), 2u) << "and the far wall is one";
 }
 
+// The scene above with the joint's line 10 m long (x in [-5, 5]) and the
+// far wall's boundary seen over x in [-1, 1] for the drive's first 12
+// frames: under a fifth of the line is seen through, so the joint is cut
+// out and the tracks on the wall either side come to support the line
+// (the floor is bare). The next 12 frames see the far wall's boundary over
+// x in [-2, 2], whose sight lines cross more than a fifth of the line.
+// What the filter makes of the line when a member the tracks support by
+// more than `keep` nats is only cut, never rejected whole.
+struct CrossedWall {
+  double evidence = 0.0;  // of the line, when the far wall's boundary widened
+  int segments = 0;       // of its wall in the MAP at the end (0: no wall)
+};
+CrossedWall WallBesideAWideningView(double keep) {
+  std::vector<Vec3> points;
+  for (double z = 0.1; z < 1.9; z += 0.3) {
+    for (double x = -4.8; x <= 4.8; x += 0.2)
+      if (std::abs(x) > 0.6) points.push_back({x, 2.0, z});
+    for (double x = -1.0; x <= 1.0; x += 0.1) points.push_back({x, 4.0, z});  // seen through the opening
+  }
+  BoundaryMap map;
+  FilterOptions options;
+  options.seen_through_keep_evidence = keep;
+  HypothesisFilter filter(options);
+  auto line = [&]() -> const LineCluster* {
+    for (const LineCluster& c : map.clusters())
+      if (std::abs(std::abs(c.offset) - 2.0) < 0.05) return &c;
+    return nullptr;
+  };
+  DriveUpTheYAxis(map, filter, {Candidate(2.0, -5.0, 5.0), Candidate(4.0, -1.0, 1.0)}, points);
+  CrossedWall out;
+  if (const LineCluster* c = line()) out.evidence = filter.Evidence(c->id);
+  DriveUpTheYAxis(map, filter, {Candidate(2.0, -5.0, 5.0), Candidate(4.0, -2.0, 2.0)}, points, 12);
+  if (const LineCluster* c = line())
+    for (const Wall& w : filter.BestPsm().walls)
+      if (w.id == c->id) out.segments = static_cast<int>(w.segments.size());
+  return out;
+}
+
+TEST(EngineHypothesisFilter, AWallTheTracksSupportIsCutWhereSeenThroughNotLostWhole) {
+  const double keep = FilterOptions{}.seen_through_keep_evidence;
+  const CrossedWall kept = WallBesideAWideningView(keep);
+  ASSERT_GT(kept.evidence, keep) << "the tracks support the line before the far wall's boundary widens";
+  EXPECT_EQ(kept.segments, 2) << "the wall either side of the opening stays, the joint across it cut out";
+  EXPECT_EQ(WallBesideAWideningView(1e9).segments, 0) << "rejected whole, more than a fifth of it seen through";
+}
+
 // A hall along y between side walls at x = -2.4 and 2.4 (to y = 6.5), a
 // floor joint along it at x = 0.6 (to y = 7; 1.8 m from the right wall,
 // so it competes with neither wall), and a short line across it at y = 6
