@@ -73,6 +73,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("likelihood", "unmodeled_min_range", o.likelihood.unmodeled_min_range);
   v("filter", "min_cluster_frames", o.filter.min_cluster_frames);
   v("filter", "min_evidence_frames", o.filter.min_evidence_frames);
+  v("filter", "pick_from_start", o.filter.pick_from_start);
   v("filter", "min_cluster_length", o.filter.min_cluster_length);
   v("filter", "slot_angle", o.filter.slot_angle);
   v("filter", "slot_offset", o.filter.slot_offset);

@@ -140,7 +140,7 @@ double Beyond(const LineCluster& a, const LineCluster& b) {
 void HypothesisFilter::Regroup(const BoundaryMap& map, const Vec2& camera) {
   std::vector<const LineCluster*> eligible;  // every weighed cluster
   for (const LineCluster& c : map.clusters())
-    if (c.frames >= options_.min_evidence_frames && !c.support.empty()) eligible.push_back(&c);
+    if (c.frames >= FramesNeeded(options_.min_evidence_frames) && !c.support.empty()) eligible.push_back(&c);
   // Connected components of the slot relation (union-find over indices).
   std::vector<std::size_t> parent(eligible.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -187,8 +187,10 @@ double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
 }
 
 bool HypothesisFilter::Eligible(const LineCluster& m) const {
-  return m.frames >= options_.min_cluster_frames && m.supported_length() >= options_.min_cluster_length;
+  return m.frames >= FramesNeeded(options_.min_cluster_frames) && m.supported_length() >= options_.min_cluster_length;
 }
+
+int HypothesisFilter::FramesNeeded(int wanted) const { return options_.pick_from_start ? std::min(wanted, steps_) : wanted; }
 
 bool HypothesisFilter::Hidden(const LineCluster& m) const { return std::binary_search(hidden_.begin(), hidden_.end(), m.id); }
 bool HypothesisFilter::IsFloorLine(int cluster) const { return std::binary_search(floor_lines_.begin(), floor_lines_.end(), cluster); }
@@ -274,6 +276,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
       auto [jt, inserted] = table->emplace(into, a);
       if (!inserted && std::abs(a) > std::abs(jt->second)) jt->second = a;
     }
+  ++steps_;
   // 2. Slots from the eligible clusters, and what the others hide.
   Regroup(map, camera_now);
   AlternativeCache cache(map, builder_, K, pairs, likelihood_, refuted_);

@@ -65,6 +65,14 @@ struct FilterOptions {
   // (10.1%, 5.5%), AOS 51.0% (49.4%, 49.6%); defaults PSM 24.0% (23.2%,
   // 24.8%), AOS 53.1% (49.4%, 52.8%). 3 is best on AOS in both sets.
   int min_evidence_frames = 3;
+  // At the start of the stream, fewer frames than those two have been
+  // seen: a cluster seen in every frame so far may be weighed and picked,
+  // so the MAP of the first frames is the prior's best on what has been
+  // seen (no track pairs exist before likelihood.frame_gap frames anyway).
+  // Off, the first min_cluster_frames - 1 frames have no wall at all.
+  // Measured on 2026-12-25 (docs/engine.md): the 9,141 frames at 482, PSM
+  // / AOS 38.3 / 86.8% off, 38.5 / 87.7% on.
+  bool pick_from_start = true;
   // Slot: clusters within slot_angle (rad) and slot_offset (m) whose
   // evidence overlaps by slot_overlap (m, or half the shorter). Parallel
   // lines up to 1.5 m apart compete for one wall: the foot, a baseboard's
@@ -243,6 +251,9 @@ class HypothesisFilter {
   // another MAP wall this frame, and so may be picked (eligible, not hidden).
   bool Eligible(const LineCluster& member) const;
   bool Hidden(const LineCluster& member) const;
+  // The frames a cluster needs to have been seen in, for `wanted` frames
+  // (pick_from_start: no more than the filter has stepped).
+  int FramesNeeded(int wanted) const;
   bool Pickable(const LineCluster& member) const;
   // Whether a cluster was seen through whole when last tested (a floor line
   // when the tracks refute it too).
@@ -279,6 +290,7 @@ class HypothesisFilter {
   Refutations refuted_;      // evidence seen through (as last tested), by cluster id
   std::vector<Hypothesis> hypotheses_;
   Psm best_psm_;
+  int steps_ = 0;  // frames stepped
 };
 
 }  // namespace hallway

@@ -43,6 +43,39 @@ TEST(EngineHypothesisFilter, ALineSeenOnlyThroughAnotherWallIsNoWall) {
   EXPECT_FALSE(front.hidden);
 }
 
+TEST(EngineHypothesisFilter, TheFirstFramesPickWhatEveryFrameSoFarHasSeen) {
+  // A 3 m boundary 1 m ahead, seen from the first frame on: picked from the
+  // first frame, while a side line first seen at the second frame waits
+  // for its frames. Without pick_from_start nothing is a wall before the
+  // 4th frame.
+  for (bool from_start : {true, false}) {
+    FilterOptions options;
+    options.pick_from_start = from_start;
+    BoundaryMap map;
+    HypothesisFilter filter(options);
+    for (int i = 0; i < 3; ++i) {
+      FrameBoundaries f;
+      f.candidates = {Candidate(1.0, -1.5, 1.5)};
+      if (i >= 1) {
+        BoundaryCandidate side;  // along x = 2, free side towards the camera
+        side.map = {{2.0, 3.0}, {2.0, -1.0}};
+        side.range = 2.0;
+        side.metres_per_pixel = 0.01;
+        f.candidates.push_back(side);
+      }
+      filter.Step(map, map.Add(i, f), PinholeIntrinsics{}, TrackPairs{}, f.camera);
+      std::vector<double> walls;
+      for (const Wall& w : filter.BestPsm().walls) walls.push_back(w.line.d);
+      if (from_start) {
+        ASSERT_EQ(walls.size(), 1u) << "frame " << i;
+        EXPECT_NEAR(std::abs(walls[0]), 1.0, 1e-6) << "the line seen in every frame, not the one seen since frame 1";
+      } else {
+        EXPECT_TRUE(walls.empty()) << "frame " << i;
+      }
+    }
+  }
+}
+
 TEST(EngineHypothesisFilter, AShortLineNeedsTheTracksToBeAWallALongOneDoesNot) {
   // No tracks, so each line's evidence is its prior alone: under
   // short_length (2 m) the prior is below "no wall".
