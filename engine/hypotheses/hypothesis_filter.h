@@ -124,10 +124,10 @@ struct FilterOptions {
   // continues across a wide opening (a cross corridor's far wall, cut by
   // the corridor that goes on) had more than a fifth of its line crossed
   // and was lost whole, and a line behind it took its place. Measured on
-  // 2026-12-25 (docs/engine.md): the 9,141 frames at 482, PSM / AOS, 38.2
-  // / 86.7% without, 38.3 / 86.8% at 100, 300 and 1000 nats (AOS 86.7 at
-  // 100); the 8,111 at 965 46.0 / 87.7% -> 46.4 / 87.4%, 46.4 / 87.7%,
-  // 46.3 / 87.7%.
+  // 2026-12-25 (docs/engine.md), at 100 / 300 / 1000 nats: the 9,141
+  // frames at 482, PSM / AOS 38.2 / 86.7% without, 38.3 / 86.7%, 38.3 /
+  // 86.8%, 38.3 / 86.8%; the 8,111 at 965 46.0 / 87.7% without, 46.4 /
+  // 87.4%, 46.4 / 87.7%, 46.3 / 87.7%.
   // Floor lines are seen past too. A member found seen through whole (as
   // last tested) that the tracks refute as a wall (evidence below
   // -floor_line_evidence nats) is ground texture, a joint running along

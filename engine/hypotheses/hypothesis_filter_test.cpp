@@ -142,6 +142,13 @@ TEST(EngineHypothesisFilter, ASideWallSeenPastALineAcrossTheCorridorIsNotHiddenB
   EXPECT_TRUE(wall.picked);
 }
 
+// The cluster of the map whose line lies `offset` from the origin (either side).
+const LineCluster* ClusterAtOffset(const BoundaryMap& map, double offset) {
+  for (const LineCluster& c : map.clusters())
+    if (std::abs(std::abs(c.offset) - offset) < 0.05) return &c;
+  return nullptr;
+}
+
 // Drives a camera 0.55 m up the y axis in 12 frames. Every frame sees the
 // boundaries `seen` (ranged from the camera); from the 5th frame on, the
 // tracks are the `points` in view at both frames, moved exactly as the
@@ -195,14 +202,10 @@ TEST(EngineHypothesisFilter, AFloorJointAcrossAnOpeningIsCutOutOfTheWallItContin
   BoundaryMap map;
   HypothesisFilter filter;
   DriveUpTheYAxis(map, filter, {Candidate(2.0, -6.0, 6.0), Candidate(4.0, -1.0, 1.0)}, points);
-  const LineCluster* near = nullptr;
-  for (const LineCluster& c : map.clusters())
-    if (std::abs(std::abs(c.offset) - 2.0) < 0.05) near = &c;
+  const LineCluster* near = ClusterAtOffset(map, 2.0);
   ASSERT_NE(near, nullptr);
   const Psm& psm = filter.BestPsm();
-  const Wall* wall = nullptr;
-  for (const Wall& w : psm.walls)
-    if (w.id == near->id) wall = &w;
+  const Wall* wall = psm.FindWall(near->id);
   ASSERT_NE(wall, nullptr) << "the wall either side of the opening stays";
   ASSERT_EQ(wall->segments.size(), 2u) << "the joint across the opening is cut out";
   for (const WallSegment& s : wall->segments)
@@ -233,18 +236,12 @@ CrossedWall WallBesideAWideningView(double keep) {
   FilterOptions options;
   options.seen_through_keep_evidence = keep;
   HypothesisFilter filter(options);
-  auto line = [&]() -> const LineCluster* {
-    for (const LineCluster& c : map.clusters())
-      if (std::abs(std::abs(c.offset) - 2.0) < 0.05) return &c;
-    return nullptr;
-  };
   DriveUpTheYAxis(map, filter, {Candidate(2.0, -5.0, 5.0), Candidate(4.0, -1.0, 1.0)}, points);
   CrossedWall out;
-  if (const LineCluster* c = line()) out.evidence = filter.Evidence(c->id);
+  if (const LineCluster* c = ClusterAtOffset(map, 2.0)) out.evidence = filter.Evidence(c->id);
   DriveUpTheYAxis(map, filter, {Candidate(2.0, -5.0, 5.0), Candidate(4.0, -2.0, 2.0)}, points, 12);
-  if (const LineCluster* c = line())
-    for (const Wall& w : filter.BestPsm().walls)
-      if (w.id == c->id) out.segments = static_cast<int>(w.segments.size());
+  if (const LineCluster* c = ClusterAtOffset(map, 2.0))
+    if (const Wall* w = filter.BestPsm().FindWall(c->id)) out.segments = static_cast<int>(w->segments.size());
   return out;
 }
 
