@@ -97,6 +97,9 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "context_radius", o.filter.context_radius);
   v("filter", "extra_walls", o.filter.extra_walls);
   v("filter", "extra_min_evidence", o.filter.extra_min_evidence);
+  v("filter", "equivalent_sigmas", o.filter.equivalent_sigmas);
+  v("filter", "equivalent_precision", o.filter.equivalent_precision);
+  v("filter", "equivalent_margin", o.filter.equivalent_margin);
   v("filter", "reported_hypotheses", o.filter.reported_hypotheses);
   kAosOptionFields(o.aos, [&](const char* key, auto& value) { v("aos", key, value); });
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace hallway {
@@ -28,6 +29,8 @@ std::span<const EndSighting> LineCluster::EndsNear(double s, double reach) const
   const auto hi = std::upper_bound(lo, ends.end(), s + reach, [](double v, const EndSighting& x) { return v < x.s; });
   return {lo, hi};
 }
+
+double LineCluster::EndSigma() const { return sw > 0 ? 2.0 / std::sqrt(sw) : std::numeric_limits<double>::infinity(); }
 
 double LineCluster::supported_length() const {
   double sum = 0;

@@ -117,6 +117,12 @@ struct LineCluster {
   // Weighted sums of the points of the fit (relative to `origin`, for conditioning).
   Vec2 origin = Vec2::Zero();
   double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  // The standard error (m) of the fitted line at the ends of its evidence:
+  // a candidate weighs its length over its depth variance, so the fit's
+  // offset error is 1 / sqrt(sw), and its turn about the middle doubles it
+  // at the ends of evenly spread evidence. A far wall seen a few times is
+  // placed to decimetres, a near one to millimetres.
+  double EndSigma() const;
 };
 
 class BoundaryMap {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hallway {
 namespace {
@@ -33,6 +34,23 @@ TEST(EngineBoundaryMap, PiecesOfOneLineSeenInTwoFramesAreOneCluster) {
   ASSERT_EQ(c.support.size(), 1u);
   EXPECT_NEAR(c.support.front().length(), 4.0, 0.02);
   EXPECT_NEAR(c.Distance({0, 0}), 1.0, 0.02) << "free space (the camera's side) is on the positive side";
+}
+
+TEST(EngineBoundaryMap, ALinesEndErrorShrinksWithItsDepthErrorAndItsSightings) {
+  // 2 m seen at 1 cm a pixel row weighs 2 / 0.01^2: the fit's offset error
+  // is 1 / sqrt(20000), doubled at the ends.
+  BoundaryMap map;
+  map.Add(0, Frame({Candidate({0, 1}, {2, 1})}));
+  const double one = map.clusters().front().EndSigma();
+  EXPECT_NEAR(one, 2.0 / std::sqrt(20000.0), 1e-9);
+  for (int i = 1; i < 4; ++i) map.Add(i, Frame({Candidate({0, 1}, {2, 1})}));
+  EXPECT_NEAR(map.clusters().front().EndSigma(), one / 2, 1e-9) << "four sightings halve it";
+  BoundaryCandidate far = Candidate({0, 5}, {2, 5});
+  far.metres_per_pixel = 0.1;
+  BoundaryMap far_map;
+  far_map.Add(0, Frame({far}));
+  EXPECT_NEAR(far_map.clusters().front().EndSigma(), 10 * one, 1e-9) << "rows ten times as deep";
+  EXPECT_TRUE(std::isinf(LineCluster{}.EndSigma())) << "no evidence, no line";
 }
 
 TEST(EngineBoundaryMap, AParallelLineBehindAndTheOppositeSideAreClustersOfTheirOwn) {

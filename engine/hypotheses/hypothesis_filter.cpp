@@ -36,6 +36,9 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!(floor_line_margin >= 0 && std::isfinite(floor_line_margin))) return fail("filter.floor_line_margin must be >= 0");
   if (!(floor_line_width >= 0 && std::isfinite(floor_line_width))) return fail("filter.floor_line_width must be >= 0");
   if (!(extra_min_evidence >= 0 && std::isfinite(extra_min_evidence))) return fail("filter.extra_min_evidence must be finite and >= 0");
+  if (!(equivalent_sigmas >= 0 && std::isfinite(equivalent_sigmas))) return fail("filter.equivalent_sigmas must be finite and >= 0");
+  if (!(equivalent_precision >= 1 && std::isfinite(equivalent_precision))) return fail("filter.equivalent_precision must be finite and >= 1");
+  if (!(equivalent_margin >= 0 && std::isfinite(equivalent_margin))) return fail("filter.equivalent_margin must be finite and >= 0");
   if (reported_hypotheses < 1 || reported_hypotheses > 100) return fail("filter.reported_hypotheses must be in [1, 100]");
   return true;
 }
@@ -207,9 +210,27 @@ std::vector<int> HypothesisFilter::Picks() const {
       const double score = Prior(s, k) + Evidence(s.members[k]->id);
       if (score > best) best = score, pick = static_cast<int>(k);
     }
-    picks.push_back(pick);
+    picks.push_back(pick < 0 ? pick : Representative(s, pick, best));
   }
   return picks;
+}
+
+int HypothesisFilter::Representative(const Slot& s, int pick, double score) const {
+  if (!(options_.equivalent_sigmas > 0)) return pick;
+  const LineCluster& best = *s.members[static_cast<std::size_t>(pick)];
+  int out = pick;
+  double sigma = best.EndSigma() / options_.equivalent_precision;  // to beat
+  for (std::size_t k = 0; k < s.members.size(); ++k) {
+    const LineCluster& m = *s.members[k];
+    if (static_cast<int>(k) == pick || !(m.EndSigma() < sigma) || !Pickable(m)) continue;
+    if (Prior(s, k) + Evidence(m.id) < score - options_.equivalent_margin) continue;
+    const double within = options_.equivalent_sigmas * (best.EndSigma() + m.EndSigma());
+    if (std::abs(best.Distance(m.PointAt(m.support.front().lo))) > within || std::abs(best.Distance(m.PointAt(m.support.back().hi))) > within)
+      continue;
+    out = static_cast<int>(k);
+    sigma = m.EndSigma();
+  }
+  return out;
 }
 
 std::vector<int> HypothesisFilter::NearPicks() const {

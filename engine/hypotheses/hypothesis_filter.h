@@ -9,7 +9,9 @@
 // members; a hypothesis picks one alternative per slot, and its PSM is
 // BuildPsm of the picked clusters (engine/hypotheses/psm_builder.h). New
 // clusters add alternatives, new slots new choices: the children of the
-// current hypotheses, describing the same scene in more detail.
+// current hypotheses, describing the same scene in more detail. Members
+// on one line within their fits' errors that the tracks weigh alike are
+// equivalent: the best measured of them stands for them all.
 //
 // The posterior. The joint space is a product of slots; the filter keeps it
 // factorised, one log-likelihood ratio per alternative,
@@ -185,6 +187,27 @@ struct FilterOptions {
   // / 300 / 500 / 1000 / 2000 nats.
   bool extra_walls = true;
   double extra_min_evidence = 500.0;
+  // Equivalent members. The parallel lines of one wall that the map keeps
+  // apart (a far wall's first sightings, decimetres off and turned, and
+  // the line its nearer sightings found) explain the same tracks alike, so
+  // which of them scores best is noise. The slot's pick stands for every
+  // member whose evidence ends lie within equivalent_sigmas of their summed
+  // standard errors (LineCluster::EndSigma) of its line and whose score is
+  // within equivalent_margin nats of the pick's: of those, the one measured
+  // best (EndSigma less by a factor equivalent_precision at least) is the
+  // wall. 0 sigmas turn it off. Measured on 2026-12-25 (docs/engine.md),
+  // PSM / AOS. The 9,141 frames at 482: 38.5 / 87.7% without; at 2
+  // sigmas and 50 nats, precision 3.2 / 2 / 1.4 / 1.22 gave 39.4 / 88.4%,
+  // 40.6 / 88.7%, 42.5 / 89.0%, 43.3 / 89.0%; at 1.22, 2.5 / 3 / 4 sigmas
+  // 43.7 / 89.0%, 43.7 / 89.0%, 43.8 / 89.1%; at 3 sigmas, precision 1.0 /
+  // 1.1 / 1.2 / 1.5 43.7 / 89.0%, 43.7 / 88.9%, 43.7 / 89.0%, 42.6 /
+  // 88.9%; at 2 sigmas and precision 2, margin 20 / 50 / 100 39.7 / 87.9%,
+  // 40.6 / 88.7%, 40.5 / 88.9%, and unbounded (precision 3.2) 38.8 /
+  // 87.9%. The 8,111 frames at 965: 46.4 / 88.5% without, 46.9 / 88.6% at
+  // 2 sigmas, 47.1 / 88.6% at 3 (precision 1.22).
+  double equivalent_sigmas = 3.0;
+  double equivalent_precision = 1.2;
+  double equivalent_margin = 50.0;
   // Joint hypotheses reported (the MAP and its nearest rivals).
   int reported_hypotheses = 5;
   bool IsValid(std::string* why) const;
@@ -258,6 +281,9 @@ class HypothesisFilter {
   // Whether a cluster was seen through whole when last tested (a floor line
   // when the tracks refute it too).
   bool IsFloorLine(int cluster) const;
+  // The member of slot s that stands for its best-scoring member `pick`
+  // (equivalent_sigmas): pick itself or a better measured equivalent.
+  int Representative(const Slot& s, int pick, double score) const;
   // The MAP pick of each slot (-1: no wall); NearPicks: of the slots near
   // the camera only.
   std::vector<int> Picks() const;

@@ -142,6 +142,41 @@ TEST(EngineHypothesisFilter, ASideWallSeenPastALineAcrossTheCorridorIsNotHiddenB
   EXPECT_TRUE(wall.picked);
 }
 
+// Two lines of one wall that the map keeps apart, 0.2 m from each other: a
+// far wall's line fitted from sightings decimetres deep per pixel row (y =
+// 3.0) and the line of its sightings a pixel row of centimetres deep (y =
+// 3.2). Without tracks both score their prior, the nearer one more (the
+// geometry takes it for the foot, the two being closer than
+// baseboard_gap). The offset of the line that the MAP takes for the wall.
+double WallOfTwoLinesMeasuredApart(const FilterOptions& options) {
+  BoundaryCandidate rough = Candidate(3.0, -1.5, 1.5), fine = Candidate(3.2, -1.5, 1.5);
+  rough.metres_per_pixel = 0.3;
+  BoundaryMap map;
+  HypothesisFilter filter(options);
+  for (int i = 0; i < 8; ++i) {
+    FrameBoundaries f;
+    f.candidates = {rough, fine};
+    filter.Step(map, map.Add(i, f), PinholeIntrinsics{}, TrackPairs{}, f.camera);
+  }
+  const Psm& psm = filter.BestPsm();
+  if (psm.walls.size() != 1) {
+    ADD_FAILURE() << psm.walls.size() << " walls, one wanted";
+    return 0.0;
+  }
+  return std::abs(map.Find(psm.walls[0].id)->offset);
+}
+
+TEST(EngineHypothesisFilter, OfTwoLinesOfOneWallTheBetterMeasuredIsTheWall) {
+  const FilterOptions options;
+  EXPECT_NEAR(WallOfTwoLinesMeasuredApart(options), 3.2, 0.01) << "the rough line lies within its errors of the fine one";
+  FilterOptions off = options;
+  off.equivalent_sigmas = 0;
+  EXPECT_NEAR(WallOfTwoLinesMeasuredApart(off), 3.0, 0.01) << "without equivalents the best score wins";
+  FilterOptions tight = options;
+  tight.equivalent_margin = 0.5;
+  EXPECT_NEAR(WallOfTwoLinesMeasuredApart(tight), 3.0, 0.01) << "the fine line scores a nat less than the rough one's";
+}
+
 // The cluster of the map whose line lies `offset` from the origin (either side).
 const LineCluster* ClusterAtOffset(const BoundaryMap& map, double offset) {
   for (const LineCluster& c : map.clusters())
