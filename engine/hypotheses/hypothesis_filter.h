@@ -203,8 +203,9 @@ struct FilterOptions {
   // 1.1 / 1.2 / 1.5 43.7 / 89.0%, 43.7 / 88.9%, 43.7 / 89.0%, 42.6 /
   // 88.9%; at 2 sigmas and precision 2, margin 20 / 50 / 100 39.7 / 87.9%,
   // 40.6 / 88.7%, 40.5 / 88.9%, and unbounded (precision 3.2) 38.8 /
-  // 87.9%. The 8,111 frames at 965: 46.4 / 88.5% without, 46.9 / 88.6% at
-  // 2 sigmas, 47.1 / 88.6% at 3 (precision 1.22).
+  // 87.9%; at 3 sigmas and precision 1.2, margin 30 / 100 43.7 / 88.8%,
+  // 43.6 / 89.1%. The 8,111 frames at 965: 46.4 / 88.5% without, 46.9 /
+  // 88.6% at 2 sigmas, 47.1 / 88.6% at 3 (precision 1.22 and 1.2 alike).
   double equivalent_sigmas = 3.0;
   double equivalent_precision = 1.2;
   double equivalent_margin = 50.0;
