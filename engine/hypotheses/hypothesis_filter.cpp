@@ -200,37 +200,40 @@ bool HypothesisFilter::IsFloorLine(int cluster) const { return std::binary_searc
 
 bool HypothesisFilter::Pickable(const LineCluster& m) const { return Eligible(m) && !Hidden(m); }
 
-std::vector<int> HypothesisFilter::Picks() const {
-  std::vector<int> picks;
-  for (const Slot& s : slots_) {
-    int pick = -1;
-    double best = 0.0;  // "no wall"
-    for (std::size_t k = 0; k < s.members.size(); ++k) {
-      if (!Pickable(*s.members[k])) continue;
-      const double score = Prior(s, k) + Evidence(s.members[k]->id);
-      if (score > best) best = score, pick = static_cast<int>(k);
-    }
-    picks.push_back(pick < 0 ? pick : Representative(s, pick, best));
+double HypothesisFilter::Score(const Slot& s, std::size_t member) const { return Prior(s, member) + Evidence(s.members[member]->id); }
+
+HypothesisFilter::SlotChoice HypothesisFilter::BestMember(const Slot& s) const {
+  SlotChoice c;  // "no wall"
+  for (std::size_t k = 0; k < s.members.size(); ++k) {
+    if (!Pickable(*s.members[k])) continue;
+    const double score = Score(s, k);
+    if (score > c.score) c.score = score, c.best = static_cast<int>(k);
   }
-  return picks;
+  return c;
 }
 
-int HypothesisFilter::Representative(const Slot& s, int pick, double score) const {
-  if (!(options_.equivalent_sigmas > 0)) return pick;
-  const LineCluster& best = *s.members[static_cast<std::size_t>(pick)];
-  int out = pick;
-  double sigma = best.EndSigma() / options_.equivalent_precision;  // to beat
-  for (std::size_t k = 0; k < s.members.size(); ++k) {
-    const LineCluster& m = *s.members[k];
-    if (static_cast<int>(k) == pick || !(m.EndSigma() < sigma) || !Pickable(m)) continue;
-    if (Prior(s, k) + Evidence(m.id) < score - options_.equivalent_margin) continue;
-    const double within = options_.equivalent_sigmas * (best.EndSigma() + m.EndSigma());
-    if (std::abs(best.Distance(m.PointAt(m.support.front().lo))) > within || std::abs(best.Distance(m.PointAt(m.support.back().hi))) > within)
-      continue;
-    out = static_cast<int>(k);
-    sigma = m.EndSigma();
-  }
+bool HypothesisFilter::Equivalent(const Slot& s, const SlotChoice& choice, std::size_t member) const {
+  if (!(options_.equivalent_sigmas > 0) || choice.best < 0 || static_cast<int>(member) == choice.best) return false;
+  const LineCluster& best = *s.members[static_cast<std::size_t>(choice.best)];
+  const LineCluster& m = *s.members[member];
+  if (!Pickable(m) || Score(s, member) < choice.score - options_.equivalent_margin) return false;
+  const double within = options_.equivalent_sigmas * (best.EndSigma() + m.EndSigma());
+  return std::abs(best.Distance(m.PointAt(m.support.front().lo))) <= within && std::abs(best.Distance(m.PointAt(m.support.back().hi))) <= within;
+}
+
+int HypothesisFilter::Representative(const Slot& s, const SlotChoice& choice) const {
+  if (choice.best < 0) return choice.best;
+  int out = choice.best;
+  double sigma = s.members[static_cast<std::size_t>(choice.best)]->EndSigma() / options_.equivalent_precision;  // to beat
+  for (std::size_t k = 0; k < s.members.size(); ++k)
+    if (const double e = s.members[k]->EndSigma(); e < sigma && Equivalent(s, choice, k)) out = static_cast<int>(k), sigma = e;
   return out;
+}
+
+std::vector<int> HypothesisFilter::Picks() const {
+  std::vector<int> picks;
+  for (const Slot& s : slots_) picks.push_back(Representative(s, BestMember(s)));
+  return picks;
 }
 
 std::vector<int> HypothesisFilter::NearPicks() const {
@@ -581,6 +584,10 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
 
 void HypothesisFilter::Report(AlternativeCache& cache) {
   const std::vector<int> picks = Picks();
+  // A pick drawn by a better measured equivalent scores as the best member
+  // it stands for: they are one hypothesis.
+  std::vector<SlotChoice> choices;
+  for (const Slot& s : slots_) choices.push_back(BestMember(s));
   extras_ = Extras(picks);
   double extra_score = 0;
   for (std::size_t i = 0; i < slots_.size(); ++i)
@@ -588,21 +595,25 @@ void HypothesisFilter::Report(AlternativeCache& cache) {
   auto score = [&](const std::vector<int>& p) {
     double s = extra_score;
     for (std::size_t i = 0; i < slots_.size(); ++i)
-      if (p[i] >= 0) s += Prior(slots_[i], static_cast<std::size_t>(p[i])) + Evidence(slots_[i].members[static_cast<std::size_t>(p[i])]->id);
+      if (p[i] == picks[i])
+        s += choices[i].score;
+      else if (p[i] >= 0)
+        s += Score(slots_[i], static_cast<std::size_t>(p[i]));
     return s;
   };
   hypotheses_.clear();
   hypotheses_.push_back({WallsWith(picks, extras_, -1), score(picks), -1});
-  // Rivals: each slot flipped to its runner-up alternative.
+  // Rivals: each slot flipped to its runner-up alternative, outside the
+  // pick's equivalents.
   std::vector<Hypothesis> rivals;
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     const Slot& s = slots_[i];
     int runner = -2;
     double runner_score = -1e300;
     for (int k = -1; k < static_cast<int>(s.members.size()); ++k) {
-      if (k == picks[i]) continue;
-      if (k >= 0 && !Pickable(*s.members[static_cast<std::size_t>(k)])) continue;
-      const double sc = k < 0 ? 0.0 : Prior(s, static_cast<std::size_t>(k)) + Evidence(s.members[static_cast<std::size_t>(k)]->id);
+      if (k == picks[i] || k == choices[i].best) continue;
+      if (k >= 0 && (!Pickable(*s.members[static_cast<std::size_t>(k)]) || Equivalent(s, choices[i], static_cast<std::size_t>(k)))) continue;
+      const double sc = k < 0 ? 0.0 : Score(s, static_cast<std::size_t>(k));
       if (sc > runner_score) runner_score = sc, runner = k;
     }
     if (runner == -2) continue;

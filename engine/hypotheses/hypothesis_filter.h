@@ -282,9 +282,21 @@ class HypothesisFilter {
   // Whether a cluster was seen through whole when last tested (a floor line
   // when the tracks refute it too).
   bool IsFloorLine(int cluster) const;
-  // The member of slot s that stands for its best-scoring member `pick`
-  // (equivalent_sigmas): pick itself or a better measured equivalent.
-  int Representative(const Slot& s, int pick, double score) const;
+  // A member's score: its prior plus its evidence.
+  double Score(const Slot& s, std::size_t member) const;
+  // A slot's best-scoring pickable member and its score ("no wall": -1, 0).
+  struct SlotChoice {
+    int best = -1;
+    double score = 0.0;
+  };
+  SlotChoice BestMember(const Slot& s) const;
+  // Whether a member other than the choice's best lies on its line within
+  // their summed errors and scores within equivalent_margin of it
+  // (equivalent_sigmas): one hypothesis with it.
+  bool Equivalent(const Slot& s, const SlotChoice& choice, std::size_t member) const;
+  // The member that stands for the choice: its best, or the best measured
+  // equivalent (by equivalent_precision at least).
+  int Representative(const Slot& s, const SlotChoice& choice) const;
   // The MAP pick of each slot (-1: no wall); NearPicks: of the slots near
   // the camera only.
   std::vector<int> Picks() const;

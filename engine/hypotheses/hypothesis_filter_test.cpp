@@ -163,7 +163,17 @@ double WallOfTwoLinesMeasuredApart(const FilterOptions& options) {
     ADD_FAILURE() << psm.walls.size() << " walls, one wanted";
     return 0.0;
   }
-  return std::abs(map.Find(psm.walls[0].id)->offset);
+  const double offset = std::abs(map.Find(psm.walls[0].id)->offset);
+  // The MAP is the most probable hypothesis reported. Where the fine line
+  // stands for the rough one, the two are one hypothesis, so the only rival
+  // is "no wall"; otherwise the other line is.
+  const std::vector<Hypothesis>& hs = filter.hypotheses();
+  EXPECT_EQ(hs.size(), 2u);
+  for (std::size_t i = 1; i < hs.size(); ++i) {
+    EXPECT_LE(hs[i].log_posterior, hs[0].log_posterior) << "rival " << i;
+    EXPECT_EQ(hs[i].walls.empty(), std::abs(offset - 3.2) < 0.01) << "rival " << i;
+  }
+  return offset;
 }
 
 TEST(EngineHypothesisFilter, OfTwoLinesOfOneWallTheBetterMeasuredIsTheWall) {
