@@ -83,6 +83,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "foot_log_prior", o.filter.foot_log_prior);
   v("filter", "short_length", o.filter.short_length);
   v("filter", "short_log_prior", o.filter.short_log_prior);
+  v("filter", "untested_frames", o.filter.untested_frames);
+  v("filter", "untested_log_prior", o.filter.untested_log_prior);
   v("filter", "hidden_fraction", o.filter.hidden_fraction);
   v("filter", "occlusion_margin", o.filter.occlusion_margin);
   v("filter", "seen_through_sightings", o.filter.seen_through_sightings);

@@ -24,6 +24,8 @@ bool FilterOptions::IsValid(std::string* why) const {
   if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior) || !std::isfinite(short_log_prior))
     return fail("filter: log priors must be finite");
   if (!(short_length >= 0 && std::isfinite(short_length))) return fail("filter.short_length must be >= 0");
+  if (untested_frames < 0) return fail("filter.untested_frames must be >= 0");
+  if (!std::isfinite(untested_log_prior)) return fail("filter: log priors must be finite");
   if (!(hidden_fraction >= 0 && hidden_fraction <= 1)) return fail("filter.hidden_fraction must be in [0, 1]");
   if (!(occlusion_margin >= 0 && std::isfinite(occlusion_margin))) return fail("filter.occlusion_margin must be >= 0");
   if (!(context_radius > 0)) return fail("filter.context_radius must be > 0");
@@ -184,9 +186,16 @@ void HypothesisFilter::Regroup(const BoundaryMap& map, const Vec2& camera) {
 }
 
 double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
-  const bool is_short = slot.members[member]->supported_length() < options_.short_length;
-  return options_.wall_log_prior + (is_short ? options_.short_log_prior : 0.0) +
+  const LineCluster& m = *slot.members[member];
+  const bool is_short = m.supported_length() < options_.short_length;
+  return options_.wall_log_prior + (is_short ? options_.short_log_prior : 0.0) + (Untested(m.id) ? options_.untested_log_prior : 0.0) +
          (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0);
+}
+
+bool HypothesisFilter::Untested(int cluster) const {
+  if (options_.untested_frames <= 0) return false;
+  const auto it = tested_.find(cluster);
+  return it != tested_.end() && it->second.first >= options_.untested_frames && it->second.second == 0;
 }
 
 bool HypothesisFilter::Eligible(const LineCluster& m) const {
@@ -300,6 +309,14 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
       auto [jt, inserted] = table->emplace(into, a);
       if (!inserted && std::abs(a) > std::abs(jt->second)) jt->second = a;
     }
+  // A merged cluster was tested where either was.
+  for (const auto& [from, into] : merges)
+    if (const auto it = tested_.find(from); it != tested_.end()) {
+      const auto [weighed, crossed] = it->second;
+      tested_.erase(it);
+      auto& t = tested_[into];
+      t = {std::max(t.first, weighed), t.second + crossed};
+    }
   ++steps_;
   // 2. Slots from the eligible clusters, and what the others hide.
   Regroup(map, camera_now);
@@ -344,6 +361,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
         for (std::size_t t = 0; t < pairs.pairs.size(); ++t)
           if (rays[t])
             if (const auto hit = RaySegmentHit(camera, rays[t]->dir, extent); hit && *hit <= rays[t]->reach) crossing.push_back(t);
+        ++tested_[m->id].first;
         if (crossing.empty()) continue;
         members.push_back(k);
         relevant.push_back(std::move(crossing));
@@ -355,7 +373,10 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
       for (std::size_t j = 0; j < members.size(); ++j) {
         alt[i] = static_cast<int>(members[j]);
         const double with = cache.LogLikelihood(WallsWith(alt, extras, static_cast<int>(i)), relevant[j]);
-        evidence_[slot.members[members[j]]->id] += likelihood_.tempering * (with - cache.LogLikelihood(none, relevant[j]));
+        const double nats = likelihood_.tempering * (with - cache.LogLikelihood(none, relevant[j]));
+        const int id = slot.members[members[j]]->id;
+        evidence_[id] += nats;
+        if (nats != 0) ++tested_[id].second;
       }
       // Beside the MAP: the pick, and each member that does not compete
       // directly with it, weighed with the MAP's other walls in place.

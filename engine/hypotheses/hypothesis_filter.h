@@ -38,6 +38,7 @@
 //
 // The prior of a member: wall_log_prior (boundary evidence is evidence of a
 // wall), plus short_log_prior when its evidence is short, plus
+// untested_log_prior when the tracks have never tested it, plus
 // foot_log_prior for the member the geometry prefers (the farther
 // line, which bounds the free space, unless the two are closer than
 // baseboard_gap, where the nearer is the foot and the farther the top of
@@ -98,6 +99,20 @@ struct FilterOptions {
   // to be picked. Measured on 2026-12-24 (docs/engine.md).
   double short_length = 2.0;
   double short_log_prior = -5.0;
+  // A member no track has crossed in untested_frames frames of track pairs
+  // in which it was weighed has untested_log_prior added to its prior: the
+  // tracks that cross a wall's line (its texture below the horizon, the
+  // floor seen past it) test every wall in view, so a line they never reach
+  // is mostly no wall (a floor joint far down a side corridor, seen through
+  // its opening): at 482, after the 8th frame, 45 of the 479 MAP walls that
+  // had never moved their evidence matched a truth wall, 434 matched none.
+  // Frames without track pairs (the first of the stream) do not count.
+  // 0 frames turn it off. Measured on 2026-12-25 (docs/engine.md), PSM /
+  // AOS: the 9,141 frames at 482, 43.7 / 89.0% off, 45.0 / 89.0% at 3 and
+  // 5 frames, 44.9 / 89.0% at 10; the 8,111 at 965, 47.1 / 88.6% off,
+  // 47.6 / 88.6% at 5.
+  int untested_frames = 5;
+  double untested_log_prior = -4.0;
   // A member is hidden when more than this fraction of its sightings lie
   // behind another MAP wall by more than occlusion_margin (m).
   double hidden_fraction = 0.5;
@@ -275,6 +290,8 @@ class HypothesisFilter {
   // another MAP wall this frame, and so may be picked (eligible, not hidden).
   bool Eligible(const LineCluster& member) const;
   bool Hidden(const LineCluster& member) const;
+  // Whether no track crossed it in untested_frames frames of track pairs.
+  bool Untested(int cluster) const;
   // The frames a cluster needs to have been seen in, for `wanted` frames
   // (pick_from_start: no more than the filter has stepped).
   int FramesNeeded(int wanted) const;
@@ -322,6 +339,9 @@ class HypothesisFilter {
   LikelihoodOptions likelihood_;
   std::map<int, double> evidence_;  // cluster id -> A_c
   std::map<int, double> beside_;    // cluster id -> its evidence beside its slot's MAP walls
+  // Cluster id -> frames it was weighed in with track pairs, and of those,
+  // frames some track crossed it.
+  std::map<int, std::pair<int, int>> tested_;
   std::vector<std::vector<int>> extras_;  // the MAP's extra walls per slot (member indices)
   std::vector<Slot> slots_;
   std::vector<int> hidden_;  // cluster ids hidden (as last tested), sorted

@@ -411,5 +411,44 @@ TEST(EngineHypothesisFilter, AWallThatWasTheSlotsPickStaysAWallBesideTheWallThat
   EXPECT_NEAR(walls[1], 4.0, 0.05);
 }
 
+// A hall along y between walls at x = -2.4 and 2.4 (to y = 6.5) and a 3 m
+// line across it at y = 8, past the walls' ends; the camera drives up the
+// hall's axis; the tracks are points on the walls and the floor up to y =
+// 5. No track's ray reaches the line before it meets the ground or leaves
+// the hall: the tracks never test it, a floor joint far down a corridor
+// seen past its walls. Its prior alone made it a wall.
+std::vector<double> WallsOfAHallWithALineNoTrackReaches(const FilterOptions& options) {
+  std::vector<Vec3> points;
+  for (double y = 0.8; y < 6.5; y += 0.35)
+    for (double z = 0.1; z < 1.9; z += 0.3) points.push_back({-2.4, y, z}), points.push_back({2.4, y, z});
+  for (double y = 0.8; y < 5.0; y += 0.3)
+    for (double x = -2.2; x <= 2.2; x += 0.2) points.push_back({x, y, 0.0});
+  auto along = [](double x, double y0, double y1) {
+    BoundaryCandidate c;
+    c.map = {{x, y0}, {x, y1}};
+    c.metres_per_pixel = 0.01;
+    return c;
+  };
+  BoundaryMap map;
+  HypothesisFilter filter(options);
+  DriveUpTheYAxis(map, filter, {along(-2.4, 0.5, 6.5), along(2.4, 6.5, 0.5), Candidate(8.0, -1.5, 1.5)}, points);
+  std::vector<double> out;
+  for (const Wall& w : filter.BestPsm().walls) out.push_back(std::abs(map.Find(w.id)->offset));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(EngineHypothesisFilter, ALineNoTrackEverReachesIsNoWall) {
+  const std::vector<double> walls = WallsOfAHallWithALineNoTrackReaches(FilterOptions{});
+  ASSERT_EQ(walls.size(), 2u) << "the two side walls the tracks test, not the line across";
+  EXPECT_NEAR(walls[0], 2.4, 0.05);
+  EXPECT_NEAR(walls[1], 2.4, 0.05);
+  FilterOptions off;
+  off.untested_frames = 0;
+  const std::vector<double> all = WallsOfAHallWithALineNoTrackReaches(off);
+  ASSERT_EQ(all.size(), 3u) << "without the untested prior, its wall prior makes it a wall";
+  EXPECT_NEAR(all[2], 8.0, 0.05);
+}
+
 }  // namespace
 }  // namespace hallway
