@@ -275,10 +275,27 @@ Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, cons
     WallDraft d{c, Pieces(*c, o, refuted)};
     if (!d.pieces.empty()) drafts.push_back(std::move(d));
   }
-  SnapCorners(&drafts, o);
-  for (WallDraft& d : drafts) Tidy(&d, o);
-  CutCrossings(&drafts);
-  for (WallDraft& d : drafts) Tidy(&d, o);
+  auto shape = [&o](std::vector<WallDraft> d) {
+    SnapCorners(&d, o);
+    for (WallDraft& w : d) Tidy(&w, o);
+    CutCrossings(&d);
+    for (WallDraft& w : d) Tidy(&w, o);
+    return d;
+  };
+  // A wall the shaping leaves without a piece (cut where it crossed
+  // another, then too short) takes no part in it: a corner with it would
+  // leave its neighbour's end at a corner with nothing. Each round drops
+  // at least one, so this ends.
+  std::vector<WallDraft> shaped = shape(drafts);
+  for (;;) {
+    std::vector<WallDraft> kept;
+    for (std::size_t i = 0; i < drafts.size(); ++i)
+      if (!shaped[i].pieces.empty()) kept.push_back(drafts[i]);
+    if (kept.size() == drafts.size()) break;
+    drafts = std::move(kept);
+    shaped = shape(drafts);
+  }
+  drafts = std::move(shaped);
   TypeFreeEnds(&drafts, o);
   Psm psm = ToPsm(drafts);
   const auto why = ValidatePsm(psm, {1e-6, 1e-6});

@@ -21,6 +21,8 @@
 // dark foot, a missed detection); wider ones split the wall into segments.
 // Walls do not pass through each other: where two pieces cross, the one
 // with the shorter part on the other's back side is cut at the crossing.
+// A wall left without a piece is no part of the PSM, so the others are
+// shaped again without it (no corner is made with it).
 // Evidence the filter found seen through (sight lines to walls beyond
 // crossed it: a floor line across an opening that continues a wall's foot)
 // is cut out of a wall, after the bridging, so an opening stays open.

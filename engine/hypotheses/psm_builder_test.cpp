@@ -136,6 +136,33 @@ TEST(EnginePsmBuilder, TwoWallsSeenEndingNearTheirIntersectionMeetInADihedralCor
   EXPECT_EQ(b, EndpointType::kDihedral);
 }
 
+// The corridor's end of CornerTypes, and C, a short line 12 degrees off B
+// that leaves A's end nearer their lines' intersection than B does, and
+// crosses B 0.33 m below the corner: C's part behind B is cut, and the
+// 0.34 m left is too short to be a segment. A wall the building leaves
+// without a piece takes no part in it: A and B meet at their corner.
+// Snapped to C, A's end stayed dihedral at a corner with nothing, 0.07 m
+// short of B's line, and B's end was left free.
+TEST(EnginePsmBuilder, AWallTheBuildingLeavesWithoutAPieceMakesNoCorner) {
+  BoundaryMap map;
+  map.Add(0, Seen({0, 1}, {2.8, 1}, {0, 0}, false, true));
+  map.Add(1, Seen({3, 0.85}, {3, -2}, {0, 0}, true, false));
+  map.Add(2, Seen({2.9333, 0.98}, {3.0247, 0.55}, {0, 0}, true, false));
+  ASSERT_EQ(map.clusters().size(), 3u);
+  std::vector<int> ids;
+  for (const LineCluster& c : map.clusters()) ids.push_back(c.id);
+  const Psm psm = BuildPsm(map, ids);
+  ASSERT_EQ(psm.walls.size(), 2u) << "C is left without a piece";
+  ASSERT_EQ(psm.walls[0].segments.size(), 1u);
+  ASSERT_EQ(psm.walls[1].segments.size(), 1u);
+  const Endpoint& a = psm.walls[0].segments[0].second;
+  const Endpoint& b = psm.walls[1].segments[0].first;
+  EXPECT_EQ(a.type, EndpointType::kDihedral);
+  EXPECT_EQ(b.type, EndpointType::kDihedral);
+  EXPECT_NEAR((a.p - Vec2(3, 1)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((b.p - Vec2(3, 1)).norm(), 0.0, 1e-6);
+}
+
 TEST(EnginePsmBuilder, AWallCutByTheImageBorderNearTheCornerMakesNoDihedral) {
   // B was only ever seen with the corner outside the image (the far side of
   // an opening passed by): it was not seen up to the corner.
