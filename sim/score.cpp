@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "engine/aos/aos_paths.h"
 #include "engine/core/error.h"
 #include "engine/geometry/convex.h"
 #include "sim/region.h"
@@ -73,6 +74,10 @@ bool ScoreOptions::IsValid(std::string* why) const {
   auto ok = [](double x) { return std::isfinite(x) && x > 0; };
   if (!ok(angle_tolerance) || !ok(offset_tolerance) || !ok(endpoint_tolerance) || !ok(psi_tolerance)) {
     if (why) *why = "tolerances must be finite and > 0";
+    return false;
+  }
+  if (!(psi_tie >= 0 && psi_tie < psi_tolerance)) {
+    if (why) *why = "psi_tie must be in [0, psi_tolerance)";
     return false;
   }
   return true;
@@ -176,8 +181,12 @@ AosScore ScoreAos(const Aos& estimate, const Aos& truth, const ScoreOptions& o) 
   std::string why;
   if (!o.IsValid(&why)) ThrowInputError("score", why);
   AosScore score;
-  const auto& T = truth.opportunities;
-  const auto& E = estimate.opportunities;
+  auto tied = [&o](std::vector<Opportunity> star) {
+    OrderTiesByType(star, o.psi_tie, [](const Opportunity& x) { return x.gateway.psi; }, [](const Opportunity& x) { return x.type; });
+    return star;
+  };
+  const std::vector<Opportunity> T = tied(truth.opportunities);
+  const std::vector<Opportunity> E = tied(estimate.opportunities);
   score.truth_opportunities = static_cast<int>(T.size());
   score.estimate_opportunities = static_cast<int>(E.size());
   if (T.size() != E.size()) {

@@ -14,7 +14,7 @@
 // AOS correct: the same number of opportunities, and a rotation of the
 // estimated (counter-clockwise) list under which every opportunity has the
 // same type, a direction psi within `psi_tolerance`, and the same path
-// pairing (two opportunities share a path in one star exactly when they do
+// pairing (ties within `psi_tie` ordered by type in both stars first) (two opportunities share a path in one star exactly when they do
 // in the other, and then with opposite directions in both; path numbers
 // and the +/- naming are free).
 
@@ -36,6 +36,13 @@ struct ScoreOptions {
   double endpoint_tolerance = 0.30;
   // Largest difference (rad) of matched opportunity directions: 15 degrees.
   double psi_tolerance = 15.0 * 3.14159265358979323846 / 180.0;
+  // Opportunities whose directions lie each within psi_tie (rad) of the
+  // previous one's are one tie, in the truth and the estimate alike, and
+  // are compared ordered by type, as ExtractAos orders exact ties: two
+  // opportunities pointing the same way (an unnavigable opposite and an
+  // opening along one wall) were ordered by the estimate's rounding.
+  // 1 degree; 0 compares the stars as given.
+  double psi_tie = 1.0 * 3.14159265358979323846 / 180.0;
   bool IsValid(std::string* why) const;
   bool operator==(const ScoreOptions&) const = default;
 };

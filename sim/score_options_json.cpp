@@ -10,6 +10,7 @@ constexpr auto kScoreFields = [](auto& o, auto&& field) {
   field("offset_tolerance", o.offset_tolerance);
   field("endpoint_tolerance", o.endpoint_tolerance);
   field("psi_tolerance", o.psi_tolerance);
+  field("psi_tie", o.psi_tie);
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // ScoreOptions as JSON: {"angle_tolerance", "offset_tolerance",
-// "endpoint_tolerance", "psi_tolerance"} (radians and metres), through one
+// "endpoint_tolerance", "psi_tolerance", "psi_tie"} (radians and metres), through one
 // field list (engine/core/option_fields.h).
 
 #include "engine/core/json_reader.h"

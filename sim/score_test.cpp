@@ -164,6 +164,32 @@ TEST(SimScore, AosChangesAreDetected) {
   EXPECT_FALSE(ScoreAos(fewer, t).correct);
 }
 
+// Two opportunities pointing the same way, an opening along a wall and the
+// unnavigable opposite of another way: the truth's directions tie exactly
+// (ordered by type), the estimate's differ by a rounding, which orders them.
+TEST(SimScore, OpportunitiesTiedWithinPsiTieCompareOrderedByType) {
+  Aos t;
+  t.paths = 3;
+  t.opportunities = {{0, PathDirection::kPlus, OpportunityType::kExiting, {{-1, 0}, Vec2(-1, 1), -2.8}},
+                     {1, PathDirection::kPlus, OpportunityType::kPartiallyObserved, {{1, 0}, std::nullopt, -1.2261}},
+                     {2, PathDirection::kPlus, OpportunityType::kUnnavigable, {{0.5, -1}, std::nullopt, -1.2261}},
+                     {0, PathDirection::kMinus, OpportunityType::kUnnavigable, {{0, 1}, std::nullopt, 0.34}},
+                     {1, PathDirection::kMinus, OpportunityType::kUnnavigable, {{-1, 1}, std::nullopt, 1.0}},
+                     {2, PathDirection::kMinus, OpportunityType::kObserved, {{-1, 2}, Vec2(1, 2), 1.9}}};
+  Aos e = t;
+  e.opportunities[1].gateway.psi = -1.2260;
+  e.opportunities[2].gateway.psi = -1.2271;
+  std::swap(e.opportunities[1], e.opportunities[2]);  // counter-clockwise by psi
+  EXPECT_TRUE(ScoreAos(e, t).correct) << "0.06 degrees apart: one tie";
+  ScoreOptions strict;
+  strict.psi_tie = 0;
+  EXPECT_FALSE(ScoreAos(e, t, strict).correct) << "compared as given, the rounding's order differs";
+  Aos apart = t;  // 5 degrees apart: no tie, the order is the structure's
+  apart.opportunities[1].gateway.psi = -1.2261 + 0.087;
+  std::swap(apart.opportunities[1], apart.opportunities[2]);
+  EXPECT_FALSE(ScoreAos(apart, t).correct);
+}
+
 TEST(SimScore, SequenceSummaryAndJson) {
   const Fixture f = MainCorridorView();
   Psm est = f.truth;

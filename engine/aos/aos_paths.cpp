@@ -94,16 +94,7 @@ Aos OrderedStar(const std::vector<AosGateway>& gateways) {
     if (pa != pb) return pa < pb;
     return static_cast<int>(a->type) < static_cast<int>(b->type);
   });
-  // Ties: runs within kAosTieAngle of the previous one, by type. A run is
-  // defined by the gaps between neighbours, which a mirror or a rotation
-  // keeps, so both give the same run and the same order within it.
-  for (std::size_t begin = 0; begin < order.size();) {
-    std::size_t end = begin + 1;
-    while (end < order.size() && psi_of(order[end]) - psi_of(order[end - 1]) <= kAosTieAngle) ++end;
-    std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(begin), order.begin() + static_cast<std::ptrdiff_t>(end),
-                     [](const AosGateway* a, const AosGateway* b) { return static_cast<int>(a->type) < static_cast<int>(b->type); });
-    begin = end;
-  }
+  OrderTiesByType(order, kAosTieAngle, psi_of, [](const AosGateway* c) { return c->type; });
   // Paths numbered by first appearance in CCW order; the first member is "+".
   std::vector<int> renumber(gateways.size() + 1, -1);
   int paths = 0;

@@ -3,6 +3,7 @@
 // lie on one path, the unnavigable opportunity opposite every lone one, and
 // the star's counter-clockwise order.
 
+#include <algorithm>
 #include <vector>
 
 #include "engine/aos/aos_gateway.h"
@@ -39,6 +40,21 @@ AosGateway UnnavigableOpposite(const AosScene& scene, const AosGateway& lone);
 
 // Appends the unnavigable opposite of every gateway alone on its path.
 void AddUnnavigableOpposites(const AosScene& scene, int paths, std::vector<AosGateway>& gateways);
+
+// Orders each run of `items` (sorted by psi) whose psi lie each within
+// `tie_angle` of the previous one by type, keeping the order within a type.
+// A run is defined by the gaps between neighbours, which a mirror or a
+// rotation keeps, so both give the same run and the same order within it.
+template <typename T, typename Psi, typename Type>
+void OrderTiesByType(std::vector<T>& items, double tie_angle, Psi psi_of, Type type_of) {
+  for (std::size_t begin = 0; begin < items.size();) {
+    std::size_t end = begin + 1;
+    while (end < items.size() && psi_of(items[end]) - psi_of(items[end - 1]) <= tie_angle) ++end;
+    std::stable_sort(items.begin() + static_cast<std::ptrdiff_t>(begin), items.begin() + static_cast<std::ptrdiff_t>(end),
+                     [&](const T& a, const T& b) { return static_cast<int>(type_of(a)) < static_cast<int>(type_of(b)); });
+    begin = end;
+  }
+}
 
 // Step 9: the star, counter-clockwise by psi in (-pi, pi]; a run of
 // opportunities each within kAosTieAngle of the previous one is a tie,
