@@ -65,6 +65,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("builder", "behind_probe", o.builder.behind_probe);
   v("builder", "behind_margin", o.builder.behind_margin);
   v("builder", "behind_free", o.builder.behind_free);
+  v("builder", "occluder_reach", o.builder.occluder_reach);
   v("likelihood", "sigma_px", o.likelihood.sigma_px);
   v("likelihood", "inlier_weight", o.likelihood.inlier_weight);
   v("likelihood", "frame_gap", o.likelihood.frame_gap);

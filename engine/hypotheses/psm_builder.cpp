@@ -14,7 +14,7 @@ bool PsmBuilderOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_grazing_reach, end_sighting_tolerance, behind_probe, behind_margin,
+  for (double v : {opening_gap, min_segment, corner_snap, end_reach, end_agreement, end_grazing_reach, end_sighting_tolerance, behind_probe, behind_margin, occluder_reach,
                    behind_free, range})
     if (!(v >= 0 && std::isfinite(v))) return fail("psm_builder: lengths must be finite and >= 0");
   if (!(min_segment > 0)) return fail("psm_builder.min_segment must be > 0");
@@ -238,13 +238,46 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
   const PsmRayCaster caster(ToPsm(*drafts));
   for (WallDraft& d : *drafts) {
     const LineCluster& c = *d.cluster;
-    for (Piece& p : d.pieces) {
+    for (std::size_t i = 0; i < d.pieces.size(); ++i) {
+      Piece& p = d.pieces[i];
       for (int end = 0; end < 2; ++end) {
         PieceEnd& e = end == 0 ? p.lo : p.hi;
         if (e.corner) continue;
         const bool second = end == 1;
         const Vec2 outward = second ? c.direction() : Vec2(-c.direction());
         const Vec2 x = c.PointAt(e.s);
+        // Whether, from `camera`, the ray to the point `along` m past the
+        // end meets a wall nearer than the line.
+        auto hidden_at = [&](const Vec2& camera, double along) {
+          const Vec2 q = x + along * outward;
+          const Vec2 ray = q - camera;
+          const double dist = ray.norm();
+          if (dist < 1e-6) return false;
+          const auto hit = caster.Cast(camera, ray / dist, 1e-6);
+          return hit && hit->t < dist - o.behind_margin;
+        };
+        // The farthest a nearer wall's edge hid the line from a camera that saw it end.
+        double carried = 0.0;
+        if (o.occluder_reach > 0)
+          for (const EndSighting& s : c.EndsNear(e.s, o.end_sighting_tolerance)) {
+            if (s.is_second != second || !s.at_vertical || hidden_at(s.camera, o.behind_probe)) continue;
+            constexpr int kSteps = 10;
+            double lo = o.behind_probe, hi = -1;
+            for (int k = 1; k <= kSteps && hi < 0; ++k)
+              if (const double at = o.occluder_reach * k / kSteps; hidden_at(s.camera, at)) hi = at;
+              else lo = at;
+            if (hi < 0) continue;
+            for (int k = 0; k < 12; ++k) (hidden_at(s.camera, 0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+            carried = std::max(carried, lo);
+          }
+        // Never onto the wall's next piece (pieces are sorted and disjoint).
+        if (second && i + 1 < d.pieces.size()) carried = std::min(carried, d.pieces[i + 1].lo.s - e.s - 1e-3);
+        if (!second && i > 0) carried = std::min(carried, e.s - d.pieces[i - 1].hi.s - 1e-3);
+        if (carried > 0) {
+          e.s += second ? carried : -carried;
+          e.type = EndpointType::kIndefinite;
+          continue;
+        }
         bool behind = false;
         for (const EndSighting& s : c.EndsNear(e.s, o.end_sighting_tolerance)) {
           if (s.is_second != second || !s.at_vertical) continue;

@@ -130,6 +130,54 @@ TEST(EnginePsmBuilder, AnEndWithNothingBehindIsOccludingOnlyWellInsideTheRange) 
   EXPECT_EQ(far_end_type(9.6, wider), EndpointType::kOccluding);
 }
 
+// The far wall F of a junction, along y = 4 from x = -1 to 2, seen from
+// (0.3, 0) ending at x = -1 under a vertical edge; a nearer wall N along y =
+// 2 up to x = -0.5, whose edge hides F from x = -1.3 on. The rays past F's
+// end go on behind it for 0.3 m, then meet N: F was seen ending where N hid
+// it, short by what LSD lost beside N's vertical edge. The end of F (its
+// first, x, and type) as built.
+std::pair<double, EndpointType> EndOfAWallSeenPastANearerWallsEdge(const PsmBuilderOptions& o) {
+  BoundaryMap map;
+  FrameBoundaries f;
+  f.camera = {0.3, 0};
+  BoundaryCandidate far;
+  far.map = {{-1, 4}, {2, 4}};
+  far.range = 4.0;
+  far.metres_per_pixel = 0.01;
+  far.image = {{100, 150}, {400, 150}};
+  far.end_inside[0] = true;
+  BoundaryCandidate near;
+  near.map = {{-3, 2}, {-0.5, 2}};
+  near.range = 2.0;
+  near.metres_per_pixel = 0.01;
+  near.image = {{10, 250}, {90, 250}};
+  f.candidates = {far, near};
+  f.verticals.push_back({{{100, 60}, {100, 150}}, false, {}});
+  map.Add(0, f);
+  EXPECT_EQ(map.clusters().size(), 2u);
+  std::vector<int> ids;
+  for (const LineCluster& c : map.clusters()) ids.push_back(c.id);
+  const Psm psm = BuildPsm(map, ids, o);
+  for (const Wall& w : psm.walls)
+    if (std::abs(w.segments.front().first.p.y() - 4.0) < 1e-6) return {w.segments.front().first.p.x(), w.segments.front().first.type};
+  ADD_FAILURE() << "no wall along y = 4";
+  return {};
+}
+
+TEST(EnginePsmBuilder, AnEndANearerWallsEdgeHidJustPastItIsCarriedToThatEdgeIndefinite) {
+  const auto [x, type] = EndOfAWallSeenPastANearerWallsEdge(PsmBuilderOptions{});
+  EXPECT_NEAR(x, -1.3, 0.02) << "carried to the sight line past N's edge";
+  EXPECT_EQ(type, EndpointType::kIndefinite);
+  PsmBuilderOptions off;
+  off.occluder_reach = 0;
+  const auto [x_off, type_off] = EndOfAWallSeenPastANearerWallsEdge(off);
+  EXPECT_NEAR(x_off, -1.0, 1e-6);
+  EXPECT_EQ(type_off, EndpointType::kOccluding) << "the rays just past it went on behind";
+  PsmBuilderOptions short_reach;
+  short_reach.occluder_reach = 0.2;
+  EXPECT_EQ(EndOfAWallSeenPastANearerWallsEdge(short_reach).second, EndpointType::kOccluding) << "N's edge hides it 0.3 m past the end";
+}
+
 TEST(EnginePsmBuilder, TwoWallsSeenEndingNearTheirIntersectionMeetInADihedralCorner) {
   const auto [a, b] = CornerTypes(true);
   EXPECT_EQ(a, EndpointType::kDihedral);
