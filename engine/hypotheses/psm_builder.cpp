@@ -256,8 +256,11 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
           const auto hit = caster.Cast(camera, ray / dist, 1e-6);
           return hit && hit->t < dist - o.behind_margin;
         };
-        // The farthest a nearer wall's edge hid the line from a camera that saw it end.
+        // The farthest a nearer wall's edge hid the line from a camera that
+        // saw it end, when it did so from every such camera: one that saw
+        // the rays past the end go on behind it saw the wall end there.
         double carried = 0.0;
+        bool seen_behind = false;
         if (o.occluder_reach > 0)
           for (const EndSighting& s : c.EndsNear(e.s, o.end_sighting_tolerance)) {
             if (s.is_second != second || !s.at_vertical || hidden_at(s.camera, o.behind_probe)) continue;
@@ -266,13 +269,17 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
             for (int k = 1; k <= kSteps && hi < 0; ++k)
               if (const double at = o.occluder_reach * k / kSteps; hidden_at(s.camera, at)) hi = at;
               else lo = at;
-            if (hi < 0) continue;
+            if (hi < 0) {
+              seen_behind = true;
+              break;
+            }
             for (int k = 0; k < 12; ++k) (hidden_at(s.camera, 0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
             carried = std::max(carried, lo);
           }
         // Never onto the wall's next piece (pieces are sorted and disjoint).
         if (second && i + 1 < d.pieces.size()) carried = std::min(carried, d.pieces[i + 1].lo.s - e.s - 1e-3);
         if (!second && i > 0) carried = std::min(carried, e.s - d.pieces[i - 1].hi.s - 1e-3);
+        if (seen_behind) carried = 0.0;
         if (carried > 0) {
           e.s += second ? carried : -carried;
           e.type = EndpointType::kIndefinite;

@@ -17,7 +17,8 @@
 //    within): the wall's end seen against what lies behind it;
 //  - INDEFINITE otherwise: seeing stopped there (the image border or lower
 //    edge, the range, a nearer wall in front). An end that a nearer wall's
-//    edge hid just past it (occluder_reach) is carried to that edge.
+//    edge hid just past it from every camera that saw it end (occluder_reach)
+//    is carried to that edge.
 // Gaps in a wall's evidence narrower than opening_gap are bridged (a door's
 // dark foot, a missed detection); wider ones split the wall into segments.
 // Walls do not pass through each other: where two pieces cross, the one
@@ -97,16 +98,21 @@ struct PsmBuilderOptions {
   double behind_free = 0.5;
   double range = 10.0;
   // An end that a nearer wall's edge, within occluder_reach (m) past it
-  // along its line as seen from a camera that saw it end, hid from that
-  // camera was seen ending where the nearer wall hid it: it is carried on
-  // to that camera's sight line past the nearer wall's edge, indefinite.
+  // along its line, hid from every camera that saw it end was seen ending
+  // where the nearer wall hid it: it is carried on to the farthest of those
+  // cameras' sight lines past the nearer wall's edge, indefinite. A camera
+  // whose rays past the end went on behind it for occluder_reach saw the
+  // wall end there (a far camera may see a real end beside a near edge).
   // The far wall of a junction seen past its near corner: LSD stops its
   // boundary a few pixels short of the near wall's vertical edge, and the
   // rays through that gap went on behind, so the end was occluding, 0.6 m
   // short. 0 turns it off. Measured on 2026-12-25 (docs/engine.md), PSM /
-  // AOS: the 9,141 frames at 482, 45.0 / 89.7% off, 47.8 / 89.8% at 0.5 m,
-  // 47.1 / 90.0% at 0.7, 46.4 / 90.0% at 1.0; the 8,111 at 965, 47.6 /
-  // 89.3% off, 50.4 / 89.4% at 0.5, 49.3 / 86.8% at 1.0.
+  // AOS: the 9,141 frames at 482, 45.0 / 89.7% off, 47.1 / 89.7% at 0.5 m;
+  // the 8,111 at 965, 47.6 / 89.3% off, 50.6 / 89.5%; the bench 59.1 /
+  // 95.0% off, 62.1 / 95.3%. Carried when any camera (not every one) saw
+  // it hidden: 47.8 / 89.8% at 482 but the bench 56.9 / 91.7% (network-29
+  // 36.7 -> 14.0% PSM: a camera 9.7 m away saw a real end beside a near
+  // wall's edge); at 0.7 / 1.0 m, 47.1 / 90.0% and 46.4 / 90.0% at 482.
   double occluder_reach = 0.5;
   bool IsValid(std::string* why) const;
 };

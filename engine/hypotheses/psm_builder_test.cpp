@@ -134,26 +134,29 @@ TEST(EnginePsmBuilder, AnEndWithNothingBehindIsOccludingOnlyWellInsideTheRange) 
 // (0.3, 0) ending at x = -1 under a vertical edge; a nearer wall N along y =
 // 2 up to x = -0.5, whose edge hides F from x = -1.3 on. The rays past F's
 // end go on behind it for 0.3 m, then meet N: F was seen ending where N hid
-// it, short by what LSD lost beside N's vertical edge. The end of F (its
-// first, x, and type) as built.
-std::pair<double, EndpointType> EndOfAWallSeenPastANearerWallsEdge(const PsmBuilderOptions& o) {
+// it, short by what LSD lost beside N's vertical edge (unless a camera saw
+// the rays past the end go on behind). The end of F (its
+// first, x, and type) as built, after the frames from `cameras`.
+std::pair<double, EndpointType> EndOfAWallSeenPastANearerWallsEdge(const PsmBuilderOptions& o, const std::vector<Vec2>& cameras = {{0.3, 0}}) {
   BoundaryMap map;
-  FrameBoundaries f;
-  f.camera = {0.3, 0};
-  BoundaryCandidate far;
-  far.map = {{-1, 4}, {2, 4}};
-  far.range = 4.0;
-  far.metres_per_pixel = 0.01;
-  far.image = {{100, 150}, {400, 150}};
-  far.end_inside[0] = true;
-  BoundaryCandidate near;
-  near.map = {{-3, 2}, {-0.5, 2}};
-  near.range = 2.0;
-  near.metres_per_pixel = 0.01;
-  near.image = {{10, 250}, {90, 250}};
-  f.candidates = {far, near};
-  f.verticals.push_back({{{100, 60}, {100, 150}}, false, {}});
-  map.Add(0, f);
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    FrameBoundaries f;
+    f.camera = cameras[i];
+    BoundaryCandidate far;
+    far.map = {{-1, 4}, {2, 4}};
+    far.range = 4.0;
+    far.metres_per_pixel = 0.01;
+    far.image = {{100, 150}, {400, 150}};
+    far.end_inside[0] = true;
+    BoundaryCandidate near;
+    near.map = {{-3, 2}, {-0.5, 2}};
+    near.range = 2.0;
+    near.metres_per_pixel = 0.01;
+    near.image = {{10, 250}, {90, 250}};
+    f.candidates = {far, near};
+    f.verticals.push_back({{{100, 60}, {100, 150}}, false, {}});
+    map.Add(static_cast<int>(i), f);
+  }
   EXPECT_EQ(map.clusters().size(), 2u);
   std::vector<int> ids;
   for (const LineCluster& c : map.clusters()) ids.push_back(c.id);
@@ -176,6 +179,11 @@ TEST(EnginePsmBuilder, AnEndANearerWallsEdgeHidJustPastItIsCarriedToThatEdgeInde
   PsmBuilderOptions short_reach;
   short_reach.occluder_reach = 0.2;
   EXPECT_EQ(EndOfAWallSeenPastANearerWallsEdge(short_reach).second, EndpointType::kOccluding) << "N's edge hides it 0.3 m past the end";
+  // Seen ending there from (1.5, 0) too, past N's edge with nothing behind
+  // for 0.5 m: the wall was seen ending against what lies behind it.
+  const auto [x_both, type_both] = EndOfAWallSeenPastANearerWallsEdge(PsmBuilderOptions{}, {{0.3, 0}, {1.5, 0}});
+  EXPECT_NEAR(x_both, -1.0, 1e-6);
+  EXPECT_EQ(type_both, EndpointType::kOccluding);
 }
 
 TEST(EnginePsmBuilder, TwoWallsSeenEndingNearTheirIntersectionMeetInADihedralCorner) {
