@@ -298,6 +298,25 @@ TEST(EngineHypothesisFilter, AWallTheTracksSupportIsCutWhereSeenThroughNotLostWh
   EXPECT_EQ(WallBesideAWideningView(1e9).segments, 0) << "rejected whole, more than a fifth of it seen through";
 }
 
+// Tracked points of a hall along y: its side walls at x = -2.4 and 2.4 (to
+// y = 6.5, up to 1.9 m high) and its floor up to y = floor_to.
+std::vector<Vec3> HallPoints(double floor_to) {
+  std::vector<Vec3> points;
+  for (double y = 0.8; y < 6.5; y += 0.35)
+    for (double z = 0.1; z < 1.9; z += 0.3) points.push_back({-2.4, y, z}), points.push_back({2.4, y, z});
+  for (double y = 0.8; y < floor_to; y += 0.3)
+    for (double x = -2.2; x <= 2.2; x += 0.2) points.push_back({x, y, 0.0});
+  return points;
+}
+
+// The boundary x = x from y0 to y1 (free space on its right).
+BoundaryCandidate Along(double x, double y0, double y1) {
+  BoundaryCandidate c;
+  c.map = {{x, y0}, {x, y1}};
+  c.metres_per_pixel = 0.01;
+  return c;
+}
+
 // A hall along y between side walls at x = -2.4 and 2.4 (to y = 6.5), a
 // floor joint along it at x = 0.6 (to y = 7; 1.8 m from the right wall,
 // so it competes with neither wall), and a short line across it at y = 6
@@ -308,22 +327,12 @@ TEST(EngineHypothesisFilter, AWallTheTracksSupportIsCutWhereSeenThroughNotLostWh
 // a wall: it is a floor line. The sight lines to its far part cross the
 // line across the hall, which is then seen through too.
 ClusterVerdict LineAcrossAHallWithAFloorJointBeyondIt(bool floor_lines) {
-  std::vector<Vec3> points;
-  for (double y = 0.8; y < 6.5; y += 0.35)
-    for (double z = 0.1; z < 1.9; z += 0.3) points.push_back({-2.4, y, z}), points.push_back({2.4, y, z});
-  for (double y = 0.8; y < 9.0; y += 0.3)
-    for (double x = -2.2; x <= 2.2; x += 0.2) points.push_back({x, y, 0.0});
-  auto along = [](double x, double y0, double y1) {
-    BoundaryCandidate c;
-    c.map = {{x, y0}, {x, y1}};
-    c.metres_per_pixel = 0.01;
-    return c;
-  };
+  const std::vector<Vec3> points = HallPoints(9.0);
   FilterOptions options;
   options.floor_lines = floor_lines;
   BoundaryMap map;
   HypothesisFilter filter(options);
-  DriveUpTheYAxis(map, filter, {along(-2.4, 0.5, 6.5), along(2.4, 6.5, 0.5), along(0.6, 7.0, 0.5), Candidate(6.0, -0.6, 1.0)}, points);
+  DriveUpTheYAxis(map, filter, {Along(-2.4, 0.5, 6.5), Along(2.4, 6.5, 0.5), Along(0.6, 7.0, 0.5), Candidate(6.0, -0.6, 1.0)}, points);
   for (const ClusterVerdict& v : filter.Explain())
     if (std::abs(std::abs(map.Find(v.id)->offset) - 6.0) < 0.05) return v;
   ADD_FAILURE() << "no cluster across the hall";
@@ -418,20 +427,10 @@ TEST(EngineHypothesisFilter, AWallThatWasTheSlotsPickStaysAWallBesideTheWallThat
 // the hall: the tracks never test it, a floor joint far down a corridor
 // seen past its walls. Its prior alone made it a wall.
 std::vector<double> WallsOfAHallWithALineNoTrackReaches(const FilterOptions& options) {
-  std::vector<Vec3> points;
-  for (double y = 0.8; y < 6.5; y += 0.35)
-    for (double z = 0.1; z < 1.9; z += 0.3) points.push_back({-2.4, y, z}), points.push_back({2.4, y, z});
-  for (double y = 0.8; y < 5.0; y += 0.3)
-    for (double x = -2.2; x <= 2.2; x += 0.2) points.push_back({x, y, 0.0});
-  auto along = [](double x, double y0, double y1) {
-    BoundaryCandidate c;
-    c.map = {{x, y0}, {x, y1}};
-    c.metres_per_pixel = 0.01;
-    return c;
-  };
+  const std::vector<Vec3> points = HallPoints(5.0);
   BoundaryMap map;
   HypothesisFilter filter(options);
-  DriveUpTheYAxis(map, filter, {along(-2.4, 0.5, 6.5), along(2.4, 6.5, 0.5), Candidate(8.0, -1.5, 1.5)}, points);
+  DriveUpTheYAxis(map, filter, {Along(-2.4, 0.5, 6.5), Along(2.4, 6.5, 0.5), Candidate(8.0, -1.5, 1.5)}, points);
   std::vector<double> out;
   for (const Wall& w : filter.BestPsm().walls) out.push_back(std::abs(map.Find(w.id)->offset));
   std::sort(out.begin(), out.end());
