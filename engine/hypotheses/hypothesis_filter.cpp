@@ -21,11 +21,11 @@ bool FilterOptions::IsValid(std::string* why) const {
   for (double v : {min_cluster_length, slot_offset, slot_overlap, baseboard_gap})
     if (!(v >= 0 && std::isfinite(v))) return fail("filter: lengths must be finite and >= 0");
   if (!(slot_angle > 0 && slot_angle < 1)) return fail("filter.slot_angle must be in (0, 1) rad");
-  if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior) || !std::isfinite(short_log_prior))
+  if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior) || !std::isfinite(short_log_prior) ||
+      !std::isfinite(untested_log_prior))
     return fail("filter: log priors must be finite");
   if (!(short_length >= 0 && std::isfinite(short_length))) return fail("filter.short_length must be >= 0");
   if (untested_frames < 0) return fail("filter.untested_frames must be >= 0");
-  if (!std::isfinite(untested_log_prior)) return fail("filter: log priors must be finite");
   if (!(hidden_fraction >= 0 && hidden_fraction <= 1)) return fail("filter.hidden_fraction must be in [0, 1]");
   if (!(occlusion_margin >= 0 && std::isfinite(occlusion_margin))) return fail("filter.occlusion_margin must be >= 0");
   if (!(context_radius > 0)) return fail("filter.context_radius must be > 0");
@@ -195,7 +195,7 @@ double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
 bool HypothesisFilter::Untested(int cluster) const {
   if (options_.untested_frames <= 0) return false;
   const auto it = tested_.find(cluster);
-  return it != tested_.end() && it->second.first >= options_.untested_frames && it->second.second == 0;
+  return it != tested_.end() && it->second.weighed >= options_.untested_frames && it->second.moved == 0;
 }
 
 bool HypothesisFilter::Eligible(const LineCluster& m) const {
@@ -312,10 +312,10 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
   // A merged cluster was tested where either was.
   for (const auto& [from, into] : merges)
     if (const auto it = tested_.find(from); it != tested_.end()) {
-      const auto [weighed, crossed] = it->second;
+      const Tested from_tested = it->second;
       tested_.erase(it);
-      auto& t = tested_[into];
-      t = {std::max(t.first, weighed), t.second + crossed};
+      Tested& t = tested_[into];
+      t = {std::max(t.weighed, from_tested.weighed), t.moved + from_tested.moved};
     }
   ++steps_;
   // 2. Slots from the eligible clusters, and what the others hide.
@@ -361,7 +361,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
         for (std::size_t t = 0; t < pairs.pairs.size(); ++t)
           if (rays[t])
             if (const auto hit = RaySegmentHit(camera, rays[t]->dir, extent); hit && *hit <= rays[t]->reach) crossing.push_back(t);
-        ++tested_[m->id].first;
+        ++tested_[m->id].weighed;
         if (crossing.empty()) continue;
         members.push_back(k);
         relevant.push_back(std::move(crossing));
@@ -376,7 +376,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
         const double nats = likelihood_.tempering * (with - cache.LogLikelihood(none, relevant[j]));
         const int id = slot.members[members[j]]->id;
         evidence_[id] += nats;
-        if (nats != 0) ++tested_[id].second;
+        if (nats != 0) ++tested_[id].moved;
       }
       // Beside the MAP: the pick, and each member that does not compete
       // directly with it, weighed with the MAP's other walls in place.

@@ -99,8 +99,9 @@ struct FilterOptions {
   // to be picked. Measured on 2026-12-24 (docs/engine.md).
   double short_length = 2.0;
   double short_log_prior = -5.0;
-  // A member no track has crossed in untested_frames frames of track pairs
-  // in which it was weighed has untested_log_prior added to its prior: the
+  // A member whose evidence no track has moved in untested_frames frames of
+  // track pairs in which it was weighed has untested_log_prior added to its
+  // prior: the
   // tracks that cross a wall's line (its texture below the horizon, the
   // floor seen past it) test every wall in view, so a line they never reach
   // is mostly no wall (a floor joint far down a side corridor, seen through
@@ -290,7 +291,7 @@ class HypothesisFilter {
   // another MAP wall this frame, and so may be picked (eligible, not hidden).
   bool Eligible(const LineCluster& member) const;
   bool Hidden(const LineCluster& member) const;
-  // Whether no track crossed it in untested_frames frames of track pairs.
+  // Whether no track moved its evidence in untested_frames frames of track pairs.
   bool Untested(int cluster) const;
   // The frames a cluster needs to have been seen in, for `wanted` frames
   // (pick_from_start: no more than the filter has stepped).
@@ -339,9 +340,13 @@ class HypothesisFilter {
   LikelihoodOptions likelihood_;
   std::map<int, double> evidence_;  // cluster id -> A_c
   std::map<int, double> beside_;    // cluster id -> its evidence beside its slot's MAP walls
-  // Cluster id -> frames it was weighed in with track pairs, and of those,
-  // frames some track crossed it.
-  std::map<int, std::pair<int, int>> tested_;
+  // How the tracks have tested a cluster: the frames it was weighed in with
+  // track pairs, and of those, the frames some track moved its evidence.
+  struct Tested {
+    int weighed = 0;
+    int moved = 0;
+  };
+  std::map<int, Tested> tested_;  // by cluster id
   std::vector<std::vector<int>> extras_;  // the MAP's extra walls per slot (member indices)
   std::vector<Slot> slots_;
   std::vector<int> hidden_;  // cluster ids hidden (as last tested), sorted

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "engine/core/error.h"
 #include "engine/geometry/psm_ray_caster.h"
@@ -246,21 +247,27 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
         const bool second = end == 1;
         const Vec2 outward = second ? c.direction() : Vec2(-c.direction());
         const Vec2 x = c.PointAt(e.s);
-        // Whether, from `camera`, the ray to the point `along` m past the
-        // end meets a wall nearer than the line.
-        auto hidden_at = [&](const Vec2& camera, double along) {
-          const Vec2 q = x + along * outward;
-          const Vec2 ray = q - camera;
+        // From `camera`, the ray to the point `along` m past the end: what
+        // it meets first, and how far that point is (0: no ray).
+        struct Past {
+          std::optional<MapRayHit> hit;
+          double dist = 0.0;
+        };
+        auto cast_past = [&](const Vec2& camera, double along) {
+          const Vec2 ray = x + along * outward - camera;
           const double dist = ray.norm();
-          if (dist < 1e-6) return false;
-          const auto hit = caster.Cast(camera, ray / dist, 1e-6);
-          return hit && hit->t < dist - o.behind_margin;
+          if (dist < 1e-6) return Past{};
+          return Past{caster.Cast(camera, ray / dist, 1e-6), dist};
+        };
+        // Whether that ray meets a wall nearer than the line.
+        auto hidden_at = [&](const Vec2& camera, double along) {
+          const Past past = cast_past(camera, along);
+          return past.hit && past.hit->t < past.dist - o.behind_margin;
         };
         // The farthest a nearer wall's edge hid the line from a camera that
         // saw it end, when it did so from every such camera: one that saw
         // the rays past the end go on behind it saw the wall end there.
         double carried = 0.0;
-        bool seen_behind = false;
         if (o.occluder_reach > 0)
           for (const EndSighting& s : c.EndsNear(e.s, o.end_sighting_tolerance)) {
             if (s.is_second != second || !s.at_vertical || hidden_at(s.camera, o.behind_probe)) continue;
@@ -270,7 +277,7 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
               if (const double at = o.occluder_reach * k / kSteps; hidden_at(s.camera, at)) hi = at;
               else lo = at;
             if (hi < 0) {
-              seen_behind = true;
+              carried = 0.0;
               break;
             }
             for (int k = 0; k < 12; ++k) (hidden_at(s.camera, 0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
@@ -279,7 +286,6 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
         // Never onto the wall's next piece (pieces are sorted and disjoint).
         if (second && i + 1 < d.pieces.size()) carried = std::min(carried, d.pieces[i + 1].lo.s - e.s - 1e-3);
         if (!second && i > 0) carried = std::min(carried, e.s - d.pieces[i - 1].hi.s - 1e-3);
-        if (seen_behind) carried = 0.0;
         if (carried > 0) {
           e.s += second ? carried : -carried;
           e.type = EndpointType::kIndefinite;
@@ -288,13 +294,10 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
         bool behind = false;
         for (const EndSighting& s : c.EndsNear(e.s, o.end_sighting_tolerance)) {
           if (s.is_second != second || !s.at_vertical) continue;
-          const Vec2 q = x + o.behind_probe * outward;
-          const Vec2 ray = q - s.camera;
-          const double dist = ray.norm();
-          if (dist < 1e-6) continue;
-          const auto hit = caster.Cast(s.camera, ray / dist, 1e-6);
+          const Past past = cast_past(s.camera, o.behind_probe);
+          if (past.dist == 0.0) continue;
           const double to_end = (x - s.camera).norm();
-          if (hit ? hit->t > to_end + o.behind_margin : to_end + o.behind_free <= o.range) {
+          if (past.hit ? past.hit->t > to_end + o.behind_margin : to_end + o.behind_free <= o.range) {
             behind = true;
             break;
           }
