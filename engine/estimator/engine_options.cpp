@@ -80,6 +80,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "slot_offset", o.filter.slot_offset);
   v("filter", "slot_overlap", o.filter.slot_overlap);
   v("filter", "baseboard_gap", o.filter.baseboard_gap);
+  v("filter", "borrow_baseboard", o.filter.borrow_baseboard);
   v("filter", "wall_log_prior", o.filter.wall_log_prior);
   v("filter", "foot_log_prior", o.filter.foot_log_prior);
   v("filter", "short_length", o.filter.short_length);

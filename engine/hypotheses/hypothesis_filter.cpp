@@ -395,7 +395,7 @@ void HypothesisFilter::Step(const BoundaryMap& map, const std::vector<std::pair<
       }
     }
   }
-  Report(cache);
+  Report(map, cache);
 }
 
 void HypothesisFilter::FindHidden(const BoundaryMap& map, AlternativeCache& cache) {
@@ -603,7 +603,7 @@ std::vector<Interval> HypothesisFilter::SeenThrough(const BoundaryMap& map, cons
   return out;
 }
 
-void HypothesisFilter::Report(AlternativeCache& cache) {
+void HypothesisFilter::Report(const BoundaryMap& map, AlternativeCache& cache) {
   const std::vector<int> picks = Picks();
   // A pick drawn by a better measured equivalent scores as the best member
   // it stands for: they are one hypothesis.
@@ -651,7 +651,54 @@ void HypothesisFilter::Report(AlternativeCache& cache) {
     if (static_cast<int>(hypotheses_.size()) >= options_.reported_hypotheses) break;
     hypotheses_.push_back(h);
   }
-  best_psm_ = cache.PsmOf(hypotheses_.front().walls);
+  const std::vector<int>& map_walls = hypotheses_.front().walls;
+  best_psm_ = options_.borrow_baseboard ? BuildPsm(map, map_walls, builder_, refuted_, BaseboardEvidence(map_walls)) : cache.PsmOf(map_walls);
+}
+
+BorrowedEvidence HypothesisFilter::BaseboardEvidence(const std::vector<int>& walls) const {
+  BorrowedEvidence out;
+  for (const Slot& slot : slots_)
+    for (const LineCluster* w : slot.members) {
+      if (!std::binary_search(walls.begin(), walls.end(), w->id)) continue;
+      const double w_lo = w->support.front().lo, w_hi = w->support.back().hi;
+      std::vector<Interval> borrowed;
+      for (const LineCluster* b : slot.members) {
+        const double beyond = Beyond(*w, *b);
+        if (b == w || !(beyond > 0 && beyond <= options_.baseboard_gap)) continue;
+        // Its texture: the floor behind a wall is hidden, so a line behind
+        // it along at least half of it is no floor.
+        double overlap = 0;
+        for (const Interval& in : b->support) {
+          const double lo = w->Coordinate(b->PointAt(in.lo)), hi = w->Coordinate(b->PointAt(in.hi));
+          for (const Interval& own : w->support) overlap += std::max(0.0, std::min({hi, own.hi}) - std::max({lo, own.lo}));
+        }
+        if (overlap < 0.5 * w->supported_length()) continue;
+        // What each sighting of it saw, carried along the sight lines onto
+        // w's line (a baseboard's top back-projects beyond its foot along
+        // the ray through it), past w's end away from the camera (past the
+        // near end, the foot under a seen top was below the image).
+        const Segment2 line{w->PointAt(w_lo - 1e3), w->PointAt(w_hi + 1e3)};
+        for (const Sighting& s : b->sightings) {
+          double at[2];
+          bool seen = true;
+          for (int e = 0; e < 2 && seen; ++e) {
+            const Vec2 ray = (e == 0 ? s.seen.a : s.seen.b) - s.camera;
+            const std::optional<double> t = RaySegmentHit(s.camera, ray, line);
+            seen = t && *t <= 1.0;
+            if (seen) at[e] = w->Coordinate(s.camera + *t * ray);
+          }
+          if (!seen) continue;
+          const double lo = std::min(at[0], at[1]), hi = std::max(at[0], at[1]);
+          if (w->Coordinate(s.camera) < 0.5 * (w_lo + w_hi)) {
+            if (hi > w_hi && lo <= w_hi) AddInterval(&borrowed, {w_hi, hi}, 0.0);
+          } else if (lo < w_lo && hi >= w_lo) {
+            AddInterval(&borrowed, {lo, w_lo}, 0.0);
+          }
+        }
+      }
+      if (!borrowed.empty()) out.emplace(w->id, std::move(borrowed));
+    }
+  return out;
 }
 
 std::vector<ClusterVerdict> HypothesisFilter::Explain() const {

@@ -88,6 +88,15 @@ struct FilterOptions {
   double slot_overlap = 0.3;
   // Two slot members closer than this (m): the nearer is the wall's foot.
   double baseboard_gap = 0.3;
+  // The MAP's walls take their baseboard's evidence past their far ends
+  // (BaseboardEvidence): far away a wall's foot and its baseboard's top
+  // are a pixel apart, and LSD follows one or the other, so the foot's
+  // evidence stopped short while the top's went on. Only the reported MAP:
+  // built into every hypothesis, it changed which lines won slots.
+  // Measured on 2026-12-25 (docs/engine.md), PSM / AOS: the 9,141 frames
+  // at 482, 47.1 / 89.7% off, 47.7 / 89.7% on; the 8,111 at 965, 50.6 /
+  // 89.5% -> 50.7 / 89.5%; the bench unchanged.
+  bool borrow_baseboard = true;
   // Log priors of a member being the slot's wall, against "no wall".
   double wall_log_prior = 2.0;
   double foot_log_prior = 1.0;
@@ -333,7 +342,12 @@ class HypothesisFilter {
   std::vector<Interval> SeenThrough(const BoundaryMap& map, const LineCluster& member, const std::vector<int>& walls,
                                     const std::vector<int>& floor_lines) const;
   // The MAP and its rivals, and the MAP's PSM.
-  void Report(AlternativeCache& cache);
+  void Report(const BoundaryMap& map, AlternativeCache& cache);
+  // Of `walls` (sorted cluster ids), the evidence each takes from its
+  // baseboard (BorrowedEvidence): a member of its slot lying behind it by at
+  // most baseboard_gap along at least half of it, as its sightings saw it
+  // past the wall's far end.
+  BorrowedEvidence BaseboardEvidence(const std::vector<int>& walls) const;
 
   FilterOptions options_;
   PsmBuilderOptions builder_;

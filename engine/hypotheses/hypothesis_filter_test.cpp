@@ -449,5 +449,31 @@ TEST(EngineHypothesisFilter, ALineNoTrackEverReachesIsNoWall) {
   EXPECT_NEAR(all[2], 8.0, 0.05);
 }
 
+// A hall along y (side walls at x = -2.4 and 2.4); the right wall's foot
+// was seen up to y = 6 only, the top of its baseboard (x = 2.64, 0.24 m
+// behind it, over the whole foot) up to y = 8, as at far range where LSD
+// follows the top, not the foot. The camera drives up the hall's axis. The
+// far end of the MAP's right wall, as its own evidence or with its
+// baseboard's, carried along the sight lines onto the foot's line.
+double FarEndOfAWallWhoseBaseboardWasSeenFarther(bool borrow) {
+  FilterOptions options;
+  options.borrow_baseboard = borrow;
+  BoundaryMap map;
+  HypothesisFilter filter(options);
+  DriveUpTheYAxis(map, filter, {Along(-2.4, 0.5, 6.5), Along(2.4, 6.0, 0.5), Along(2.64, 8.0, 0.6)}, HallPoints(6.0));
+  double far = 0.0;
+  for (const Wall& w : filter.BestPsm().walls)
+    for (const WallSegment& s : w.segments)
+      if (std::abs(s.first.p.x() - 2.4) < 0.05) far = std::max({far, s.first.p.y(), s.second.p.y()});
+  return far;
+}
+
+TEST(EngineHypothesisFilter, AWallTakesItsBaseboardsEvidencePastItsFarEnd) {
+  // The last camera (y = 0.55) saw the top's end at (2.64, 8) along the
+  // ray that crosses the foot's line at y = 0.55 + 7.45 * 2.4 / 2.64.
+  EXPECT_NEAR(FarEndOfAWallWhoseBaseboardWasSeenFarther(true), 0.55 + 7.45 * 2.4 / 2.64, 0.05);
+  EXPECT_NEAR(FarEndOfAWallWhoseBaseboardWasSeenFarther(false), 6.0, 0.05) << "its own evidence alone";
+}
+
 }  // namespace
 }  // namespace hallway

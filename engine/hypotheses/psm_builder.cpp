@@ -82,9 +82,11 @@ double SightedEnd(const LineCluster& c, double s, bool second, const PsmBuilderO
   return agree >= 2 && 2 * agree >= near.size() && hi - lo >= need ? median : s;
 }
 
-std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o, const Refutations& refuted) {
+std::vector<Piece> Pieces(const LineCluster& c, const PsmBuilderOptions& o, const Refutations& refuted, const BorrowedEvidence& borrowed) {
   std::vector<Interval> joined;
   for (const Interval& in : c.support) AddInterval(&joined, in, o.opening_gap);
+  if (const auto it = borrowed.find(c.id); it != borrowed.end())
+    for (const Interval& in : it->second) AddInterval(&joined, in, o.opening_gap);
   if (const auto it = refuted.find(c.id); it != refuted.end()) joined = Subtract(joined, it->second);
   std::vector<Piece> out;
   for (Interval in : joined) {
@@ -310,12 +312,13 @@ void TypeFreeEnds(std::vector<WallDraft>* drafts, const PsmBuilderOptions& o) {
 
 }  // namespace
 
-Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& o, const Refutations& refuted) {
+Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& o, const Refutations& refuted,
+             const BorrowedEvidence& borrowed) {
   std::vector<WallDraft> drafts;
   for (int id : wall_clusters) {
     const LineCluster* c = map.Find(id);
     if (!c) continue;
-    WallDraft d{c, Pieces(*c, o, refuted)};
+    WallDraft d{c, Pieces(*c, o, refuted, borrowed)};
     if (!d.pieces.empty()) drafts.push_back(std::move(d));
   }
   auto shape = [&o](std::vector<WallDraft> d) {

@@ -28,6 +28,8 @@
 // Evidence the filter found seen through (sight lines to walls beyond
 // crossed it: a floor line across an opening that continues a wall's foot)
 // is cut out of a wall, after the bridging, so an opening stays open.
+// Evidence it borrowed for a wall from another line of it (the top of its
+// baseboard, past the foot's far end) joins the wall's own before that.
 
 #include <map>
 #include <string>
@@ -121,10 +123,16 @@ struct PsmBuilderOptions {
 // are no wall, by cluster id.
 using Refutations = std::map<int, std::vector<Interval>>;
 
-// The PSM of the walls `wall_clusters` (cluster ids) of `map`, less the
-// `refuted` stretches. Wall ids are the cluster ids, so a wall keeps its id
-// from frame to frame. The result passes ValidatePsm.
+// Stretches of evidence a wall takes from other lines of it (along its
+// line, sorted, disjoint), by cluster id: past the far end of a wall's foot,
+// the top of its baseboard, where the image no longer told the two apart.
+using BorrowedEvidence = std::map<int, std::vector<Interval>>;
+
+// The PSM of the walls `wall_clusters` (cluster ids) of `map`, with the
+// `borrowed` stretches, less the `refuted` ones. Wall ids are the cluster
+// ids, so a wall keeps its id from frame to frame. The result passes
+// ValidatePsm.
 Psm BuildPsm(const BoundaryMap& map, const std::vector<int>& wall_clusters, const PsmBuilderOptions& options = {},
-             const Refutations& refuted = {});
+             const Refutations& refuted = {}, const BorrowedEvidence& borrowed = {});
 
 }  // namespace hallway

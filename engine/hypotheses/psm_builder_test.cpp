@@ -37,6 +37,23 @@ double FarEnd(const std::vector<FrameBoundaries>& frames) {
   return std::max(s.first.p.x(), s.second.p.x());
 }
 
+TEST(EnginePsmBuilder, BorrowedEvidenceJoinsTheWallsOwnBeforeItIsBuilt) {
+  BoundaryMap map;
+  map.Add(0, Sighting(2.0, {0, 0}, false));
+  const int id = map.clusters().front().id;
+  const BorrowedEvidence borrowed = {{id, {{2.0, 2.9}}}};
+  const Psm psm = BuildPsm(map, {id}, {}, {}, borrowed);
+  ASSERT_EQ(psm.walls.size(), 1u);
+  ASSERT_EQ(psm.walls.front().segments.size(), 1u);
+  const WallSegment& s = psm.walls.front().segments.front();
+  EXPECT_NEAR(std::max(s.first.p.x(), s.second.p.x()), 2.9, 1e-9) << "the borrowed stretch carries the end on";
+  EXPECT_NEAR(std::min(s.first.p.x(), s.second.p.x()), 0.0, 1e-9);
+  const Psm other = BuildPsm(map, {id}, {}, {}, {{id + 1, {{2.0, 2.9}}}});
+  ASSERT_EQ(other.walls.size(), 1u);
+  const WallSegment& o = other.walls.front().segments.front();
+  EXPECT_NEAR(std::max(o.first.p.x(), o.second.p.x()), 2.0, 1e-9) << "another cluster's stretch is not this wall's";
+}
+
 TEST(EnginePsmBuilder, AWallEndsWhereItsVerticalEdgeWasSeenFromSeveralBearings) {
   // The union of the evidence reaches 3 m (one far, imprecise sighting);
   // three cameras saw the evidence end at 2.6 m under a vertical edge.
