@@ -96,6 +96,30 @@ install_packages() {
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+# check_disk NEED_MB DIR...: stops, saying what to do, when the file system
+# of the build folders has less free space than NEED_MB less what those
+# folders already hold (a full disk otherwise stops the build midway with
+# "No space left on device"). Measured from a clean clone on 2026-12-25:
+# build 651 MB, build-asan 882 MB. HALLWAY_SKIP_DISK_CHECK=1 skips it.
+check_disk() {
+  local need_mb="$1"; shift
+  [ "${HALLWAY_SKIP_DISK_CHECK:-0}" = 1 ] && return 0
+  local held_kb=0 d probe="$1"
+  for d in "$@"; do
+    [ -d "$d" ] && held_kb=$((held_kb + $(du -sk "$d" | awk '{ print $1 }')))
+  done
+  while [ ! -d "$probe" ]; do probe="$(dirname "$probe")"; done
+  local free_kb
+  free_kb="$(df -Pk "$probe" | awk 'NR == 2 { print $4 }')"
+  local want_kb=$((need_mb * 1024 - held_kb))
+  if [ "$want_kb" -gt 0 ] && [ "$free_kb" -lt "$want_kb" ]; then
+    log "only $((free_kb / 1024)) MB free on the file system of $probe; this needs about $((want_kb / 1024)) MB more"
+    log "(the build folders $* take about $need_mb MB in all): free some space, or set BUILD_DIR / ASAN_BUILD_DIR"
+    log "to folders on a larger disk (HALLWAY_SKIP_DISK_CHECK=1 skips this check)"
+    exit 3
+  fi
+}
+
 configure_and_build() {  # dir, extra cmake args..., then targets after --
   local dir="$1"; shift
   local args=() targets=()
@@ -168,11 +192,13 @@ cmd="${1:-}"
 case "$cmd" in
   main)
     install_packages
+    check_disk 1024 "$build_dir"
     configure_and_build "$build_dir" -- hallway
     "$build_dir/tools/hallway" demo
     ;;
   test)
     step packages install_packages
+    check_disk 2048 "$build_dir" "$asan_dir"
     step build configure_and_build "$build_dir"
     step tests run_default_tests
     # HALLWAY_SKIP_FUZZ=1 leaves the fuzz targets out (their 11 sources and
@@ -188,6 +214,7 @@ case "$cmd" in
     ;;
   fuzz)
     install_packages
+    check_disk 1024 "$asan_dir"
     build_sanitized "${fuzz_targets[@]}"
     # One target at a time: each gets a whole core for its minutes (run in
     # parallel, they shared the cores and reported a fraction of the executions).
@@ -195,11 +222,13 @@ case "$cmd" in
     ;;
   slow)
     install_packages
+    check_disk 1024 "$build_dir"
     configure_and_build "$build_dir"
     ctest --test-dir "$build_dir" -L '^slow-' --output-on-failure -j "$jobs" --timeout 1800
     ;;
   build)
     install_packages
+    check_disk 1024 "$build_dir"
     configure_and_build "$build_dir"
     ;;
   *)
