@@ -670,7 +670,7 @@ BorrowedEvidence HypothesisFilter::BaseboardEvidence(const std::vector<int>& wal
         double overlap = 0;
         for (const Interval& in : b->support) {
           const double lo = w->Coordinate(b->PointAt(in.lo)), hi = w->Coordinate(b->PointAt(in.hi));
-          for (const Interval& own : w->support) overlap += std::max(0.0, std::min({hi, own.hi}) - std::max({lo, own.lo}));
+          for (const Interval& own : w->support) overlap += std::max(0.0, std::min(hi, own.hi) - std::max(lo, own.lo));
         }
         if (overlap < 0.5 * w->supported_length()) continue;
         // What each sighting of it saw, carried along the sight lines onto
