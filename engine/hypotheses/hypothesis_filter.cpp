@@ -651,8 +651,11 @@ void HypothesisFilter::Report(const BoundaryMap& map, AlternativeCache& cache) {
     if (static_cast<int>(hypotheses_.size()) >= options_.reported_hypotheses) break;
     hypotheses_.push_back(h);
   }
+  // The cache holds the MAP's PSM as the hypotheses were weighed; it is
+  // built again only where a wall borrows its baseboard's evidence.
   const std::vector<int>& map_walls = hypotheses_.front().walls;
-  best_psm_ = options_.borrow_baseboard ? BuildPsm(map, map_walls, builder_, refuted_, BaseboardEvidence(map_walls)) : cache.PsmOf(map_walls);
+  const BorrowedEvidence borrowed = options_.borrow_baseboard ? BaseboardEvidence(map_walls) : BorrowedEvidence{};
+  best_psm_ = borrowed.empty() ? cache.PsmOf(map_walls) : BuildPsm(map, map_walls, builder_, refuted_, borrowed);
 }
 
 BorrowedEvidence HypothesisFilter::BaseboardEvidence(const std::vector<int>& walls) const {
@@ -662,9 +665,21 @@ BorrowedEvidence HypothesisFilter::BaseboardEvidence(const std::vector<int>& wal
       if (!std::binary_search(walls.begin(), walls.end(), w->id)) continue;
       const double w_lo = w->support.front().lo, w_hi = w->support.back().hi;
       std::vector<Interval> borrowed;
+      // Where the sight line from `camera` to `p` crosses w's line before
+      // reaching p, as a coordinate along w.
+      auto onto_w = [&](const Vec2& camera, const Vec2& p) -> std::optional<double> {
+        const Vec2 ray = p - camera;
+        if (ray.squaredNorm() < 1e-12) return std::nullopt;
+        const std::optional<Vec2> q = Intersect(Line2::Through(camera, p), w->line());
+        if (!q) return std::nullopt;
+        const double t = (*q - camera).dot(ray) / ray.squaredNorm();
+        if (!(t >= 0 && t <= 1.0)) return std::nullopt;
+        return w->Coordinate(*q);
+      };
       for (const LineCluster* b : slot.members) {
+        if (b == w) continue;
         const double beyond = Beyond(*w, *b);
-        if (b == w || !(beyond > 0 && beyond <= options_.baseboard_gap)) continue;
+        if (!(beyond > 0 && beyond <= options_.baseboard_gap)) continue;
         // Its texture: the floor behind a wall is hidden, so a line behind
         // it along at least half of it is no floor.
         double overlap = 0;
@@ -677,18 +692,10 @@ BorrowedEvidence HypothesisFilter::BaseboardEvidence(const std::vector<int>& wal
         // w's line (a baseboard's top back-projects beyond its foot along
         // the ray through it), past w's end away from the camera (past the
         // near end, the foot under a seen top was below the image).
-        const Segment2 line{w->PointAt(w_lo - 1e3), w->PointAt(w_hi + 1e3)};
         for (const Sighting& s : b->sightings) {
-          double at[2];
-          bool seen = true;
-          for (int e = 0; e < 2 && seen; ++e) {
-            const Vec2 ray = (e == 0 ? s.seen.a : s.seen.b) - s.camera;
-            const std::optional<double> t = RaySegmentHit(s.camera, ray, line);
-            seen = t && *t <= 1.0;
-            if (seen) at[e] = w->Coordinate(s.camera + *t * ray);
-          }
-          if (!seen) continue;
-          const double lo = std::min(at[0], at[1]), hi = std::max(at[0], at[1]);
+          const std::optional<double> at_a = onto_w(s.camera, s.seen.a), at_b = onto_w(s.camera, s.seen.b);
+          if (!at_a || !at_b) continue;
+          const double lo = std::min(*at_a, *at_b), hi = std::max(*at_a, *at_b);
           if (w->Coordinate(s.camera) < 0.5 * (w_lo + w_hi)) {
             if (hi > w_hi && lo <= w_hi) AddInterval(&borrowed, {w_hi, hi}, 0.0);
           } else if (lo < w_lo && hi >= w_lo) {
