@@ -42,6 +42,9 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("boundary", "min_map_length", o.boundary.min_map_length);
   v("boundary", "border_margin_px", o.boundary.border_margin_px);
   v("boundary", "extend_to_lower_edge", o.boundary.extend_to_lower_edge);
+  v("boundary", "side_near_px", o.boundary.side_near_px);
+  v("boundary", "side_far_px", o.boundary.side_far_px);
+  v("boundary", "alike_contrast", o.boundary.alike_contrast);
   v("boundary_map", "association_angle", o.boundary_map.association_angle);
   v("boundary_map", "association_offset", o.boundary_map.association_offset);
   v("boundary_map", "association_px", o.boundary_map.association_px);
@@ -87,6 +90,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "short_log_prior", o.filter.short_log_prior);
   v("filter", "untested_frames", o.filter.untested_frames);
   v("filter", "untested_log_prior", o.filter.untested_log_prior);
+  v("filter", "alike_log_prior", o.filter.alike_log_prior);
   v("filter", "hidden_fraction", o.filter.hidden_fraction);
   v("filter", "occlusion_margin", o.filter.occlusion_margin);
   v("filter", "seen_through_sightings", o.filter.seen_through_sightings);

@@ -149,6 +149,7 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   c.sightings.push_back({camera, cand.map});
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
+  if (cand.sides_alike) ++c.alike_observations;
   if (c.last_frame != frame) {
     ++c.frames;
     c.last_frame = frame;
@@ -291,6 +292,7 @@ std::vector<std::pair<int, int>> BoundaryMap::MergeClusters() {
       while (a.sightings.size() > LineCluster::kSightings) a.sightings.erase(a.sightings.begin());
       Refit(a);
       a.observations += b.observations;
+      a.alike_observations += b.alike_observations;
       a.frames = std::max(a.frames, b.frames);
       a.first_frame = std::min(a.first_frame, b.first_frame);
       a.last_frame = std::max(a.last_frame, b.last_frame);

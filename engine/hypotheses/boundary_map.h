@@ -109,6 +109,7 @@ struct LineCluster {
   std::vector<Sighting> sightings;  // the latest kSightings, oldest first
   static constexpr std::size_t kSightings = 12;
   int observations = 0;  // candidates merged in
+  int alike_observations = 0;  // of them, with both sides alike in the image (BoundaryCandidate::sides_alike)
   int frames = 0;        // distinct frames that saw it
   int first_frame = 0;
   int last_frame = -1;

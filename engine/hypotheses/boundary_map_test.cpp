@@ -36,6 +36,20 @@ TEST(EngineBoundaryMap, PiecesOfOneLineSeenInTwoFramesAreOneCluster) {
   EXPECT_NEAR(c.Distance({0, 0}), 1.0, 0.02) << "free space (the camera's side) is on the positive side";
 }
 
+// A cluster counts the candidates it took whose two sides looked alike in
+// the image, beside all it took.
+TEST(EngineBoundaryMap, AClusterCountsItsSightingsWithBothSidesAlike) {
+  BoundaryMap map;
+  BoundaryCandidate alike = Candidate({0, 1}, {2, 1});
+  alike.sides_alike = true;
+  map.Add(0, Frame({alike}));
+  map.Add(1, Frame({alike}));
+  map.Add(2, Frame({Candidate({0, 1}, {2, 1})}));
+  ASSERT_EQ(map.clusters().size(), 1u);
+  EXPECT_EQ(map.clusters().front().observations, 3);
+  EXPECT_EQ(map.clusters().front().alike_observations, 2);
+}
+
 TEST(EngineBoundaryMap, ALinesEndErrorShrinksWithItsDepthErrorAndItsSightings) {
   // 2 m seen at 1 cm a pixel row weighs 2 / 0.01^2: the fit's offset error
   // is 1 / sqrt(20000), doubled at the ends.

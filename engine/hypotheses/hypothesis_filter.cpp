@@ -22,7 +22,7 @@ bool FilterOptions::IsValid(std::string* why) const {
     if (!(v >= 0 && std::isfinite(v))) return fail("filter: lengths must be finite and >= 0");
   if (!(slot_angle > 0 && slot_angle < 1)) return fail("filter.slot_angle must be in (0, 1) rad");
   if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior) || !std::isfinite(short_log_prior) ||
-      !std::isfinite(untested_log_prior))
+      !std::isfinite(untested_log_prior) || !std::isfinite(alike_log_prior))
     return fail("filter: log priors must be finite");
   if (!(short_length >= 0 && std::isfinite(short_length))) return fail("filter.short_length must be >= 0");
   if (untested_frames < 0) return fail("filter.untested_frames must be >= 0");
@@ -189,7 +189,8 @@ double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
   const LineCluster& m = *slot.members[member];
   const bool is_short = m.supported_length() < options_.short_length;
   return options_.wall_log_prior + (is_short ? options_.short_log_prior : 0.0) + (Untested(m.id) ? options_.untested_log_prior : 0.0) +
-         (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0);
+         (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0) +
+         (2 * m.alike_observations > m.observations ? options_.alike_log_prior : 0.0);
 }
 
 bool HypothesisFilter::Untested(int cluster) const {

@@ -39,7 +39,8 @@
 // The prior of a member: wall_log_prior (boundary evidence is evidence of a
 // wall), plus short_log_prior when its evidence is short, plus
 // untested_log_prior when the tracks have never tested it, plus
-// foot_log_prior for the member the geometry prefers (the farther
+// alike_log_prior when most of its sightings had the same surface on both
+// sides in the image, plus foot_log_prior for the member the geometry prefers (the farther
 // line, which bounds the free space, unless the two are closer than
 // baseboard_gap, where the nearer is the foot and the farther the top of
 // the baseboard). "No wall" has prior 0.
@@ -123,6 +124,15 @@ struct FilterOptions {
   // 47.6 / 88.6% at 5.
   int untested_frames = 5;
   double untested_log_prior = -4.0;
+  // A member most of whose sightings had both sides alike in the image
+  // (a line on one surface: a floor joint, the floor seen on across an
+  // opening; engine/vision/side_contrast.h) has alike_log_prior added to
+  // its prior. It can tell a floor line from a wall's foot in the first
+  // frames, before any track has moved. Measured on 2026-12-25
+  // (docs/engine.md), PSM / AOS over the 9,141 frames at 482: 47.7 / 89.7%
+  // without, 47.9 / 90.8% at -4, 47.7 / 90.9% at -6; the 8,111 at 965
+  // 50.7 / 89.5% -> 51.3 / 90.3% at -4.
+  double alike_log_prior = -4.0;
   // A member is hidden when more than this fraction of its sightings lie
   // behind another MAP wall by more than occlusion_margin (m).
   double hidden_fraction = 0.5;

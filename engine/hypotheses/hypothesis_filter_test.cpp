@@ -88,6 +88,20 @@ TEST(EngineHypothesisFilter, AShortLineNeedsTheTracksToBeAWallALongOneDoesNot) {
   EXPECT_TRUE(wall.picked);
 }
 
+// A line most of whose sightings had the same surface on both sides in the
+// image (a floor joint) has alike_log_prior added: without tracks it is no
+// wall, where the same line with a wall above it is one.
+TEST(EngineHypothesisFilter, ALineSeenWithTheFloorOnBothSidesNeedsTheTracksToBeAWall) {
+  BoundaryCandidate joint = Candidate(1.0, 0, 3.0);
+  joint.sides_alike = true;
+  const ClusterVerdict line = VerdictOn(1.0, {joint}, 8);
+  const ClusterVerdict wall = VerdictOn(1.0, {Candidate(1.0, 0, 3.0)}, 8);
+  EXPECT_NEAR(line.prior - wall.prior, FilterOptions{}.alike_log_prior, 1e-12);
+  EXPECT_LT(line.prior, 0.0);
+  EXPECT_FALSE(line.picked);
+  EXPECT_TRUE(wall.picked);
+}
+
 TEST(EngineHypothesisFilter, ALineSeenPastTheEndOfANearerWallStaysAWall) {
   // The nearer wall covers only x in [2, 3]: the rays to the far line pass it.
   const ClusterVerdict far = VerdictOn(3.0, {Candidate(1.0, 2, 3), Candidate(3.0, -1, 1)}, 8);

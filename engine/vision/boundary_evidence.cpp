@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "engine/geometry/back_projection.h"
+#include "engine/vision/side_contrast.h"
 
 namespace hallway {
 
@@ -17,6 +18,9 @@ bool BoundaryOptions::IsValid(std::string* why) const {
   if (!(max_range > 0 && std::isfinite(max_range))) return fail("boundary.max_range must be > 0");
   if (!(min_map_length > 0 && std::isfinite(min_map_length))) return fail("boundary.min_map_length must be > 0");
   if (!(border_margin_px >= 0 && std::isfinite(border_margin_px))) return fail("boundary.border_margin_px must be >= 0");
+  if (!(side_near_px >= 0 && side_far_px >= side_near_px && std::isfinite(side_far_px)))
+    return fail("boundary.side_near_px and side_far_px must satisfy 0 <= side_near_px <= side_far_px");
+  if (!(alike_contrast >= 0 && std::isfinite(alike_contrast))) return fail("boundary.alike_contrast must be >= 0");
   return true;
 }
 
@@ -111,6 +115,16 @@ FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, con
     out.candidates.push_back(cand);
   }
   return out;
+}
+
+void MarkAlikeSides(const cv::Mat& gray, const PinholeIntrinsics& K, const BoundaryOptions& o, FrameBoundaries& boundaries) {
+  if (o.alike_contrast <= 0) return;
+  const double scale = K.width / 965.0;
+  const SideStrips strips{o.side_near_px * scale, o.side_far_px * scale};
+  for (BoundaryCandidate& c : boundaries.candidates) {
+    const std::optional<double> contrast = SideContrast(gray, c.image, strips);
+    c.sides_alike = contrast && *contrast < o.alike_contrast;
+  }
 }
 
 }  // namespace hallway

@@ -19,7 +19,8 @@
 //
 // Segments above the horizon (ceiling lines, tops of doors) are not part of
 // the PSM and are left out; floor-tile grout and baseboard tops pass as
-// candidates and are told apart later, by the hypotheses and their tracks.
+// candidates and are told apart later, by the hypotheses and their tracks,
+// helped for grout by MarkAlikeSides (a line with the floor on both sides).
 
 #include <string>
 #include <vector>
@@ -56,6 +57,17 @@ struct BoundaryOptions {
   // are not extended: a corner's end within the margin of a side border
   // would be carried past the corner (measured, docs/engine.md).
   bool extend_to_lower_edge = true;
+  // A candidate whose two sides in the image look alike, with a contrast
+  // (engine/vision/side_contrast.h) under alike_contrast over strips from
+  // side_near_px to side_far_px off it (pixels at 965 wide), lies on one
+  // surface (a floor joint): its sides_alike is set, and the filter weighs
+  // a line mostly seen so as less likely a wall (filter.alike_log_prior).
+  // 0 turns it off. Measured on 2026-12-25 (docs/engine.md): thresholds
+  // 0.5 / 1.0 / 2.0 gave PSM / AOS 47.8 / 90.6, 47.9 / 90.8, 47.8 / 90.7%
+  // over the 9,141 frames at 482 (47.7 / 89.7% off).
+  double side_near_px = 4.0;
+  double side_far_px = 8.0;
+  double alike_contrast = 1.0;
   bool IsValid(std::string* why) const;
 };
 
@@ -67,6 +79,7 @@ struct BoundaryCandidate {
   // How far (m) its farther end moves on the map per pixel of image error:
   // range^2 / (fy * camera height), the depth resolution of a row there.
   double metres_per_pixel = 0.0;
+  bool sides_alike = false;  // set by MarkAlikeSides
 };
 
 struct VerticalEdge {
@@ -83,5 +96,9 @@ struct FrameBoundaries {
 
 FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, const PinholeIntrinsics& K, const Isometry3& T_world_camera,
                                   const BoundaryOptions& options = {});
+
+// Sets sides_alike on each candidate of `boundaries` whose two sides look
+// alike in `gray` (the CV_8UC1 frame the segments were found in, of K's size).
+void MarkAlikeSides(const cv::Mat& gray, const PinholeIntrinsics& K, const BoundaryOptions& options, FrameBoundaries& boundaries);
 
 }  // namespace hallway

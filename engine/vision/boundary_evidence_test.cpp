@@ -4,6 +4,8 @@
 
 #include "engine/geometry/pose2.h"
 
+#include <opencv2/core.hpp>
+
 namespace hallway {
 namespace {
 
@@ -75,5 +77,31 @@ TEST(EngineBoundaryEvidence, EndsSeenInsideOrCutByASideBorderStayWhereLsdEndedTh
   EXPECT_NEAR(low_end.y(), v.K.height - 10.0, 1e-6);
 }
 
+// A candidate whose two sides look alike in the frame (a floor line) is
+// marked; the foot of the wall, floor below and wall above, is not; and
+// alike_contrast 0 marks none.
+TEST(EngineBoundaryEvidence, ACandidateWithTheFloorOnBothSidesIsMarkedAlike) {
+  const View v;
+  // The wall's foot 4 m ahead, a floor joint 3 m ahead, both across the view.
+  const double foot_row = v.Pixel({4.0, 0.0}).y();
+  cv::Mat gray(v.K.height, v.K.width, CV_8UC1);
+  cv::RNG rng(3);
+  for (int r = 0; r < gray.rows; ++r)
+    for (int c = 0; c < gray.cols; ++c)
+      gray.at<unsigned char>(r, c) = cv::saturate_cast<unsigned char>((r < foot_row ? 170.0 : 110.0) + rng.gaussian(5.0));
+  const ImageSegment foot{v.Pixel({4.0, 1.0}), v.Pixel({4.0, -1.0})};
+  const ImageSegment joint{v.Pixel({3.0, 0.8}), v.Pixel({3.0, -0.8})};
+  FrameBoundaries b = ExtractBoundaries({foot, joint}, v.K, v.T_world_camera);
+  ASSERT_EQ(b.candidates.size(), 2u);
+  MarkAlikeSides(gray, v.K, BoundaryOptions{}, b);
+  for (const BoundaryCandidate& c : b.candidates) EXPECT_EQ(c.sides_alike, c.range < 3.5) << "candidate at " << c.range << " m";
+  BoundaryOptions off;
+  off.alike_contrast = 0.0;
+  FrameBoundaries none = ExtractBoundaries({foot, joint}, v.K, v.T_world_camera);
+  MarkAlikeSides(gray, v.K, off, none);
+  for (const BoundaryCandidate& c : none.candidates) EXPECT_FALSE(c.sides_alike);
+}
+
 }  // namespace
 }  // namespace hallway
+
