@@ -45,6 +45,8 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("boundary", "side_near_px", o.boundary.side_near_px);
   v("boundary", "side_far_px", o.boundary.side_far_px);
   v("boundary", "alike_contrast", o.boundary.alike_contrast);
+  v("boundary", "band_height", o.boundary.band_height);
+  v("boundary", "band_turn", o.boundary.band_turn);
   v("boundary_map", "association_angle", o.boundary_map.association_angle);
   v("boundary_map", "association_offset", o.boundary_map.association_offset);
   v("boundary_map", "association_px", o.boundary_map.association_px);
@@ -91,6 +93,7 @@ void ForEachNumber(Options& o, Visit&& v) {
   v("filter", "untested_frames", o.filter.untested_frames);
   v("filter", "untested_log_prior", o.filter.untested_log_prior);
   v("filter", "alike_log_prior", o.filter.alike_log_prior);
+  v("filter", "band_top_log_prior", o.filter.band_top_log_prior);
   v("filter", "hidden_fraction", o.filter.hidden_fraction);
   v("filter", "occlusion_margin", o.filter.occlusion_margin);
   v("filter", "seen_through_sightings", o.filter.seen_through_sightings);

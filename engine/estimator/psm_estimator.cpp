@@ -106,7 +106,7 @@ Estimate PsmEstimator::Step(const EngineFrame& frame) {
   e.times.lines_ms = clock.Lap();
   // 2. Boundary evidence, merged into the map.
   FrameBoundaries boundaries = ExtractBoundaries(segments, K, frame.T_world_camera, options_.boundary);
-  MarkAlikeSides(gray, K, options_.boundary, boundaries);
+  MarkSurfaces(gray, K, options_.boundary, boundaries);
   const auto merges = map_.Add(frame.index, boundaries, K.width / 965.0);
   e.boundary_candidates = static_cast<int>(boundaries.candidates.size());
   e.clusters = static_cast<int>(map_.clusters().size());

@@ -150,6 +150,7 @@ void BoundaryMap::AddToCluster(LineCluster& c, const BoundaryCandidate& cand, co
   if (c.sightings.size() > LineCluster::kSightings) c.sightings.erase(c.sightings.begin());
   ++c.observations;
   if (cand.sides_alike) ++c.alike_observations;
+  if (cand.band_top) ++c.band_top_observations;
   if (c.last_frame != frame) {
     ++c.frames;
     c.last_frame = frame;
@@ -293,6 +294,7 @@ std::vector<std::pair<int, int>> BoundaryMap::MergeClusters() {
       Refit(a);
       a.observations += b.observations;
       a.alike_observations += b.alike_observations;
+      a.band_top_observations += b.band_top_observations;
       a.frames = std::max(a.frames, b.frames);
       a.first_frame = std::min(a.first_frame, b.first_frame);
       a.last_frame = std::max(a.last_frame, b.last_frame);

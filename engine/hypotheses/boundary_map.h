@@ -110,6 +110,7 @@ struct LineCluster {
   static constexpr std::size_t kSightings = 12;
   int observations = 0;  // candidates merged in
   int alike_observations = 0;  // of them, with both sides alike in the image (BoundaryCandidate::sides_alike)
+  int band_top_observations = 0;  // of them, seen as the top of a band (BoundaryCandidate::band_top)
   int frames = 0;        // distinct frames that saw it
   int first_frame = 0;
   int last_frame = -1;

@@ -37,17 +37,21 @@ TEST(EngineBoundaryMap, PiecesOfOneLineSeenInTwoFramesAreOneCluster) {
 }
 
 // A cluster counts the candidates it took whose two sides looked alike in
-// the image, beside all it took.
-TEST(EngineBoundaryMap, AClusterCountsItsSightingsWithBothSidesAlike) {
+// the image, and those seen as a band's top, beside all it took.
+TEST(EngineBoundaryMap, AClusterCountsItsSightingsWithBothSidesAlikeAndAsABandsTop) {
   BoundaryMap map;
   BoundaryCandidate alike = Candidate({0, 1}, {2, 1});
   alike.sides_alike = true;
+  BoundaryCandidate top = Candidate({0, 1}, {2, 1});
+  top.band_top = true;
   map.Add(0, Frame({alike}));
   map.Add(1, Frame({alike}));
   map.Add(2, Frame({Candidate({0, 1}, {2, 1})}));
+  map.Add(3, Frame({top}));
   ASSERT_EQ(map.clusters().size(), 1u);
-  EXPECT_EQ(map.clusters().front().observations, 3);
+  EXPECT_EQ(map.clusters().front().observations, 4);
   EXPECT_EQ(map.clusters().front().alike_observations, 2);
+  EXPECT_EQ(map.clusters().front().band_top_observations, 1);
 }
 
 TEST(EngineBoundaryMap, ALinesEndErrorShrinksWithItsDepthErrorAndItsSightings) {

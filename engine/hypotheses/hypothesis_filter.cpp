@@ -1,6 +1,7 @@
 #include "engine/hypotheses/hypothesis_filter.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -22,7 +23,7 @@ bool FilterOptions::IsValid(std::string* why) const {
     if (!(v >= 0 && std::isfinite(v))) return fail("filter: lengths must be finite and >= 0");
   if (!(slot_angle > 0 && slot_angle < 1)) return fail("filter.slot_angle must be in (0, 1) rad");
   if (!std::isfinite(wall_log_prior) || !std::isfinite(foot_log_prior) || !std::isfinite(short_log_prior) ||
-      !std::isfinite(untested_log_prior) || !std::isfinite(alike_log_prior))
+      !std::isfinite(untested_log_prior) || !std::isfinite(alike_log_prior) || !std::isfinite(band_top_log_prior))
     return fail("filter: log priors must be finite");
   if (!(short_length >= 0 && std::isfinite(short_length))) return fail("filter.short_length must be >= 0");
   if (untested_frames < 0) return fail("filter.untested_frames must be >= 0");
@@ -190,7 +191,11 @@ double HypothesisFilter::Prior(const Slot& slot, std::size_t member) const {
   const bool is_short = m.supported_length() < options_.short_length;
   return options_.wall_log_prior + (is_short ? options_.short_log_prior : 0.0) + (Untested(m.id) ? options_.untested_log_prior : 0.0) +
          (static_cast<int>(member) == slot.preferred ? options_.foot_log_prior : 0.0) +
-         (2 * m.alike_observations > m.observations ? options_.alike_log_prior : 0.0);
+         (2 * m.alike_observations > m.observations ? options_.alike_log_prior : 0.0) + BandTopPrior(m);
+}
+
+double HypothesisFilter::BandTopPrior(const LineCluster& m) const {
+  return 2 * m.band_top_observations > m.observations ? options_.band_top_log_prior : 0.0;
 }
 
 bool HypothesisFilter::Untested(int cluster) const {
@@ -213,13 +218,16 @@ bool HypothesisFilter::Pickable(const LineCluster& m) const { return Eligible(m)
 double HypothesisFilter::Score(const Slot& s, std::size_t member) const { return Prior(s, member) + Evidence(s.members[member]->id); }
 
 HypothesisFilter::SlotChoice HypothesisFilter::BestMember(const Slot& s) const {
-  SlotChoice c;  // "no wall"
+  SlotChoice best{-1, -std::numeric_limits<double>::infinity()};
+  double wall = 0.0;  // "no wall"
   for (std::size_t k = 0; k < s.members.size(); ++k) {
     if (!Pickable(*s.members[k])) continue;
     const double score = Score(s, k);
-    if (score > c.score) c.score = score, c.best = static_cast<int>(k);
+    wall = std::max(wall, score - BandTopPrior(*s.members[k]));
+    if (score > best.score) best = {static_cast<int>(k), score};
   }
-  return c;
+  if (!(wall > 0.0)) return {};
+  return best;
 }
 
 bool HypothesisFilter::Equivalent(const Slot& s, const SlotChoice& choice, std::size_t member) const {

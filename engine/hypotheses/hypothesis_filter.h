@@ -40,7 +40,8 @@
 // wall), plus short_log_prior when its evidence is short, plus
 // untested_log_prior when the tracks have never tested it, plus
 // alike_log_prior when most of its sightings had the same surface on both
-// sides in the image, plus foot_log_prior for the member the geometry prefers (the farther
+// sides in the image, plus band_top_log_prior (against the other members
+// only) when most were the top of a band, plus foot_log_prior for the member the geometry prefers (the farther
 // line, which bounds the free space, unless the two are closer than
 // baseboard_gap, where the nearer is the foot and the farther the top of
 // the baseboard). "No wall" has prior 0.
@@ -133,6 +134,15 @@ struct FilterOptions {
   // without, 47.9 / 90.8% at -4, 47.7 / 90.9% at -6; the 8,111 at 965
   // 50.7 / 89.5% -> 51.3 / 90.3% at -4.
   double alike_log_prior = -4.0;
+  // A member most of whose sightings were the top of a band standing on
+  // another line just below it in the image (a baseboard's top edge, which
+  // at range back-projects far behind its foot; BoundaryCandidate::band_top)
+  // has band_top_log_prior added to its prior against the slot's other
+  // members, not against "no wall" (BestMember). Measured on 2026-12-25
+  // (docs/engine.md), PSM / AOS over the 9,141 frames at 482: 47.9 / 90.8%
+  // without, 48.8 / 90.8% at -8, 49.3 / 90.9% at -40; the 8,111 at 965
+  // 51.3 / 90.3% -> 52.7 / 90.4% at -40.
+  double band_top_log_prior = -40.0;
   // A member is hidden when more than this fraction of its sightings lie
   // behind another MAP wall by more than occlusion_margin (m).
   double hidden_fraction = 0.5;
@@ -326,7 +336,11 @@ class HypothesisFilter {
     int best = -1;
     double score = 0.0;
   };
+  // The slot has a wall when a pickable member scores above "no wall"
+  // without its band_top_log_prior (a band's top is evidence of the wall
+  // it stands on); the best by its full score is picked.
   SlotChoice BestMember(const Slot& s) const;
+  double BandTopPrior(const LineCluster& m) const;
   // Whether a member other than the choice's best lies on its line within
   // their summed errors and scores within equivalent_margin of it
   // (equivalent_sigmas): one hypothesis with it.

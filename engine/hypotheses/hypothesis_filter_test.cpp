@@ -102,6 +102,23 @@ TEST(EngineHypothesisFilter, ALineSeenWithTheFloorOnBothSidesNeedsTheTracksToBeA
   EXPECT_TRUE(wall.picked);
 }
 
+// Of a wall's foot and the top of its baseboard, seen 0.8 m behind it on
+// the map (as a far wall's are), the farther line is the preferred member
+// and the pick, unless it was seen as the top of a band standing on the
+// foot: then the foot is. A band's top with no other line in its slot is
+// still a wall (it is evidence of the wall it stands on).
+TEST(EngineHypothesisFilter, TheTopOfABandStandingOnAWallsFootIsNotPickedOverTheFoot) {
+  const BoundaryCandidate foot = Candidate(3.0, -1.5, 1.5);
+  BoundaryCandidate top = Candidate(3.8, -1.5, 1.5);
+  EXPECT_TRUE(VerdictOn(3.8, {foot, top}, 8).picked) << "the farther line, without the band";
+  top.band_top = true;
+  const ClusterVerdict top_verdict = VerdictOn(3.8, {foot, top}, 8);
+  EXPECT_FALSE(top_verdict.picked);
+  EXPECT_NEAR(top_verdict.prior - VerdictOn(3.8, {foot, Candidate(3.8, -1.5, 1.5)}, 8).prior, FilterOptions{}.band_top_log_prior, 1e-12);
+  EXPECT_TRUE(VerdictOn(3.0, {foot, top}, 8).picked);
+  EXPECT_TRUE(VerdictOn(3.8, {top}, 8).picked) << "alone in its slot";
+}
+
 TEST(EngineHypothesisFilter, ALineSeenPastTheEndOfANearerWallStaysAWall) {
   // The nearer wall covers only x in [2, 3]: the rays to the far line pass it.
   const ClusterVerdict far = VerdictOn(3.0, {Candidate(1.0, 2, 3), Candidate(3.0, -1, 1)}, 8);

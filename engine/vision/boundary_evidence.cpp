@@ -21,6 +21,8 @@ bool BoundaryOptions::IsValid(std::string* why) const {
   if (!(side_near_px >= 0 && side_far_px >= side_near_px && std::isfinite(side_far_px)))
     return fail("boundary.side_near_px and side_far_px must satisfy 0 <= side_near_px <= side_far_px");
   if (!(alike_contrast >= 0 && std::isfinite(alike_contrast))) return fail("boundary.alike_contrast must be >= 0");
+  if (!(band_height >= 0 && std::isfinite(band_height))) return fail("boundary.band_height must be >= 0");
+  if (!(band_turn >= 0 && band_turn < 1.0)) return fail("boundary.band_turn must be in [0, 1) rad");
   return true;
 }
 
@@ -117,13 +119,52 @@ FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, con
   return out;
 }
 
-void MarkAlikeSides(const cv::Mat& gray, const PinholeIntrinsics& K, const BoundaryOptions& o, FrameBoundaries& boundaries) {
+namespace {
+
+// Where `d` lies below `c` in the image along the stretch where they
+// overlap (projected on c's direction): the rows between them at that
+// stretch's middle, or nothing when they overlap by less than half the
+// shorter or turn by more than max_turn (rad).
+std::optional<double> RowsBelow(const ImageSegment& c, const ImageSegment& d, double max_turn) {
+  const double lc = c.length(), ld = d.length();
+  if (!(lc > 0 && ld > 0)) return std::nullopt;
+  const Vec2 dir = (c.b - c.a) / lc, dir_d = (d.b - d.a) / ld;
+  if (std::abs(Cross(dir, dir_d)) > std::sin(max_turn)) return std::nullopt;
+  const double t0 = dir.dot(d.a - c.a), t1 = dir.dot(d.b - c.a);
+  const double lo = std::max(0.0, std::min(t0, t1)), hi = std::min(lc, std::max(t0, t1));
+  if (hi - lo < 0.5 * std::min(lc, ld)) return std::nullopt;
+  const Vec2 m = c.a + 0.5 * (lo + hi) * dir;
+  if (std::abs(dir_d.x()) < 1e-9) return std::nullopt;
+  const double y_d = d.a.y() + (m.x() - d.a.x()) * dir_d.y() / dir_d.x();
+  return y_d - m.y();
+}
+
+}  // namespace
+
+void MarkSurfaces(const cv::Mat& gray, const PinholeIntrinsics& K, const BoundaryOptions& o, FrameBoundaries& boundaries) {
   if (o.alike_contrast <= 0) return;
   const double scale = K.width / 965.0;
   const SideStrips strips{o.side_near_px * scale, o.side_far_px * scale};
+  std::vector<std::optional<SegmentSides>> sides;
   for (BoundaryCandidate& c : boundaries.candidates) {
-    const std::optional<double> contrast = SideContrast(gray, c.image, strips);
-    c.sides_alike = contrast && *contrast < o.alike_contrast;
+    sides.push_back(MeasureSides(gray, c.image, strips));
+    c.sides_alike = sides.back() && Contrast(sides.back()->upper, sides.back()->lower) < o.alike_contrast;
+  }
+  if (o.band_height <= 0) return;
+  // The top of a band: another candidate d lies just below c (by no more
+  // than a band_height tall band at c's range, and more than the strips
+  // reach), what lies between them looks the same from both, and what lies
+  // below d looks different from it.
+  for (std::size_t i = 0; i < boundaries.candidates.size(); ++i) {
+    BoundaryCandidate& c = boundaries.candidates[i];
+    if (!sides[i] || c.sides_alike) continue;
+    const double band_px = K.fy * o.band_height / std::max(c.range, 0.1);
+    for (std::size_t j = 0; j < boundaries.candidates.size() && !c.band_top; ++j) {
+      if (j == i || !sides[j]) continue;
+      const std::optional<double> below = RowsBelow(c.image, boundaries.candidates[j].image, o.band_turn);
+      if (!below || *below < strips.near_px || *below > band_px) continue;
+      c.band_top = Contrast(sides[i]->lower, sides[j]->upper) < o.alike_contrast && Contrast(sides[i]->lower, sides[j]->lower) >= o.alike_contrast;
+    }
   }
 }
 

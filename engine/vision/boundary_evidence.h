@@ -20,7 +20,8 @@
 // Segments above the horizon (ceiling lines, tops of doors) are not part of
 // the PSM and are left out; floor-tile grout and baseboard tops pass as
 // candidates and are told apart later, by the hypotheses and their tracks,
-// helped for grout by MarkAlikeSides (a line with the floor on both sides).
+// helped by MarkSurfaces (a line with the floor on both sides, the top of
+// a band such as a baseboard).
 
 #include <string>
 #include <vector>
@@ -68,6 +69,11 @@ struct BoundaryOptions {
   double side_near_px = 4.0;
   double side_far_px = 8.0;
   double alike_contrast = 1.0;
+  // The tallest band (m, at the candidate's range) whose top band_top
+  // marks, and the largest turn (rad) between its two edges in the image.
+  // band_height 0 turns it off; 0.3 measured the same as 0.2 (2026-12-25).
+  double band_height = 0.2;
+  double band_turn = 0.05;
   bool IsValid(std::string* why) const;
 };
 
@@ -79,7 +85,8 @@ struct BoundaryCandidate {
   // How far (m) its farther end moves on the map per pixel of image error:
   // range^2 / (fy * camera height), the depth resolution of a row there.
   double metres_per_pixel = 0.0;
-  bool sides_alike = false;  // set by MarkAlikeSides
+  bool sides_alike = false;  // set by MarkSurfaces
+  bool band_top = false;     // set by MarkSurfaces
 };
 
 struct VerticalEdge {
@@ -97,8 +104,12 @@ struct FrameBoundaries {
 FrameBoundaries ExtractBoundaries(const std::vector<ImageSegment>& segments, const PinholeIntrinsics& K, const Isometry3& T_world_camera,
                                   const BoundaryOptions& options = {});
 
-// Sets sides_alike on each candidate of `boundaries` whose two sides look
-// alike in `gray` (the CV_8UC1 frame the segments were found in, of K's size).
-void MarkAlikeSides(const cv::Mat& gray, const PinholeIntrinsics& K, const BoundaryOptions& options, FrameBoundaries& boundaries);
+// Sets, from how `gray` (the CV_8UC1 frame the segments were found in, of
+// K's size) looks beside each candidate: sides_alike, both sides alike (a
+// line on one surface); band_top, the top of a band standing on another
+// candidate below it in the image (the top edge of a baseboard, whose foot
+// is the other): the band between them looks the same from both, and what
+// lies below the lower one looks different.
+void MarkSurfaces(const cv::Mat& gray, const PinholeIntrinsics& K, const BoundaryOptions& options, FrameBoundaries& boundaries);
 
 }  // namespace hallway

@@ -93,13 +93,47 @@ TEST(EngineBoundaryEvidence, ACandidateWithTheFloorOnBothSidesIsMarkedAlike) {
   const ImageSegment joint{v.Pixel({3.0, 0.8}), v.Pixel({3.0, -0.8})};
   FrameBoundaries b = ExtractBoundaries({foot, joint}, v.K, v.T_world_camera);
   ASSERT_EQ(b.candidates.size(), 2u);
-  MarkAlikeSides(gray, v.K, BoundaryOptions{}, b);
+  MarkSurfaces(gray, v.K, BoundaryOptions{}, b);
   for (const BoundaryCandidate& c : b.candidates) EXPECT_EQ(c.sides_alike, c.range < 3.5) << "candidate at " << c.range << " m";
   BoundaryOptions off;
   off.alike_contrast = 0.0;
   FrameBoundaries none = ExtractBoundaries({foot, joint}, v.K, v.T_world_camera);
-  MarkAlikeSides(gray, v.K, off, none);
+  MarkSurfaces(gray, v.K, off, none);
   for (const BoundaryCandidate& c : none.candidates) EXPECT_FALSE(c.sides_alike);
+}
+
+// A wall 4 m ahead with a dark baseboard: its top edge stands on the foot
+// (the band between them looks the same from both, the floor below the
+// foot differs), so the top is marked a band's top and the foot is not;
+// nor is the foot made one by a floor joint just in front of it (the floor
+// lies on both sides of the joint).
+TEST(EngineBoundaryEvidence, TheTopOfABaseboardIsMarkedTheTopOfABandItsFootIsNot) {
+  const View v;
+  const double foot_row = v.Pixel({4.0, 0.0}).y();
+  const double top_row = foot_row - 14.0;  // 0.1 m at 4 m is 14 rows at 965 x 400
+  cv::Mat gray(v.K.height, v.K.width, CV_8UC1);
+  cv::RNG rng(5);
+  for (int r = 0; r < gray.rows; ++r)
+    for (int c = 0; c < gray.cols; ++c) {
+      const double base = r >= foot_row ? 120.0 : r >= top_row ? 60.0 : 180.0;
+      gray.at<unsigned char>(r, c) = cv::saturate_cast<unsigned char>(base + rng.gaussian(5.0));
+    }
+  const ImageSegment foot{{300.0, foot_row}, {660.0, foot_row}};
+  const ImageSegment top{{300.0, top_row}, {660.0, top_row}};
+  const ImageSegment joint{{300.0, foot_row + 12.0}, {660.0, foot_row + 12.0}};
+  FrameBoundaries b = ExtractBoundaries({foot, top, joint}, v.K, v.T_world_camera);
+  ASSERT_EQ(b.candidates.size(), 3u);
+  MarkSurfaces(gray, v.K, BoundaryOptions{}, b);
+  for (const BoundaryCandidate& c : b.candidates) {
+    const double row = 0.5 * (c.image.a.y() + c.image.b.y());
+    EXPECT_EQ(c.band_top, row < foot_row - 1.0) << "candidate at row " << row;
+    EXPECT_EQ(c.sides_alike, row > foot_row + 1.0) << "candidate at row " << row;
+  }
+  BoundaryOptions off;
+  off.band_height = 0.0;
+  FrameBoundaries none = ExtractBoundaries({foot, top}, v.K, v.T_world_camera);
+  MarkSurfaces(gray, v.K, off, none);
+  for (const BoundaryCandidate& c : none.candidates) EXPECT_FALSE(c.band_top);
 }
 
 }  // namespace

@@ -31,8 +31,29 @@ struct SideStrips {
   int min_samples = 8;
 };
 
-// The contrast across `segment` in a CV_8UC1 image, or nothing when either
-// strip has too few pixels inside the image.
+// The grey levels of one strip: their mean and variance.
+struct StripLevels {
+  double mean = 0.0;
+  double variance = 0.0;
+};
+
+// The strips on the two sides of a segment: the upper one (towards the
+// image's top) and the lower one.
+struct SegmentSides {
+  StripLevels upper;
+  StripLevels lower;
+};
+
+// The strips beside `segment` in a CV_8UC1 image, or nothing when either
+// has too few pixels inside the image.
+std::optional<SegmentSides> MeasureSides(const cv::Mat& gray, const ImageSegment& segment, const SideStrips& strips = {});
+
+// How differently two strips look: the squared difference of their means
+// over the sum of their variances, plus a floor of 4 (a flat surface's
+// levels still differ by rounding and shading by about 2).
+double Contrast(const StripLevels& a, const StripLevels& b);
+
+// The contrast across `segment` (its upper strip against its lower).
 std::optional<double> SideContrast(const cv::Mat& gray, const ImageSegment& segment, const SideStrips& strips = {});
 
 }  // namespace hallway
