@@ -63,7 +63,8 @@ struct BoundaryOptions {
   // side_near_px to side_far_px off it (pixels at 965 wide), lies on one
   // surface (a floor joint): its sides_alike is set, and the filter weighs
   // a line mostly seen so as less likely a wall (filter.alike_log_prior).
-  // 0 turns it off. Measured on 2026-12-25 (docs/engine.md): thresholds
+  // 0 turns it off, and band_top with it (the band is told by the same
+  // threshold). Measured on 2026-12-25 (docs/engine.md): thresholds
   // 0.5 / 1.0 / 2.0 gave PSM / AOS 47.8 / 90.6, 47.9 / 90.8, 47.8 / 90.7%
   // over the 9,141 frames at 482 (47.7 / 89.7% off).
   double side_near_px = 4.0;

@@ -24,7 +24,7 @@ struct Moments {
 std::optional<SegmentSides> MeasureSides(const cv::Mat& gray, const ImageSegment& segment, const SideStrips& strips) {
   if (gray.empty() || gray.type() != CV_8UC1) return std::nullopt;
   const double length = segment.length();
-  if (!(length > 0)) return std::nullopt;
+  if (!(length > 0 && std::isfinite(length))) return std::nullopt;
   const Vec2 dir = (segment.b - segment.a) / length;
   // The normal towards the image's top (smaller rows).
   Vec2 up(-dir.y(), dir.x());

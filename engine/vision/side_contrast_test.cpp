@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -44,6 +46,7 @@ TEST(EngineSideContrast, StripsOutsideTheImageGiveNoContrast) {
   EXPECT_FALSE(SideContrast(img, {{50.5, 199.5}, {400.5, 199.5}}).has_value()) << "one strip lies below the lower edge";
   EXPECT_FALSE(SideContrast(cv::Mat(), {{50.5, 99.5}, {400.5, 99.5}}).has_value());
   EXPECT_FALSE(SideContrast(img, {{50.5, 99.5}, {50.5, 99.5}}).has_value()) << "a segment of no length";
+  EXPECT_FALSE(SideContrast(img, {{50.5, 99.5}, {std::numeric_limits<double>::infinity(), 99.5}}).has_value());
 }
 
 }  // namespace
