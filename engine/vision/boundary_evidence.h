@@ -72,9 +72,12 @@ struct BoundaryOptions {
   double alike_contrast = 1.0;
   // The tallest band (m, at the candidate's range) whose top band_top
   // marks, and the largest turn (rad) between its two edges in the image.
-  // band_height 0 turns it off; 0.3 measured the same as 0.2 (2026-12-25).
+  // band_height 0 turns it off; 0.3 measured the same as 0.2, band_turn
+  // 0.05 / 0.1 / 0.2 gave PSM / AOS 49.3 / 90.9, 49.7 / 90.9, 49.6 / 90.9%
+  // over the 9,141 frames at 482, and 0.05 / 0.1 52.7 / 90.4, 53.0 / 90.3%
+  // over the 8,111 at 965 (2026-12-25, docs/engine.md).
   double band_height = 0.2;
-  double band_turn = 0.05;
+  double band_turn = 0.1;
   bool IsValid(std::string* why) const;
 };
 
